@@ -1,0 +1,164 @@
+r"""Decision procedures: does a printed formula follow from the derived one?
+
+Each procedure turns a *residual* (printed − derived, componentwise) into a canonical form and
+tests it for zero.  Canonical forms used:
+
+``expand``
+    polynomial expansion, then reduction modulo each assumption's relation (for |Λ| = 1:
+    λ0² ↦ 1 − λ1² − λ2² − λ3², as polynomial division in λ0 — exact, not a substitution
+    that could miss λ0³).
+``trig``
+    every angle a that occurs inside sin/cos is written as 2t (so that half angles, sums and
+    differences of angles become sin/cos of sums of the t's), ``expand_trig``, then sin t and
+    cos t become symbols s, c reduced modulo s² + c² − 1; then as ``expand``.  This decides any
+    identity between polynomials in sines and cosines of linear combinations of the angles.
+
+A residual that does not reduce to zero is evaluated at random points that satisfy the
+assumptions: a clearly nonzero value proves that printed and derived differ (an *erratum*);
+otherwise the check could not decide (*failed*) — never *verified*.
+"""
+
+from __future__ import annotations
+
+import random
+import zlib
+
+import sympy
+from sympy import Expr, Rational, cos, sin
+from sympy.matrices import MatrixBase
+
+from symquat.algebra import Quaternion
+
+__all__ = ["flatten", "residual", "canonical", "is_zero", "probe_nonzero", "STRATEGIES"]
+
+STRATEGIES = ("expand", "trig")
+
+
+def flatten(obj) -> list[Expr]:
+    """The scalar entries of a Quaternion, Matrix, expression, or nested tuple of them."""
+    if isinstance(obj, Quaternion):
+        return list(obj)
+    if isinstance(obj, MatrixBase):
+        return list(obj)
+    if isinstance(obj, (tuple, list)):
+        return [e for item in obj for e in flatten(item)]
+    if isinstance(obj, sympy.Equality):
+        return [obj.lhs - obj.rhs]
+    if isinstance(obj, (str, bytes)) or obj is None:
+        raise TypeError(f"cannot compare {obj!r}")
+    return [sympy.sympify(obj, strict=True)]
+
+
+def _shape(obj):
+    if isinstance(obj, Quaternion):
+        return ("Q",)
+    if isinstance(obj, MatrixBase):
+        return ("M", obj.shape)
+    if isinstance(obj, (tuple, list)):
+        return ("T", tuple(_shape(x) for x in obj))
+    return ("S",)
+
+
+def residual(printed, derived) -> list[Expr]:
+    """printed − derived, entry by entry; a scalar against a Quaternion counts as s·i0."""
+    if isinstance(printed, Quaternion) and not isinstance(derived, (Quaternion, MatrixBase, tuple, list)):
+        derived = Quaternion(derived)
+    if isinstance(derived, Quaternion) and not isinstance(printed, (Quaternion, MatrixBase, tuple, list)):
+        printed = Quaternion(printed)
+    if isinstance(printed, (tuple, list)) and isinstance(derived, (tuple, list)):
+        if len(printed) != len(derived):
+            raise ValueError(f"printed has {len(printed)} parts, derived {len(derived)}")
+        return [r for p, d in zip(printed, derived) for r in residual(p, d)]
+    if _shape(printed) != _shape(derived):
+        raise ValueError(f"printed and derived differ in kind: {_shape(printed)} vs {_shape(derived)}")
+    return [sympy.sympify(p) - sympy.sympify(d) for p, d in zip(flatten(printed), flatten(derived))]
+
+
+def _reduce(expr: Expr, assumptions) -> Expr:
+    expr = sympy.expand(expr)
+    for a in assumptions:
+        if a.relation is None or expr == 0:
+            continue
+        try:
+            expr = sympy.expand(sympy.rem(expr, a.relation, a.eliminate))
+        except sympy.PolynomialError:
+            pass  # not polynomial in the eliminated symbol: leave it to the other rewrites
+    return expr
+
+
+def _trig_normal(expr: Expr) -> Expr:
+    trig = expr.atoms(sin, cos, sympy.tan)
+    angles = sorted(set().union(*(f.args[0].free_symbols for f in trig)), key=sympy.default_sort_key)
+    if not angles:
+        return expr
+    half = {a: sympy.Dummy(f"{a.name}_half", real=True) for a in angles}
+    expr = expr.subs({a: 2 * t for a, t in half.items()}, simultaneous=True)
+    expr = sympy.expand_trig(expr.rewrite(sympy.tan, sin) if expr.has(sympy.tan) else expr)
+    s = {t: sympy.Dummy(f"s_{t.name}", real=True) for t in half.values()}
+    c = {t: sympy.Dummy(f"c_{t.name}", real=True) for t in half.values()}
+    expr = expr.xreplace({sin(t): s[t] for t in half.values()}).xreplace(
+        {cos(t): c[t] for t in half.values()}
+    )
+    expr = sympy.expand(expr)
+    for t in half.values():
+        if expr == 0:
+            break
+        try:
+            expr = sympy.expand(sympy.rem(expr, s[t] ** 2 + c[t] ** 2 - 1, s[t]))
+        except sympy.PolynomialError:
+            pass
+    return expr
+
+
+def canonical(expr: Expr, strategy: str, assumptions=()) -> Expr:
+    """The canonical form of ``expr`` under ``strategy`` and the assumptions' relations."""
+    if strategy not in STRATEGIES:
+        raise ValueError(f"strategy must be one of {STRATEGIES}, not {strategy!r}")
+    expr = sympy.sympify(expr)
+    if strategy == "trig":
+        expr = _trig_normal(sympy.expand(expr))
+    return _reduce(expr, assumptions)
+
+
+def is_zero(exprs, strategy: str, assumptions=()) -> bool:
+    """True if every expression reduces to exactly 0."""
+    return all(canonical(e, strategy, assumptions) == 0 for e in exprs)
+
+
+def _sample(symbols, assumptions, rng: random.Random) -> dict | None:
+    positive = set().union(*(set(a.positive) for a in assumptions)) if assumptions else set()
+    eliminated = [a for a in assumptions if a.relation is not None]
+    free = [s for s in symbols if all(s != a.eliminate for a in eliminated)]
+    point = {}
+    for s in free:
+        value = Rational(rng.randint(1, 60), rng.randint(101, 151))
+        point[s] = value if s in positive or rng.random() < 0.5 else -value
+    for a in eliminated:
+        rest = {k: v for k, v in point.items() if k in a.relation.free_symbols}
+        roots = [r for r in sympy.solve(a.relation.subs(rest), a.eliminate) if r.is_real]
+        if not roots:
+            return None
+        point[a.eliminate] = max(roots, key=lambda r: float(r))
+    return point
+
+
+def probe_nonzero(exprs, assumptions=(), key: str = "", trials: int = 3) -> bool:
+    """True if some expression is clearly nonzero at a random point satisfying the assumptions."""
+    exprs = [sympy.sympify(e) for e in exprs]
+    exprs = [e for e in exprs if e != 0]
+    if not exprs:
+        return False
+    symbols = sorted(set().union(*(e.free_symbols for e in exprs)), key=sympy.default_sort_key)
+    for a in assumptions:
+        if a.eliminate is not None and a.eliminate not in symbols:
+            symbols.append(a.eliminate)
+    rng = random.Random(zlib.crc32(key.encode()))
+    for _ in range(trials):
+        point = _sample(symbols, assumptions, rng)
+        if point is None:
+            continue
+        for e in exprs:
+            value = sympy.N(e.subs(point), 30)
+            if value.is_number and abs(value) > 1e-20:
+                return True
+    return False

@@ -1,0 +1,108 @@
+"""The ``symquat`` command: ``symquat verify`` and ``symquat codegen``.
+
+Misuse gets one line on stderr and exit status 2, never a traceback.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+import time
+
+__all__ = ["main"]
+
+
+class _Parser(argparse.ArgumentParser):
+    def error(self, message):  # one line, not argparse's usage block
+        self.exit(2, f"{self.prog}: error: {message}\n")
+
+
+class UsageError(Exception):
+    """Bad use of the command line: reported as one line, exit 2."""
+
+
+def _parser() -> argparse.ArgumentParser:
+    p = _Parser(prog="symquat", description="Rederive, verify and code-generate the lecture's formulas.")
+    p.add_argument("--version", action="version", version=_version())
+    sub = p.add_subparsers(dest="command", metavar="{verify,codegen}", parser_class=_Parser)
+    v = sub.add_parser("verify", help="check every printed formula against its derivation")
+    v.add_argument("--json", action="store_true", help="print a JSON array instead of a table")
+    v.add_argument("--id", action="append", metavar="ID", help="check only this formula (repeatable)")
+    g = sub.add_parser("codegen", help="generate the numpy module or the C library")
+    g.add_argument("--lang", required=True, choices=("numpy", "c"), help="target language")
+    g.add_argument("--out", required=True, metavar="DIR", help="output folder (created if needed)")
+    return p
+
+
+def _version() -> str:
+    from symquat import __version__
+
+    return f"symquat {__version__}"
+
+
+def _verify(args) -> int:
+    from symquat.catalog import STATUSES, verify_all
+    from symquat.lecture import IDS
+
+    ids = None
+    if args.id:
+        unknown = [i for i in args.id if i not in IDS]
+        if unknown:
+            raise UsageError(f"unknown formula ID {unknown[0]!r} (see EQUATIONS.md; e.g. eq9, rules, cayley-klein)")
+        ids = args.id
+    start = time.perf_counter()
+    results = verify_all(ids)
+    total = time.perf_counter() - start
+    counts = {s: sum(r.status == s for r in results) for s in STATUSES}
+    if args.json:
+        json.dump([r.as_dict() for r in results], sys.stdout, ensure_ascii=False, indent=1)
+        sys.stdout.write("\n")
+    else:
+        width = max(len(r.id) for r in results)
+        print(f"{'ID':<{width}}  {'status':<8}  {'seconds':>7}  title")
+        for r in results:
+            print(f"{r.id:<{width}}  {r.status:<8}  {r.seconds:7.3f}  {r.title}")
+        for r in results:
+            if r.status in ("erratum", "failed", "missing"):
+                print(f"\n{r.id} {r.status}: {r.detail}")
+                if r.status == "erratum":
+                    print(f"  printed:   {r.printed}\n  derived:   {r.derived}\n  corrected: {r.corrected}")
+        summary = ", ".join(f"{counts[s]} {s}" for s in STATUSES)
+        print(f"\n{len(results)} formulas: {summary} ({total:.2f} s)")
+    return 0 if counts["missing"] == 0 and counts["failed"] == 0 else 1
+
+
+def _codegen(args) -> int:
+    try:
+        from symquat.codegen import write
+    except ModuleNotFoundError as exc:
+        if exc.name and exc.name.startswith("symquat.codegen"):
+            raise UsageError("code generation is not available in this build") from None
+        raise
+    for path in write(args.lang, args.out):
+        print(path)
+    return 0
+
+
+def main(argv=None) -> int:
+    parser = _parser()
+    args = parser.parse_args(argv)
+    if args.command is None:
+        parser.error("a command is required: verify or codegen")
+    try:
+        if args.command == "verify":
+            return _verify(args)
+        return _codegen(args)
+    except UsageError as exc:
+        print(f"symquat: error: {exc}", file=sys.stderr)
+        return 2
+    except OSError as exc:  # e.g. an --out folder that cannot be written
+        print(f"symquat: error: {exc}", file=sys.stderr)
+        return 2
+    except KeyboardInterrupt:
+        return 130
+
+
+if __name__ == "__main__":  # pragma: no cover
+    sys.exit(main())

@@ -1,0 +1,31 @@
+r"""The lecture's symbols, defined once so that printed forms and derivations share them.
+
+See ``docs/notation.md`` for the table symbol → code name.  All are real.
+
+>>> L.norm()
+lambda_0**2 + lambda_1**2 + lambda_2**2 + lambda_3**2
+"""
+
+import sympy
+
+from symquat.algebra import quaternion_symbols
+
+__all__ = ["L", "B", "A", "C", "D", "R", "r0", "x", "y", "z", "e", "ex", "ey", "ez",
+           "phi", "psi", "theta", "lam", "mu"]
+
+#: Λ = λ0 + λ1 i1 + λ2 i2 + λ3 i3, and the generic quaternions A, B, C, D of the algebra slides
+L = quaternion_symbols("lambda")
+A = quaternion_symbols("a")
+B = quaternion_symbols("b")
+C = quaternion_symbols("c")
+D = quaternion_symbols("d")
+#: the transformed quaternion R = r0 + r, r = x i1 + y i2 + z i3
+r0, x, y, z = sympy.symbols("r_0 x y z", real=True)
+R = type(L)(r0, x, y, z)
+#: a unit axis e = (e_x, e_y, e_z)
+ex, ey, ez = sympy.symbols("e_x e_y e_z", real=True)
+e = sympy.Matrix([ex, ey, ez])
+#: angles: φ (rotation angle; third Euler angle), ψ (precession), θ (nutation)
+phi, psi, theta = sympy.symbols("varphi psi theta", real=True)
+#: the scalars λ, μ of eq6
+lam, mu = sympy.symbols("lambda mu", real=True)
