@@ -115,6 +115,9 @@ def axis_quat(axis, angle):
 
 
 def euler_to_quat(angles, seq):
+    """Λ1∘Λ2∘Λ3 for an upper-case (intrinsic) sequence; lower case: fixed axes, Λ3∘Λ2∘Λ1."""
+    if seq.islower():
+        return euler_to_quat(list(angles)[::-1], seq[::-1].upper())
     q = axis_quat(seq[0], angles[0])
     for k in (1, 2):
         q = hamilton(q, axis_quat(seq[k], angles[k]))
@@ -123,6 +126,8 @@ def euler_to_quat(angles, seq):
 
 def quat_to_euler(q, seq):
     """Intrinsic angles of Λ = Λ_a(α)∘Λ_b(β)∘Λ_c(γ), β in [0, π] (proper) or [−π/2, π/2]."""
+    if seq.islower():
+        return quat_to_euler(q, seq[::-1].upper())[::-1]
     q = unit(q)
     # the intrinsic sequence a-b-c is the extrinsic sequence c-b-a with the angles reversed
     i, j, k = AXES[seq[2]], AXES[seq[1]], AXES[seq[0]]
@@ -343,6 +348,11 @@ class Spec:
     extra: dict = field(default_factory=dict)
 
 
+def c_euler(pattern, seq):
+    """symquat_euler_zxz_to_quat_n (turned axes, ZXZ) / symquat_euler_zxz_fixed_to_quat_n (zxz)."""
+    return "symquat_" + pattern.format(seq.lower() + ("" if seq.isupper() else "_fixed"))
+
+
 def specs(seqs):
     S = [
         Spec("quat_mul", cases_mul, lambda p, q: hamilton(M(p), M(q)),
@@ -373,12 +383,12 @@ def specs(seqs):
         S.append(Spec(f"euler_to_quat {seq}", lambda rng, n, seq=seq: cases_euler(rng, n, seq),
                       lambda a, seq=seq: euler_to_quat(M(a), seq),
                       lambda m, a, seq=seq: m.euler_to_quat(a, seq),
-                      f"symquat_euler_{seq.lower()}_to_quat_n", ((4,),)))
+                      c_euler("euler_{}_to_quat_n", seq), ((4,),)))
     for seq in seqs:
         S.append(Spec(f"quat_to_euler {seq}", lambda rng, n, seq=seq: cases_quat_to_euler(rng, n, seq),
                       lambda q, seq=seq: quat_to_euler(M(q), seq),
                       lambda m, q, seq=seq: m.quat_to_euler(q, seq),
-                      f"symquat_quat_to_euler_{seq.lower()}_n", ((3,),), measure="angles",
+                      c_euler("quat_to_euler_{}_n", seq), ((3,),), measure="angles",
                       outputs=("first, third", "middle"),
                       extra={"seq": seq}))
     S.append(Spec("quat_to_complex_matrix", cases_general_quats, lambda q: to_complex_matrix(M(q)),
@@ -504,12 +514,18 @@ def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--n", type=int, default=2000, help="random samples per function (default 2000)")
     ap.add_argument("--seed", type=int, default=1843)
-    ap.add_argument("--seqs", default="ZXZ,XYZ", help="Euler sequences (default ZXZ,XYZ)")
+    ap.add_argument("--seqs", default="ZXZ,XYZ",
+                    help="Euler sequences, comma-separated; upper case = turned axes, lower = fixed; "
+                         "'all' = the 12 of each (default ZXZ,XYZ)")
     ap.add_argument("--only", help="comma-separated function names (prefix match)")
     ap.add_argument("--json", type=Path, help="also write the numbers here")
     args = ap.parse_args(argv)
 
-    seqs = [s.strip().upper() for s in args.seqs.split(",") if s.strip()]
+    if args.seqs == "all":
+        upper = ["XYZ", "XZY", "YXZ", "YZX", "ZXY", "ZYX", "XYX", "XZX", "YXY", "YZY", "ZXZ", "ZYZ"]
+        seqs = upper + [s.lower() for s in upper]
+    else:
+        seqs = [s.strip() for s in args.seqs.split(",") if s.strip()]
     spec_list = specs(seqs)
     if args.only:
         keep = [s.strip() for s in args.only.split(",")]
@@ -576,6 +592,8 @@ def main(argv=None) -> int:
                     case_rows.setdefault(case.label, {})[sp.outputs[o] or "out"] = mx
                     if mx > worst[o][0]:
                         worst[o] = (mx, case.label)
+            if failed == "not available":
+                continue
             if failed:
                 row["candidates"][cname] = {"error": failed}
                 continue

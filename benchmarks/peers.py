@@ -140,7 +140,9 @@ def _axis_quat(axis, angle):
 
 
 def tb_euler_to_quat(angles, seq):
-    # eq34: Λ = Λ1 ∘ Λ2 ∘ Λ3 about the axes of the turned bases
+    # eq34: Λ = Λ1 ∘ Λ2 ∘ Λ3 about the axes of the turned bases (lower case: fixed axes)
+    if seq.islower():
+        return tb_euler_to_quat(angles[..., ::-1], seq[::-1].upper())
     q = _axis_quat(seq[0], angles[..., 0])
     for k in (1, 2):
         q = tb_mul(q, _axis_quat(seq[k], angles[..., k]))
@@ -160,7 +162,7 @@ def tb_quat_to_euler(q, seq):
         a12, a22 = 2 * (y * z - w * x), 1 - 2 * (x * x + y * y)
         return np.stack([np.arctan2(-a12, a22), np.arcsin(np.clip(a02, -1, 1)),
                          np.arctan2(-a01, a00)], axis=-1)
-    raise ValueError(seq)
+    return None  # only the lecture's two sequences are written out here
 
 
 def tb_to_complex_matrix(q):
