@@ -612,10 +612,36 @@ def main(argv=None) -> int:
             row["candidates"][cname] = {"summary": summary, "cases": case_rows}
         results.append(row)
         print_row(sp, row, names)
+    print_summary(results, names)
     if args.json:
         args.json.write_text(json.dumps({"dps": mp.dps, "n": args.n, "seed": args.seed, "notes": notes,
                                          "results": results}, indent=1, ensure_ascii=False))
     return 0
+
+
+def print_summary(results, names):
+    """One markdown table: max (p99) ulp per function, output and candidate."""
+    print("\n| function | output | " + " | ".join(f"{c} max (p99)" for c in names) + " |")
+    print("|---|---|" + "---:|" * len(names))
+    for row in results:
+        outs = []
+        for c in row["candidates"].values():
+            for k in c.get("summary", {}):
+                if k not in outs:
+                    outs.append(k)
+        for out in outs:
+            cells = []
+            for cname in names:
+                c = row["candidates"].get(cname)
+                s = c.get("summary", {}).get(out) if c else None
+                if c and "error" in c:
+                    cells.append("failed")
+                elif s is None:
+                    cells.append("—")
+                else:
+                    mark = " ⚠" if s["max"] > TARGET else ""
+                    cells.append(f"{s['max']:.3g} ({s['p99']:.3g}){mark}")
+            print(f"| {row['function']} | {out if out != 'out' else ''} | " + " | ".join(cells) + " |")
 
 
 def print_row(sp, row, names):
