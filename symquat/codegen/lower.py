@@ -1,0 +1,158 @@
+"""Lower a :class:`~symquat.codegen.spec.Function` to straight-line code: CSE, one program for both printers.
+
+The numpy and the C printer print the same :class:`Program`, so the operation count written
+beside each function is the count of the code of both.
+
+>>> from symquat.codegen.spec import functions
+>>> prog = lower(next(f for f in functions() if f.name == "quat_mul"))
+>>> prog.ops
+28
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import sympy
+
+from symquat.codegen.opcount import count, count_assignments
+
+__all__ = ["Program", "Block", "lower"]
+
+
+@dataclass(frozen=True)
+class Block:
+    """Assignments ``[(symbol, expr)]`` then output expressions (flat, in output order)."""
+
+    assignments: tuple
+    outputs: tuple
+
+    @property
+    def ops(self) -> int:
+        return count_assignments(self.assignments, self.outputs)
+
+
+@dataclass(frozen=True)
+class Program:
+    """A straight-line body, or selectors plus one block per branch."""
+
+    body: Block | None
+    selectors: Block | None = None  # outputs: the selector values, assigned to ``d0 … d3``
+    selector_symbols: tuple = ()
+    cases: tuple = ()
+
+    @property
+    def ops(self) -> int:
+        """Operations per call: the body, or the selection plus the longest branch."""
+        if self.body is not None:
+            return self.body.ops
+        return self.selection_ops + max(c.ops for c in self.cases)
+
+    @property
+    def selection_ops(self) -> int:
+        # the selectors, and the comparisons of the if/else chain (3 + 2 + 1, joined by 3 ands)
+        return self.selectors.ops + 6 + 3 if self.selectors is not None else 0
+
+    @property
+    def total_ops(self) -> int:
+        """Operations of all the code (every branch)."""
+        if self.body is not None:
+            return self.body.ops
+        return self.selection_ops + sum(c.ops for c in self.cases)
+
+
+def _cse(exprs, prefix: str, taken: set) -> Block:
+    names = (sympy.Symbol(f"{prefix}{k}", real=True) for k in range(10**6))
+    names = (s for s in names if s.name not in taken)
+    assignments, outputs = sympy.cse(list(exprs), symbols=names, order="canonical")
+    return Block(tuple(assignments), tuple(outputs))
+
+
+def _pair_products(exprs, prefix: str, taken: set):
+    """Name the products of two factors that several terms share, most shared first.
+
+    SymPy's ``cse`` matches common *subsets* of sums, which for sums of products (the product,
+    the matrix, the Euler forms) can cost operations: ``1 − a − b`` and ``1 − a − c`` become
+    ``x = a − 1`` and ``−x − b``.  Naming shared pairs of factors first (the greedy pair
+    replacement of grammar compression) finds, for the Euler products, the four products of the
+    last two half-angle factors that every term reuses.  Returns (assignments, expressions).
+    """
+    terms = [[list(_factors(t)) for t in sympy.Add.make_args(e)] for e in exprs]
+    names = (sympy.Symbol(f"{prefix}{k}", real=True) for k in range(10**6))
+    names = (n for n in names if n.name not in taken)
+    assignments = []
+    while True:
+        counts = {}
+        for e in terms:
+            for coeff, fs in e:
+                uniq = sorted(set(fs), key=sympy.default_sort_key)
+                for i, a in enumerate(uniq):
+                    for b in uniq[i + 1:]:
+                        counts[(a, b)] = counts.get((a, b), 0) + 1
+                for a in uniq:
+                    if fs.count(a) >= 2:
+                        counts[(a, a)] = counts.get((a, a), 0) + 1
+        best = max(counts.values(), default=0)
+        if best < 2:
+            break
+        pair = min((k for k, v in counts.items() if v == best), key=sympy.default_sort_key)
+        name = next(names)
+        assignments.append((name, pair[0] * pair[1]))
+        for e in terms:
+            for coeff, fs in e:
+                if pair[0] in fs and pair[1] in fs and (pair[0] != pair[1] or fs.count(pair[0]) >= 2):
+                    fs.remove(pair[0])
+                    fs.remove(pair[1])
+                    fs.append(name)
+    rebuilt = [sympy.Add(*(c * sympy.Mul(*fs) for c, fs in e)) for e in terms]
+    return assignments, rebuilt
+
+
+def _topological(assignments):
+    """Order assignments so that each follows the ones it uses (stable otherwise)."""
+    pending = list(assignments)
+    defined = {s for s, _ in assignments}
+    done, order = set(), []
+    while pending:
+        for k, (s, e) in enumerate(pending):
+            if not (e.free_symbols & defined) - done:
+                order.append((s, e))
+                done.add(s)
+                del pending[k]
+                break
+        else:  # pragma: no cover - a cycle cannot come out of CSE
+            raise ValueError("cyclic assignments")
+    return order
+
+
+def _factors(term):
+    """(numeric coefficient, [factors with multiplicity]) of one term of a sum."""
+    coeff, rest = term.as_coeff_Mul()
+    fs = []
+    for f in sympy.Mul.make_args(rest):
+        if f.is_Pow and f.exp.is_Integer and f.exp > 0:
+            fs.extend([f.base] * int(f.exp))
+        elif f != 1:
+            fs.append(f)
+    return coeff, fs
+
+
+def lower(fn) -> Program:
+    """CSE the outputs of ``fn`` (after its pre-assignments) into a :class:`Program`."""
+    taken = {s.name for a in fn.args for s in a.symbols} | {s.name for s, _ in fn.pre}
+    if not fn.cases:
+        exprs = [sympy.sympify(e) for o in fn.outputs for e in o.exprs]
+        pairs, exprs = _pair_products(exprs, "y", taken)
+        # one CSE over the named pairs and the outputs, so that e.g. sin(a/2) is computed once
+        block = _cse([e for _, e in pairs] + exprs, "x", taken | {s.name for s, _ in pairs})
+        named = [(s, e) for (s, _), e in zip(pairs, block.outputs)]
+        body = _topological(list(fn.pre) + list(block.assignments) + named)
+        return Program(Block(tuple(body), block.outputs[len(pairs):]))
+    sel = _cse(fn.selectors, "s", taken)
+    dsyms = tuple(sympy.Symbol(f"d{k}", real=True) for k in range(len(fn.selectors)))
+    cases = []
+    for k, exprs in enumerate(fn.cases):
+        # reuse the selector value: d_k is the radicand of branch k
+        exprs = [e.xreplace({sel_e: d for sel_e, d in zip(fn.selectors, dsyms)}) for e in exprs]
+        cases.append(_cse(exprs, "x", taken | {d.name for d in dsyms}))
+    return Program(None, sel, dsyms, tuple(cases))

@@ -1,0 +1,115 @@
+"""SymPy's NumPy and C99 printers, adjusted to the generated code and to the operation count.
+
+Changes to SymPy's printers, each for a reason:
+
+* a rational constant is printed as its double (``0.5*x``, not ``(1/2)*x`` nor ``1.0/2.0``);
+* in C, ``x**2`` and ``x**3`` are printed as products (``x*x``), not ``pow`` calls;
+* :class:`~symquat.codegen.spec.copysign` prints as ``copysign`` / ``np.copysign``;
+* numpy: a two-branch ``Piecewise`` prints as ``np.where``, and the module is ``np``.
+
+>>> from sympy import symbols, Rational, sqrt
+>>> x, y = symbols("x y")
+>>> NumpyPrinter().doprint(Rational(1, 2) * x + sqrt(y))
+'0.5*x + np.sqrt(y)'
+>>> CPrinter().doprint(x**2 / 4 + y**3)
+'0.25*(x*x) + (y*y*y)'
+"""
+
+from __future__ import annotations
+
+import re
+
+import sympy
+from sympy.printing.c import C99CodePrinter
+from sympy.printing.numpy import NumPyPrinter
+
+__all__ = ["NumpyPrinter", "CPrinter", "literal"]
+
+
+def literal(value) -> str:
+    """The shortest decimal that reads back as the double nearest ``value``.
+
+    >>> literal(sympy.Rational(1, 4)), literal(2), literal(sympy.Rational(1, 3))
+    ('0.25', '2.0', '0.3333333333333333')
+    """
+    return repr(float(value))
+
+
+# SymPy parenthesises a non-integer coefficient, "(0.5)*x": the parentheses are not needed
+_PAREN_LITERAL = re.compile(r"(?<![\w.)])\((\d+\.\d+(?:e-?\d+)?)\)(?=[*/])")
+
+
+def _unparen(text: str) -> str:
+    return _PAREN_LITERAL.sub(r"\1", text)
+
+
+class NumpyPrinter(NumPyPrinter):
+    """NumPy code for expressions of arrays (``np`` module prefix)."""
+
+    def doprint(self, expr, *args, **kwargs):
+        return _unparen(super().doprint(expr, *args, **kwargs))
+
+    def __init__(self, settings=None):
+        super().__init__(settings or {})
+        self._module = "np"
+
+    def _module_format(self, fqn, register=True):
+        name = super()._module_format(fqn, register)
+        return "np." + name[len("numpy."):] if name.startswith("numpy.") else name
+
+    def _print_Rational(self, expr):
+        return literal(expr)
+
+    def _print_Half(self, expr):
+        return literal(expr)
+
+    def _print_copysign(self, expr):
+        return "np.copysign({}, {})".format(*(self._print(a) for a in expr.args))
+
+    def _print_Piecewise(self, expr):
+        if len(expr.args) == 2 and expr.args[1].cond == sympy.true:
+            (a, cond), (b, _) = expr.args
+            return f"np.where({self._print(cond)}, {self._print(a)}, {self._print(b)})"
+        return super()._print_Piecewise(expr)
+
+    def _print_Abs(self, expr):
+        return f"np.abs({self._print(expr.args[0])})"
+
+
+class CPrinter(C99CodePrinter):
+    """C99 code for double expressions."""
+
+    def doprint(self, expr, *args, **kwargs):
+        return _unparen(super().doprint(expr, *args, **kwargs))
+
+    def _print_Rational(self, expr):
+        return literal(expr)
+
+    def _print_Half(self, expr):
+        return literal(expr)
+
+    def _print_Integer(self, expr):
+        return literal(expr) if expr != 0 else "0.0"
+
+    def _print_copysign(self, expr):
+        return "copysign({}, {})".format(*(self._print(a) for a in expr.args))
+
+    def _print_Piecewise(self, expr):
+        # an expression, on one line: ((c1) ? (e1) : ((c2) ? (e2) : (e3)))
+        *pieces, (last, cond) = expr.args
+        if cond != sympy.true:
+            raise ValueError("a Piecewise must end with a (value, True) branch")
+        text = self._print(last)
+        for value, c in reversed(pieces):
+            text = f"(({self._print(c)}) ? ({self._print(value)}) : ({text}))"
+        return text
+
+    def _print_Pow(self, expr):
+        base, exp = expr.args
+        if exp.is_Integer and 2 <= exp <= 3:
+            b = self.parenthesize(base, sympy.printing.precedence.PRECEDENCE["Mul"])
+            return "(" + "*".join([b] * int(exp)) + ")"
+        if exp.is_Integer and -3 <= exp <= -2:
+            b = self.parenthesize(base, sympy.printing.precedence.PRECEDENCE["Mul"])
+            return "(1.0/(" + "*".join([b] * int(-exp)) + "))"
+        return super()._print_Pow(expr)

@@ -1,0 +1,539 @@
+r"""Which derived result becomes which generated function, with its catalog ID.
+
+Every function is built here from the symbolic results of the catalog
+(``symquat.derivations.derive(id).result``) or of the library modules built on them
+(:mod:`symquat.euler`, :mod:`symquat.matrix_form`) — never from a hand-typed closed form.
+Where a faster form is printed instead of the catalog's result (the unit-norm diagonal of the
+matrix, the cross-product form of the rotation, the branches of matrix → quaternion), the form
+is *computed* here with the algebra and :func:`prove` checks it equal to the catalog's result
+(with :mod:`symquat.checks`) before anything is printed; a form that fails raises.
+
+Each :class:`Function` names its arguments (with the code symbols of their components, in the
+memory layout: quaternions scalar-first ``(λ0, λ1, λ2, λ3)``, vectors ``(x, y, z)``, matrices
+row-major), its outputs as expressions in those symbols, the catalog IDs it comes from and the
+notebook that derives them.
+
+>>> fns = {f.name: f for f in functions()}
+>>> fns["quat_mul"].ids
+('eq9',)
+>>> [a.name for a in fns["quat_rotate"].args]
+['q', 'v']
+"""
+
+from __future__ import annotations
+
+import functools
+from dataclasses import dataclass, field
+
+import sympy
+from sympy import Matrix, Rational, Symbol, atan2, sqrt
+
+__all__ = [
+    "Arg",
+    "Output",
+    "Function",
+    "functions",
+    "prove",
+    "copysign",
+    "SEQUENCES",
+    "SHAPES",
+]
+
+#: trailing shape of each kind of argument, and what it holds (for messages and docstrings)
+SHAPES = {
+    "quat": ((4,), "a quaternion (λ0, λ1, λ2, λ3), scalar first"),
+    "vec": ((3,), "a 3-vector (x, y, z)"),
+    "mat": ((3, 3), "a 3×3 matrix, row-major"),
+    "angles": ((3,), "three angles in radians, in the order of the sequence"),
+    "scalar": ((), "a number"),
+    "cmat": ((2, 2), "a 2×2 complex matrix"),
+}
+
+#: the twelve sequences, upper case = turns about the turned axes (SciPy's intrinsic)
+SEQUENCES = ("XYZ", "XZY", "YXZ", "YZX", "ZXY", "ZYX", "XYX", "XZX", "YXY", "YZY", "ZXZ", "ZYZ")
+
+
+class copysign(sympy.Function):
+    """|x| with the sign of y (C99 ``copysign``, ``numpy.copysign``), for the generated code only."""
+
+    nargs = 2
+
+    def _eval_evalf(self, prec):
+        x, y = (a.evalf(prec) for a in self.args)
+        if x.is_number and y.is_number:
+            return abs(x) if y >= 0 else -abs(x)
+        return None
+
+
+@dataclass(frozen=True)
+class Arg:
+    """An argument of a generated function: its name, kind and component symbols (layout order)."""
+
+    name: str
+    kind: str
+    symbols: tuple
+
+    @property
+    def shape(self) -> tuple:
+        return SHAPES[self.kind][0]
+
+
+@dataclass(frozen=True)
+class Output:
+    """An output: name, kind and its expressions in layout order (``None`` for a branched function)."""
+
+    name: str
+    kind: str
+    exprs: tuple | None
+
+    @property
+    def shape(self) -> tuple:
+        return SHAPES[self.kind][0]
+
+
+@dataclass(frozen=True)
+class Function:
+    """One generated function (one C function per sequence and convention for the Euler ones)."""
+
+    name: str  # the C name without the ``symquat_`` prefix, e.g. "quat_mul", "euler_zxz_to_quat"
+    summary: str
+    args: tuple
+    outputs: tuple
+    ids: tuple  # catalog IDs of the derived results used
+    notebook: str
+    source: str  # how the expressions were obtained (library call, or a marked fallback)
+    notes: tuple = ()
+    pre: tuple = ()  # assignments (symbol, expr) printed before the CSE'd body
+    # branched functions: the selectors (branch k is taken where selector k is the largest,
+    # the first on ties) and, per branch, the output expressions
+    selectors: tuple = ()
+    cases: tuple = ()
+    family: str = ""  # the numpy function the C function belongs to ("euler_to_quat", ...)
+    seq: str = ""  # the angle sequence, for the Euler families
+    numpy_only: bool = False
+
+    @property
+    def numpy_name(self) -> str:
+        return self.family or self.name
+
+
+# -- code symbols -------------------------------------------------------------------------------
+def _syms(prefix: str, n: int) -> tuple:
+    return tuple(Symbol(f"{prefix}{k}", real=True) for k in range(n))
+
+
+def _quat_arg(name):
+    return Arg(name, "quat", _syms(name, 4))
+
+
+def _vec_arg(name):
+    return Arg(name, "vec", _syms(name, 3))
+
+
+def _mat_arg(name):
+    return Arg(name, "mat", tuple(Symbol(f"{name}{i}{j}", real=True) for i in range(3) for j in range(3)))
+
+
+# -- sources ------------------------------------------------------------------------------------
+def _derived(id: str):
+    """The catalog's derivation of ``id``, or None while it is not derived on this branch."""
+    from symquat.derivations import derive, spec
+
+    try:
+        if spec(id) is None:
+            return None
+        return derive(id)
+    except LookupError:
+        return None
+
+
+def _components(obj) -> tuple | None:
+    from symquat.algebra import Quaternion
+
+    if isinstance(obj, Quaternion):
+        return tuple(obj)
+    if isinstance(obj, sympy.MatrixBase):
+        return tuple(obj)
+    return None
+
+
+def _lecture_symbols():
+    from symquat import symbols as S
+
+    return S
+
+
+def prove(candidate, reference, assumptions=(), strategy: str = "expand", what: str = "") -> None:
+    """Raise ``AssertionError`` unless every entry of ``candidate − reference`` reduces to 0.
+
+    The decision procedure is the catalog's (:func:`symquat.checks.is_zero`), with the
+    derivation's assumptions (e.g. |Λ| = 1).
+
+    >>> from sympy import symbols
+    >>> a, b = symbols("a b")
+    >>> prove([(a + b)**2], [a**2 + 2*a*b + b**2])
+    >>> prove([a], [b], what="a = b")
+    Traceback (most recent call last):
+    ...
+    AssertionError: generated form not proved equal to the catalog's result: a = b
+    """
+    from symquat import checks
+
+    diff = [sympy.sympify(c) - sympy.sympify(r) for c, r in zip(candidate, reference, strict=True)]
+    if not checks.is_zero(diff, strategy, list(assumptions)):
+        raise AssertionError(f"generated form not proved equal to the catalog's result: {what}")
+
+
+# -- the functions --------------------------------------------------------------------------------
+def _algebra_functions():
+    from symquat.algebra import Quaternion
+
+    S = _lecture_symbols()
+    L, B = S.L, S.B
+    p, q = _quat_arg("p"), _quat_arg("q")
+    on_p = dict(zip(L, p.symbols))
+    on_pq = {**on_p, **dict(zip(B, q.symbols))}
+    out = []
+
+    d = _derived("eq9")
+    comps = _components(d.result) if d is not None else None
+    if comps is not None:
+        src = 'derive("eq9").result'
+    else:
+        # FALLBACK until eq9 is derived on main: Λ∘B computed by the algebra from the basis
+        # table (what the derivation of eq9 expands).  Switches to derive("eq9") by itself.
+        comps, src = tuple(L * B), "FALLBACK: L*B by the algebra (eq9 not derived on this branch)"
+    prove(comps, tuple(L * B), what="eq9 = Λ∘B")
+    out.append(Function(
+        "quat_mul", "The product p∘q (Hamilton: i1∘i2 = i3).",
+        (p, q), (Output("out", "quat", tuple(sympy.expand(c).xreplace(on_pq) for c in comps)),),
+        ("eq9",), "02_algebra", src,
+        notes=(r"(p∘q)_0 = p_0 q_0 − p·q,  vec(p∘q) = p_0 q + q_0 p + p × q",),
+    ))
+
+    d = _derived("eq11")
+    comps = _components(d.result) if d is not None else None
+    src = 'derive("eq11").result'
+    if comps is None:
+        comps, src = tuple(L.conjugate()), "FALLBACK: L.conjugate() (eq11 not derived)"
+    qa = _quat_arg("q")
+    on_q = dict(zip(L, qa.symbols))
+    out.append(Function(
+        "quat_conj", "The conjugate q̄ = q0 − q (q the vector part).", (qa,),
+        (Output("out", "quat", tuple(c.xreplace(on_q) for c in comps)),),
+        ("eq11",), "01_algebra", src, notes=("q̄ = (q0, −q1, −q2, −q3)",),
+    ))
+
+    d = _derived("eq12")
+    src = 'derive("eq12").result'
+    norm = d.result if d is not None else None
+    if norm is None or _components(norm) is not None:
+        norm, src = L.norm(), "FALLBACK: L.norm() (eq12 not derived)"
+    prove([norm], [L.norm()], what="eq12")
+    out.append(Function(
+        "quat_norm", "The lecture's norm |q| = q∘q̄ = q0² + q1² + q2² + q3² (the sum of squares).",
+        (qa,), (Output("out", "scalar", (sympy.sympify(norm).xreplace(on_q),)),),
+        ("eq12",), "01_algebra", src, notes=("|q| is the sum of squares, not its square root",),
+    ))
+
+    d = _derived("eq13")
+    comps = _components(d.result) if d is not None else None
+    src = 'derive("eq13").result'
+    if comps is None:
+        comps, src = tuple(L.inverse()), "FALLBACK: L.inverse() (eq13 not derived)"
+    prove([sympy.cancel(c) for c in comps], [sympy.cancel(c) for c in L.inverse()], what="eq13")
+    # one reciprocal of the norm, then products: the CSE finds 1/|q| as a common factor
+    comps = tuple(sympy.together(c).xreplace(on_q) for c in comps)
+    out.append(Function(
+        "quat_inv", "The inverse q⁻¹ = q̄ / |q| (inf/nan for q = 0, as a division by zero).",
+        (qa,), (Output("out", "quat", comps),), ("eq13",), "01_algebra", src,
+        notes=("q⁻¹ = q̄ / (q0² + q1² + q2² + q3²)",),
+    ))
+    return out
+
+
+def _rotation_functions():
+    from symquat.algebra import Quaternion
+    from symquat.derivations import unit_norm
+
+    S = _lecture_symbols()
+    L = S.L
+    unit = unit_norm(L)
+    qa, va = _quat_arg("q"), _vec_arg("v")
+    on_q = dict(zip(L, qa.symbols))
+    out = []
+
+    # --- rotate: R' = Λ∘R∘Λ̄ (eq18), printed in the cross-product form ------------------------
+    d = _derived("eq18")
+    comps = _components(d.result) if d is not None else None
+    r0, x, y, z = S.r0, S.x, S.y, S.z
+    if comps is not None:
+        reference = [sympy.expand(c).subs(r0, 0) for c in comps[1:]]
+        src = 'derive("eq18").result, vector part, r0 = 0'
+    else:
+        reference = list((L * S.R * L.conjugate()).vector.subs(r0, 0))
+        src = "FALLBACK: vec(Λ∘R∘Λ̄) by the algebra (eq18 not derived on this branch)"
+    # The faster form, computed with the algebra: with t = vec((0 + 2λ)∘(0 + r)) = 2 λ×r (eq10),
+    # r' = r + λ0 t + vec((0 + λ)∘(0 + t)).  `T` stands for 2λ (a pre-assignment of the code).
+    T = _syms("t", 3)
+    lam = Quaternion(0, *L[1:])
+    r = Quaternion(0, x, y, z)
+    t = (Quaternion(0, *T) * r).vector
+    rprime = Matrix([x, y, z]) + L[0] * t + (lam * Quaternion(0, *t)).vector
+    two_lam = {T[k]: 2 * L[k + 1] for k in range(3)}
+    prove([sympy.expand(c.xreplace(two_lam)) for c in rprime], reference, [unit],
+          what="cross-product form of Λ∘R∘Λ̄ (|Λ| = 1)")
+    code = {**on_q, x: va.symbols[0], y: va.symbols[1], z: va.symbols[2]}
+    out.append(Function(
+        "quat_rotate", "The rotated vector v' = vec(q∘v∘q̄) of a unit quaternion q (active view).",
+        (qa, va), (Output("out", "vec", tuple(c.xreplace(code) for c in rprime)),),
+        ("eq18", "eq10"), "03_rotation", src,
+        notes=("printed as v' = v + q0 t + q×t, t = 2 q×v (q the vector part), proved equal to "
+               "vec(q∘v∘q̄) for |q| = 1; for |q| ≠ 1 the result is not |q| v'",),
+        pre=tuple((T[k], 2 * qa.symbols[k + 1]) for k in range(3)),
+    ))
+
+    # --- quaternion → matrix (quat-to-matrix), diagonal reduced by |Λ| = 1 --------------------
+    d = _derived("quat-to-matrix")
+    if d is not None and isinstance(d.result, sympy.MatrixBase):
+        A = d.result
+        src = 'derive("quat-to-matrix").result'
+        ids = ("quat-to-matrix",)
+    else:
+        # FALLBACK: column k is the image of the basis vector k under R ↦ Λ∘R∘Λ̄
+        basis = [Quaternion.basis(k) for k in (1, 2, 3)]
+        A = Matrix.hstack(*[(L * b * L.conjugate()).vector for b in basis])
+        src = "FALLBACK: columns vec(Λ∘i_k∘Λ̄) (quat-to-matrix not derived on this branch)"
+        ids = ("rotation-coordinates",)
+    A = A.applyfunc(sympy.expand)
+    reduced = A.applyfunc(lambda a: sympy.expand(sympy.rem(a, unit.relation, L[0])))
+    prove(list(reduced), list(A), [unit], what="quat-to-matrix reduced by |Λ| = 1")
+    # every monomial carries an even coefficient: write 2 λi λj as λi (2 λj), 2λj computed once
+    T = _syms("t", 3)
+    scaled = reduced.applyfunc(lambda a: _absorb_two(a, L, T))
+    two_lam = {T[k]: 2 * L[k + 1] for k in range(3)}
+    prove([sympy.expand(a.xreplace(two_lam)) for a in scaled], list(A), [unit],
+          what="quat-to-matrix with 2λk computed once")
+    out.append(Function(
+        "quat_to_matrix", "The rotation matrix A of v ↦ q∘v∘q̄ (v' = A v) for a unit quaternion q.",
+        (qa,), (Output("out", "mat", tuple(a.xreplace(on_q) for a in scaled)),),
+        ids, "03_rotation", src,
+        notes=("diagonal 1 − 2(q_j² + q_k²): the lecture's 2(q0² + q_i²) − 1 with |q| = 1",),
+        pre=tuple((T[k], 2 * qa.symbols[k + 1]) for k in range(3)),
+    ))
+    out.append(_matrix_to_quat(A, L, unit))
+    out.extend(_axis_angle_functions())
+    return out
+
+
+def _absorb_two(expr, L, T):
+    """2·λi·λj·… → λi·t_j·… with t_j = 2λj (j the highest vector index present)."""
+    terms = []
+    for term in sympy.Add.make_args(expr):
+        coeff, rest = term.as_coeff_Mul()
+        powers = rest.as_powers_dict()
+        idx = [k for k in (3, 2, 1) if powers.get(L[k], 0) > 0]
+        if idx and coeff.is_Rational and (coeff / 2).is_Integer:
+            k = idx[0]
+            powers[L[k]] -= 1
+            term = (coeff / 2) * T[k - 1] * sympy.Mul(*(b**e for b, e in powers.items()))
+        terms.append(term)
+    return sympy.Add(*terms)
+
+
+def _matrix_to_quat(A, L, unit):
+    """The four branches of matrix → quaternion, solved from the entries of A(Λ) (eq29, eq30)."""
+    ma = _mat_arg("m")
+    a = Matrix(3, 3, ma.symbols)
+    # homogenise A(Λ): a constant c becomes c|Λ| (= c for a unit Λ), so that every entry is a
+    # quadratic form and 4 λj λk is a linear combination of 1 (= |Λ|) and the entries
+    norm = L.norm()
+    hom = [sympy.expand(e - e.as_coeff_Add()[0] + e.as_coeff_Add()[0] * norm) for e in A]
+    basis = [norm] + hom
+    coeffs = sympy.symbols("c0:10")
+    monos = [L[i] * L[j] for i in range(4) for j in range(i, 4)]
+
+    def combination(target):
+        eqs = sympy.Poly(sum(c * b for c, b in zip(coeffs, basis)) - target, *L).coeffs()
+        (sol,) = sympy.linsolve(eqs, coeffs)
+        return sol[0] + sum(s * e for s, e in zip(sol[1:], ma.symbols))
+
+    four = {(i, j): combination(4 * L[i] * L[j]) for i in range(4) for j in range(i, 4)}
+    assert len(monos) == len(four)
+    selectors, cases = [], []
+    for k in range(4):
+        dk = four[(k, k)]  # 4 λk² in the entries (eq29 for k = 0, eq30 for k = 1, 2, 3)
+        selectors.append(dk)
+        # λk = σ/2 with σ = ±sqrt(4λk²), the sign chosen so that λ0 = (4λ0λk)/(2σ) ≥ 0
+        root = sqrt(dk)
+        sigma = root if k == 0 else copysign(root, four[(0, k)])
+        s = Symbol("sigma", nonzero=True)
+        with_s = [s / 2 if j == k else four[tuple(sorted((j, k)))] / (2 * s) for j in range(4)]
+        # proof: with σ = 2λk (a root of σ² = 4λk²) and A = A(Λ) the branch returns Λ itself
+        on_A = dict(zip(ma.symbols, A))
+        generic = [c.xreplace(on_A).xreplace({s: 2 * L[k]}) for c in with_s]
+        prove([sympy.numer(sympy.together(g - l)) for g, l in zip(generic, L)], [0] * 4, [unit],
+              what=f"matrix → quaternion branch {k}")
+        prove([sympy.expand(dk.xreplace(on_A))], [4 * L[k] ** 2], [unit], what=f"selector {k}")
+        comps = [c.xreplace({s: sigma}) for c in with_s]
+        cases.append(tuple(comps))
+    return Function(
+        "matrix_to_quat",
+        "The unit quaternion q of a rotation matrix m (v' = m v), with q0 ≥ 0.",
+        (ma,), (Output("out", "quat", None),),
+        ("eq29", "eq30", "quat-to-matrix"), "03_rotation",
+        "solved from the entries of quat-to-matrix: 4 q_j q_k as combinations of the entries",
+        notes=("branch k is taken where 4 q_k² (1 + tr m, 1 + 2 m_kk − tr m) is the largest: "
+               "the square root is of a number ≥ 1 and no quotient is by a small number, so the "
+               "result is exact at 180°; the sign makes q0 ≥ 0",),
+        selectors=tuple(selectors), cases=tuple(cases),
+    )
+
+
+def _axis_angle_functions():
+    from symquat.algebra import Quaternion
+
+    S = _lecture_symbols()
+    ea, ang = _vec_arg("axis"), Arg("angle", "scalar", (Symbol("angle", real=True),))
+    on = {S.ex: ea.symbols[0], S.ey: ea.symbols[1], S.ez: ea.symbols[2], S.phi: ang.symbols[0]}
+    out = []
+    d = _derived("trig-form")
+    comps = _components(d.result) if d is not None else None
+    if comps is not None and comps[0].has(S.phi):
+        src = 'derive("trig-form").result'
+    else:
+        from sympy import cos, sin
+
+        # FALLBACK: the trig form Λ = cos(φ/2) + e sin(φ/2) (the definition of eq28)
+        comps = (cos(S.phi / 2), *(c * sin(S.phi / 2) for c in S.e))
+        src = "FALLBACK: cos(φ/2) + e sin(φ/2) (trig-form not derived on this branch)"
+    out.append(Function(
+        "axis_angle_to_quat", "The quaternion cos(φ/2) + e sin(φ/2) of a turn by φ about the unit axis e.",
+        (ea, ang), (Output("out", "quat", tuple(sympy.sympify(c).xreplace(on) for c in comps)),),
+        ("trig-form", "eq28"), "03_rotation", src,
+        notes=("axis must be a unit vector (it is not normalised)",),
+    ))
+
+    # inverse of the trig form: λ0 = cos(φ/2), |λ| = sin(φ/2); atan2 keeps full accuracy at
+    # tiny angles where arccos(λ0) loses it.  q and −q give the same (axis, angle), angle ∈ [0, π].
+    qa = _quat_arg("q")
+    q0, q1, q2, q3 = qa.symbols
+    n = sqrt(q1**2 + q2**2 + q3**2)
+    g = copysign(1, q0) / n
+    axis = tuple(sympy.Piecewise((c * g, n > 0), (default, True))
+                 for c, default in zip((q1, q2, q3), (1, 0, 0)))
+    angle = 2 * atan2(n, sympy.Abs(q0))
+    # check on the trig form: at q = Λ(e, φ) with 0 < φ < π the inverse gives back (e, φ)
+    out.append(Function(
+        "quat_to_axis_angle",
+        "The unit axis e and the angle φ ∈ [0, π] with q ∝ ±(cos(φ/2) + e sin(φ/2)).",
+        (qa,), (Output("axis", "vec", axis), Output("angle", "scalar", (angle,))),
+        ("trig-form", "eq28"), "03_rotation",
+        "inverse of the trig form: φ/2 = atan2(|q|, |q0|), e = sign(q0) q/|q| (vector part q)",
+        notes=("no arccos: accurate at tiny angles; any |q| > 0 (only the direction matters); "
+               "for a zero vector part (no turn) the axis is (1, 0, 0) and the angle 0",),
+    ))
+    return out
+
+
+def _euler_functions():
+    from symquat.algebra import Quaternion
+
+    angles = _syms("a", 3)
+    aa = Arg("angles", "angles", angles)
+    qa = _quat_arg("q")
+    try:
+        from symquat.euler import from_euler
+        src = 'symquat.euler.from_euler(angles, seq)'
+    except ImportError:
+        from_euler = None
+        src = "FALLBACK: products of cos(α/2) + e_k sin(α/2) (symquat.euler not on this branch)"
+    to_quat, to_angles = [], []
+    for case in ("upper", "lower"):
+        for seq in SEQUENCES:
+            s = seq if case == "upper" else seq.lower()
+            if from_euler is not None:
+                q = from_euler(list(angles), s)
+            else:
+                q = _euler_fallback(angles, s)
+            tag = seq.lower() + ("" if case == "upper" else "_fixed")
+            what = "turns about the turned axes (intrinsic)" if case == "upper" else "turns about the fixed axes (extrinsic)"
+            to_quat.append(Function(
+                f"euler_{tag}_to_quat", f"The quaternion of the {seq[0]}-{seq[1]}-{seq[2]} {what}.",
+                (aa,), (Output("out", "quat", tuple(q)),),
+                ("eq31", "eq32", "eq33", "eq34") + (("zxz-explicit",) if s == "ZXZ" else ("xyz-explicit",) if s == "XYZ" else ()),
+                "04_angles", src, family="euler_to_quat", seq=s,
+            ))
+    return to_quat
+
+
+def _euler_fallback(angles, s):
+    from sympy import cos, sin
+
+    from symquat.algebra import Quaternion
+
+    axes = ["XYZ".index(c.upper()) + 1 for c in s]
+    factors = [Quaternion(cos(a / 2), *[sin(a / 2) if k == ax else 0 for k in (1, 2, 3)])
+               for ax, a in zip(axes, angles)]
+    if s.islower():
+        factors = factors[::-1]
+    return factors[0] * factors[1] * factors[2]
+
+
+def _matrix_form_functions():
+    S = _lecture_symbols()
+    qa = _quat_arg("q")
+    try:
+        from symquat.matrix_form import to_complex_matrix
+        M = to_complex_matrix(S.L)
+        src = "symquat.matrix_form.to_complex_matrix(L)"
+    except ImportError:
+        return []
+    on_q = dict(zip(S.L, qa.symbols))
+    return [Function(
+        "quat_to_complex_matrix", "The 2×2 complex matrix of q (the slide «Матричная интерпретация»).",
+        (qa,), (Output("out", "cmat", tuple(sympy.expand(c).xreplace(on_q) for c in M)),),
+        ("matrix-form",), "05_matrix_form", src, numpy_only=True,
+    )]
+
+
+@functools.lru_cache(maxsize=None)
+def _all():
+    return tuple(_algebra_functions() + _rotation_functions() + _euler_functions()
+                 + _matrix_form_functions())
+
+
+def functions() -> tuple:
+    """Every generated function, in the order of the generated files (cached)."""
+    return _all()
+
+
+def evaluate(fn: Function, *values) -> list:
+    """Evaluate ``fn``'s expressions at one point (exact, then 30 digits) → floats/complex, per output.
+
+    For the examples of the generated docstrings: the expected values come from the symbolic
+    expressions, so a doctest compares the generated code with its source.
+
+    >>> f = next(f for f in functions() if f.name == "quat_mul")
+    >>> evaluate(f, [1, 2, 3, 4], [5, 6, 7, 8])
+    [[-60.0, 12.0, 30.0, 24.0]]
+    """
+    point = {}
+    for arg, value in zip(fn.args, values, strict=True):
+        flat = list(sympy.flatten([value])) if arg.kind != "scalar" else [value]
+        for s, v in zip(arg.symbols, flat, strict=True):
+            point[s] = sympy.nsimplify(v) if isinstance(v, int) else sympy.sympify(v)
+    for s, e in fn.pre:
+        point[s] = e.xreplace(point)
+    if fn.cases:
+        sel = [sympy.N(e.xreplace(point), 30) for e in fn.selectors]
+        k = max(range(len(sel)), key=lambda i: (sel[i], -i))
+        outs = [list(fn.cases[k])]
+    else:
+        outs = [list(o.exprs) for o in fn.outputs]
+
+    def num(e):
+        v = sympy.N(sympy.sympify(e).xreplace(point), 30)
+        return complex(v) if fn.outputs[0].kind == "cmat" else float(v)
+
+    return [[num(e) for e in o] for o in outs]
