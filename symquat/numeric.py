@@ -36,7 +36,8 @@ __all__ = ['quat_mul',
            'matrix_to_quat',
            'axis_angle_to_quat',
            'quat_to_axis_angle',
-           'euler_to_quat']
+           'euler_to_quat',
+           'quat_to_complex_matrix']
 
 
 
@@ -513,8 +514,9 @@ def matrix_to_quat(m, out=None):
 
 def _axis_angle_to_quat(axis, angle, out, out_buf):
     axis0, axis1, axis2 = axis.T
+    angle0 = angle
     out_ = out_buf[:, :len(out)]
-    x0 = 0.5*angle
+    x0 = 0.5*angle0
     x1 = np.sin(x0)
     out_[0] = np.cos(x0)
     out_[1] = axis0*x1
@@ -746,138 +748,102 @@ def _euler_zyx_to_quat(angles, out, out_buf):
 def _euler_xyx_to_quat(angles, out, out_buf):
     a0, a1, a2 = angles.T
     out_ = out_buf[:, :len(out)]
-    x0 = 0.5*a0
-    x1 = np.sin(x0)
-    x2 = 0.5*a1
-    x3 = np.sin(x2)
-    x4 = np.cos(x2)
-    x5 = np.cos(x0)
-    x6 = 0.5*a2
-    x7 = np.sin(x6)
-    x8 = np.cos(x6)
-    y0 = x1*x3
-    y1 = x1*x4
-    y2 = x3*x5
-    y3 = x4*x5
-    out_[0] = -x7*y1 + x8*y3
-    out_[1] = x7*y3 + x8*y1
-    out_[2] = x7*y0 + x8*y2
-    out_[3] = -x7*y2 + x8*y0
+    x0 = 0.5*a1
+    x1 = np.cos(x0)
+    x2 = 0.5*a0
+    x3 = 0.5*a2
+    x4 = x2 + x3
+    x5 = np.sin(x0)
+    x6 = x2 - x3
+    out_[0] = x1*np.cos(x4)
+    out_[1] = x1*np.sin(x4)
+    out_[2] = x5*np.cos(x6)
+    out_[3] = x5*np.sin(x6)
     out.reshape(len(out), 4)[...] = out_.T
 
 
 def _euler_xzx_to_quat(angles, out, out_buf):
     a0, a1, a2 = angles.T
     out_ = out_buf[:, :len(out)]
-    x0 = 0.5*a0
-    x1 = np.sin(x0)
-    x2 = 0.5*a1
-    x3 = np.sin(x2)
-    x4 = np.cos(x2)
-    x5 = np.cos(x0)
-    x6 = 0.5*a2
-    x7 = np.sin(x6)
-    x8 = np.cos(x6)
-    y0 = x1*x3
-    y1 = x1*x4
-    y2 = x3*x5
-    y3 = x4*x5
-    out_[0] = -x7*y1 + x8*y3
-    out_[1] = x7*y3 + x8*y1
-    out_[2] = x7*y2 - x8*y0
-    out_[3] = x7*y0 + x8*y2
+    x0 = 0.5*a1
+    x1 = np.cos(x0)
+    x2 = 0.5*a0
+    x3 = 0.5*a2
+    x4 = x2 + x3
+    x5 = np.sin(x0)
+    x6 = x2 - x3
+    out_[0] = x1*np.cos(x4)
+    out_[1] = x1*np.sin(x4)
+    out_[2] = -x5*np.sin(x6)
+    out_[3] = x5*np.cos(x6)
     out.reshape(len(out), 4)[...] = out_.T
 
 
 def _euler_yxy_to_quat(angles, out, out_buf):
     a0, a1, a2 = angles.T
     out_ = out_buf[:, :len(out)]
-    x0 = 0.5*a0
-    x1 = np.sin(x0)
-    x2 = 0.5*a1
-    x3 = np.sin(x2)
-    x4 = np.cos(x2)
-    x5 = np.cos(x0)
-    x6 = 0.5*a2
-    x7 = np.sin(x6)
-    x8 = np.cos(x6)
-    y0 = x1*x3
-    y1 = x1*x4
-    y2 = x3*x5
-    y3 = x4*x5
-    out_[0] = -x7*y1 + x8*y3
-    out_[1] = x7*y0 + x8*y2
-    out_[2] = x7*y3 + x8*y1
-    out_[3] = x7*y2 - x8*y0
+    x0 = 0.5*a1
+    x1 = np.cos(x0)
+    x2 = 0.5*a0
+    x3 = 0.5*a2
+    x4 = x2 + x3
+    x5 = np.sin(x0)
+    x6 = x2 - x3
+    out_[0] = x1*np.cos(x4)
+    out_[1] = x5*np.cos(x6)
+    out_[2] = x1*np.sin(x4)
+    out_[3] = -x5*np.sin(x6)
     out.reshape(len(out), 4)[...] = out_.T
 
 
 def _euler_yzy_to_quat(angles, out, out_buf):
     a0, a1, a2 = angles.T
     out_ = out_buf[:, :len(out)]
-    x0 = 0.5*a0
-    x1 = np.sin(x0)
-    x2 = 0.5*a1
-    x3 = np.sin(x2)
-    x4 = np.cos(x2)
-    x5 = np.cos(x0)
-    x6 = 0.5*a2
-    x7 = np.sin(x6)
-    x8 = np.cos(x6)
-    y0 = x1*x3
-    y1 = x1*x4
-    y2 = x3*x5
-    y3 = x4*x5
-    out_[0] = -x7*y1 + x8*y3
-    out_[1] = -x7*y2 + x8*y0
-    out_[2] = x7*y3 + x8*y1
-    out_[3] = x7*y0 + x8*y2
+    x0 = 0.5*a1
+    x1 = np.cos(x0)
+    x2 = 0.5*a0
+    x3 = 0.5*a2
+    x4 = x2 + x3
+    x5 = np.sin(x0)
+    x6 = x2 - x3
+    out_[0] = x1*np.cos(x4)
+    out_[1] = x5*np.sin(x6)
+    out_[2] = x1*np.sin(x4)
+    out_[3] = x5*np.cos(x6)
     out.reshape(len(out), 4)[...] = out_.T
 
 
 def _euler_zxz_to_quat(angles, out, out_buf):
     a0, a1, a2 = angles.T
     out_ = out_buf[:, :len(out)]
-    x0 = 0.5*a0
-    x1 = np.sin(x0)
-    x2 = 0.5*a1
-    x3 = np.sin(x2)
-    x4 = np.cos(x2)
-    x5 = np.cos(x0)
-    x6 = 0.5*a2
-    x7 = np.sin(x6)
-    x8 = np.cos(x6)
-    y0 = x1*x3
-    y1 = x1*x4
-    y2 = x3*x5
-    y3 = x4*x5
-    out_[0] = -x7*y1 + x8*y3
-    out_[1] = x7*y0 + x8*y2
-    out_[2] = -x7*y2 + x8*y0
-    out_[3] = x7*y3 + x8*y1
+    x0 = 0.5*a1
+    x1 = np.cos(x0)
+    x2 = 0.5*a0
+    x3 = 0.5*a2
+    x4 = x2 + x3
+    x5 = np.sin(x0)
+    x6 = x2 - x3
+    out_[0] = x1*np.cos(x4)
+    out_[1] = x5*np.cos(x6)
+    out_[2] = x5*np.sin(x6)
+    out_[3] = x1*np.sin(x4)
     out.reshape(len(out), 4)[...] = out_.T
 
 
 def _euler_zyz_to_quat(angles, out, out_buf):
     a0, a1, a2 = angles.T
     out_ = out_buf[:, :len(out)]
-    x0 = 0.5*a0
-    x1 = np.sin(x0)
-    x2 = 0.5*a1
-    x3 = np.sin(x2)
-    x4 = np.cos(x2)
-    x5 = np.cos(x0)
-    x6 = 0.5*a2
-    x7 = np.sin(x6)
-    x8 = np.cos(x6)
-    y0 = x1*x3
-    y1 = x1*x4
-    y2 = x3*x5
-    y3 = x4*x5
-    out_[0] = -x7*y1 + x8*y3
-    out_[1] = x7*y2 - x8*y0
-    out_[2] = x7*y0 + x8*y2
-    out_[3] = x7*y3 + x8*y1
+    x0 = 0.5*a1
+    x1 = np.cos(x0)
+    x2 = 0.5*a0
+    x3 = 0.5*a2
+    x4 = x2 + x3
+    x5 = np.sin(x0)
+    x6 = x2 - x3
+    out_[0] = x1*np.cos(x4)
+    out_[1] = -x5*np.sin(x6)
+    out_[2] = x5*np.cos(x6)
+    out_[3] = x1*np.sin(x4)
     out.reshape(len(out), 4)[...] = out_.T
 
 
@@ -1022,139 +988,146 @@ def _euler_zyx_fixed_to_quat(angles, out, out_buf):
 def _euler_xyx_fixed_to_quat(angles, out, out_buf):
     a0, a1, a2 = angles.T
     out_ = out_buf[:, :len(out)]
-    x0 = 0.5*a0
-    x1 = np.sin(x0)
-    x2 = 0.5*a1
-    x3 = np.sin(x2)
-    x4 = np.cos(x2)
-    x5 = np.cos(x0)
-    x6 = 0.5*a2
-    x7 = np.sin(x6)
-    x8 = np.cos(x6)
-    y0 = x1*x3
-    y1 = x1*x4
-    y2 = x3*x5
-    y3 = x4*x5
-    out_[0] = -x7*y1 + x8*y3
-    out_[1] = x7*y3 + x8*y1
-    out_[2] = x7*y0 + x8*y2
-    out_[3] = x7*y2 - x8*y0
+    x0 = 0.5*a1
+    x1 = np.cos(x0)
+    x2 = 0.5*a0
+    x3 = 0.5*a2
+    x4 = x2 + x3
+    x5 = np.sin(x0)
+    x6 = x2 - x3
+    out_[0] = x1*np.cos(x4)
+    out_[1] = x1*np.sin(x4)
+    out_[2] = x5*np.cos(x6)
+    out_[3] = -x5*np.sin(x6)
     out.reshape(len(out), 4)[...] = out_.T
 
 
 def _euler_xzx_fixed_to_quat(angles, out, out_buf):
     a0, a1, a2 = angles.T
     out_ = out_buf[:, :len(out)]
-    x0 = 0.5*a0
-    x1 = np.sin(x0)
-    x2 = 0.5*a1
-    x3 = np.sin(x2)
-    x4 = np.cos(x2)
-    x5 = np.cos(x0)
-    x6 = 0.5*a2
-    x7 = np.sin(x6)
-    x8 = np.cos(x6)
-    y0 = x1*x3
-    y1 = x1*x4
-    y2 = x3*x5
-    y3 = x4*x5
-    out_[0] = -x7*y1 + x8*y3
-    out_[1] = x7*y3 + x8*y1
-    out_[2] = -x7*y2 + x8*y0
-    out_[3] = x7*y0 + x8*y2
+    x0 = 0.5*a1
+    x1 = np.cos(x0)
+    x2 = 0.5*a0
+    x3 = 0.5*a2
+    x4 = x2 + x3
+    x5 = np.sin(x0)
+    x6 = x2 - x3
+    out_[0] = x1*np.cos(x4)
+    out_[1] = x1*np.sin(x4)
+    out_[2] = x5*np.sin(x6)
+    out_[3] = x5*np.cos(x6)
     out.reshape(len(out), 4)[...] = out_.T
 
 
 def _euler_yxy_fixed_to_quat(angles, out, out_buf):
     a0, a1, a2 = angles.T
     out_ = out_buf[:, :len(out)]
-    x0 = 0.5*a0
-    x1 = np.sin(x0)
-    x2 = 0.5*a1
-    x3 = np.sin(x2)
-    x4 = np.cos(x2)
-    x5 = np.cos(x0)
-    x6 = 0.5*a2
-    x7 = np.sin(x6)
-    x8 = np.cos(x6)
-    y0 = x1*x3
-    y1 = x1*x4
-    y2 = x3*x5
-    y3 = x4*x5
-    out_[0] = -x7*y1 + x8*y3
-    out_[1] = x7*y0 + x8*y2
-    out_[2] = x7*y3 + x8*y1
-    out_[3] = -x7*y2 + x8*y0
+    x0 = 0.5*a1
+    x1 = np.cos(x0)
+    x2 = 0.5*a0
+    x3 = 0.5*a2
+    x4 = x2 + x3
+    x5 = np.sin(x0)
+    x6 = x2 - x3
+    out_[0] = x1*np.cos(x4)
+    out_[1] = x5*np.cos(x6)
+    out_[2] = x1*np.sin(x4)
+    out_[3] = x5*np.sin(x6)
     out.reshape(len(out), 4)[...] = out_.T
 
 
 def _euler_yzy_fixed_to_quat(angles, out, out_buf):
     a0, a1, a2 = angles.T
     out_ = out_buf[:, :len(out)]
-    x0 = 0.5*a0
-    x1 = np.sin(x0)
-    x2 = 0.5*a1
-    x3 = np.sin(x2)
-    x4 = np.cos(x2)
-    x5 = np.cos(x0)
-    x6 = 0.5*a2
-    x7 = np.sin(x6)
-    x8 = np.cos(x6)
-    y0 = x1*x3
-    y1 = x1*x4
-    y2 = x3*x5
-    y3 = x4*x5
-    out_[0] = -x7*y1 + x8*y3
-    out_[1] = x7*y2 - x8*y0
-    out_[2] = x7*y3 + x8*y1
-    out_[3] = x7*y0 + x8*y2
+    x0 = 0.5*a1
+    x1 = np.cos(x0)
+    x2 = 0.5*a0
+    x3 = 0.5*a2
+    x4 = x2 + x3
+    x5 = np.sin(x0)
+    x6 = x2 - x3
+    out_[0] = x1*np.cos(x4)
+    out_[1] = -x5*np.sin(x6)
+    out_[2] = x1*np.sin(x4)
+    out_[3] = x5*np.cos(x6)
     out.reshape(len(out), 4)[...] = out_.T
 
 
 def _euler_zxz_fixed_to_quat(angles, out, out_buf):
     a0, a1, a2 = angles.T
     out_ = out_buf[:, :len(out)]
-    x0 = 0.5*a0
-    x1 = np.sin(x0)
-    x2 = 0.5*a1
-    x3 = np.sin(x2)
-    x4 = np.cos(x2)
-    x5 = np.cos(x0)
-    x6 = 0.5*a2
-    x7 = np.sin(x6)
-    x8 = np.cos(x6)
-    y0 = x1*x3
-    y1 = x1*x4
-    y2 = x3*x5
-    y3 = x4*x5
-    out_[0] = -x7*y1 + x8*y3
-    out_[1] = x7*y0 + x8*y2
-    out_[2] = x7*y2 - x8*y0
-    out_[3] = x7*y3 + x8*y1
+    x0 = 0.5*a1
+    x1 = np.cos(x0)
+    x2 = 0.5*a0
+    x3 = 0.5*a2
+    x4 = x2 + x3
+    x5 = np.sin(x0)
+    x6 = x2 - x3
+    out_[0] = x1*np.cos(x4)
+    out_[1] = x5*np.cos(x6)
+    out_[2] = -x5*np.sin(x6)
+    out_[3] = x1*np.sin(x4)
     out.reshape(len(out), 4)[...] = out_.T
 
 
 def _euler_zyz_fixed_to_quat(angles, out, out_buf):
     a0, a1, a2 = angles.T
     out_ = out_buf[:, :len(out)]
-    x0 = 0.5*a0
-    x1 = np.sin(x0)
-    x2 = 0.5*a1
-    x3 = np.sin(x2)
-    x4 = np.cos(x2)
-    x5 = np.cos(x0)
-    x6 = 0.5*a2
-    x7 = np.sin(x6)
-    x8 = np.cos(x6)
-    y0 = x1*x3
-    y1 = x1*x4
-    y2 = x3*x5
-    y3 = x4*x5
-    out_[0] = -x7*y1 + x8*y3
-    out_[1] = -x7*y2 + x8*y0
-    out_[2] = x7*y0 + x8*y2
-    out_[3] = x7*y3 + x8*y1
+    x0 = 0.5*a1
+    x1 = np.cos(x0)
+    x2 = 0.5*a0
+    x3 = 0.5*a2
+    x4 = x2 + x3
+    x5 = np.sin(x0)
+    x6 = x2 - x3
+    out_[0] = x1*np.cos(x4)
+    out_[1] = x5*np.sin(x6)
+    out_[2] = x5*np.cos(x6)
+    out_[3] = x1*np.sin(x4)
     out.reshape(len(out), 4)[...] = out_.T
+
+
+def _quat_to_complex_matrix(q, out, out_buf):
+    q0, q1, q2, q3 = q.T
+    out_ = out_buf[:, :len(out)]
+    y0 = 1j*q1
+    y1 = 1j*q3
+    out_[0] = q0 + y1
+    out_[1] = -q2 + y0
+    out_[2] = q2 + y0
+    out_[3] = q0 - y1
+    out.reshape(len(out), 4)[...] = out_.T
+
+
+def quat_to_complex_matrix(q, out=None):
+    """The 2×2 complex matrix of q (the slide «Матричная интерпретация»).
+
+    Parameters
+    ----------
+    q : array_like, shape (..., 4)
+        A quaternion (λ0, λ1, λ2, λ3), scalar first.
+    out : ndarray, optional
+        Where to write the result (its shape and dtype exactly).
+
+    Returns
+    -------
+    out : ndarray, shape (..., 2, 2), complex128
+        A 2×2 complex matrix.
+
+    Notes
+    -----
+    Generated from the catalog: matrix-form (notebook 05_matrix_form);
+    source: symquat.matrix_form.to_complex_matrix(L).
+    Total ops: 6.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> np.round(quat_to_complex_matrix([1, 2, 3, 4]), 12) + 0.0
+    array([[ 1.+4.j, -3.+2.j],
+           [ 3.+2.j,  1.-4.j]])
+    """
+    return _run(_quat_to_complex_matrix, 'quat_to_complex_matrix', ((q, 'q', 'quat'), ), (('cmat', _C128), ), out)
 
 
 _EULER_TO_QUAT = {
@@ -1207,7 +1180,7 @@ def euler_to_quat(angles, seq, out=None):
     Notes
     -----
     Generated from the catalog: eq31, eq32, eq33, eq34, zxz-explicit (notebook 04_angles);
-    source: FALLBACK: products of cos(α/2) + e_k sin(α/2) (symquat.euler not on this branch).
+    source: symquat.euler.from_euler(angles, seq).
     Total ops per sequence:
 
     - ``XYZ``: 25
@@ -1216,24 +1189,24 @@ def euler_to_quat(angles, seq, out=None):
     - ``YZX``: 25
     - ``ZXY``: 25
     - ``ZYX``: 25
-    - ``XYX``: 25
-    - ``XZX``: 25
-    - ``YXY``: 25
-    - ``YZY``: 25
-    - ``ZXZ``: 25
-    - ``ZYZ``: 25
+    - ``XYX``: 15
+    - ``XZX``: 16
+    - ``YXY``: 16
+    - ``YZY``: 15
+    - ``ZXZ``: 15
+    - ``ZYZ``: 16
     - ``xyz``: 25
     - ``xzy``: 25
     - ``yxz``: 25
     - ``yzx``: 25
     - ``zxy``: 25
     - ``zyx``: 25
-    - ``xyx``: 25
-    - ``xzx``: 25
-    - ``yxy``: 25
-    - ``yzy``: 25
-    - ``zxz``: 25
-    - ``zyz``: 25
+    - ``xyx``: 16
+    - ``xzx``: 15
+    - ``yxy``: 15
+    - ``yzy``: 16
+    - ``zxz``: 16
+    - ``zyz``: 15
 
     Examples
     --------

@@ -161,7 +161,7 @@ def _p(expr) -> str:
 
 def _unpack(arg) -> list[str]:
     if arg.kind == "scalar":
-        return []
+        return [f"{arg.symbols[0].name} = {arg.name}"]
     names = ", ".join(s.name for s in arg.symbols)
     if arg.kind == "mat":
         return [f"{names} = {arg.name}.reshape(-1, 9).T"]

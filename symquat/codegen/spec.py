@@ -394,7 +394,7 @@ def _axis_angle_functions():
     from symquat.algebra import Quaternion
 
     S = _lecture_symbols()
-    ea, ang = _vec_arg("axis"), Arg("angle", "scalar", (Symbol("angle", real=True),))
+    ea, ang = _vec_arg("axis"), Arg("angle", "scalar", (Symbol("angle0", real=True),))
     on = {S.ex: ea.symbols[0], S.ey: ea.symbols[1], S.ez: ea.symbols[2], S.phi: ang.symbols[0]}
     out = []
     d = _derived("trig-form")
