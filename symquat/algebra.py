@@ -128,7 +128,15 @@ class Quaternion:
     # numpy must defer to our operators instead of broadcasting over a quaternion
     __array_ufunc__ = None
 
-    def __init__(self, l0, l1=0, l2=0, l3=0):
+    def __init__(self, l0, *rest):
+        # one argument is a real quaternion l0·i0; otherwise all four components, so that a
+        # forgotten component is an error rather than a silent zero
+        if len(rest) not in (0, 3):
+            raise TypeError(
+                f"Quaternion takes 4 components (l0, l1, l2, l3), or 1 for a real quaternion, "
+                f"got {1 + len(rest)}"
+            )
+        l1, l2, l3 = rest or (0, 0, 0)
         for k, value in enumerate((l0, l1, l2, l3)):
             if isinstance(value, (list, tuple, MatrixBase)) or (
                 hasattr(value, "shape") and getattr(value, "shape", ()) != ()
@@ -195,7 +203,10 @@ class Quaternion:
         >>> Quaternion.basis(2)
         Quaternion(0, 0, 1, 0)
         """
-        if isinstance(k, bool) or not isinstance(k, int) or not 0 <= k <= 3:
+        if isinstance(k, bool) or not hasattr(k, "__index__"):
+            raise TypeError(f"k must be an integer 0, 1, 2 or 3, not {k!r}")
+        k = k.__index__()
+        if not 0 <= k <= 3:
             raise ValueError(f"k must be one of 0, 1, 2, 3, not {k!r}")
         return cls(*[1 if m == k else 0 for m in range(4)])
 
@@ -445,6 +456,9 @@ class Quaternion:
         return self._c == (scalar, S.Zero, S.Zero, S.Zero)
 
     def __hash__(self):
+        # a real quaternion equals its scalar (q == 2), so it must hash like it
+        if self._c[1:] == (S.Zero, S.Zero, S.Zero):
+            return hash(self._c[0])
         return hash(("symquat.Quaternion", self._c))
 
     def __repr__(self):
@@ -453,30 +467,34 @@ class Quaternion:
     __str__ = __repr__
 
     def _latex(self, printer=None) -> str:
-        """LaTeX as λ0 + λ1 i1 + λ2 i2 + λ3 i3, zero terms left out (SymPy printer hook)."""
+        r"""LaTeX as λ0 + λ1 i1 + λ2 i2 + λ3 i3, zero terms left out (SymPy printer hook).
+
+        >>> sympy.latex(Quaternion(1, -2, sympy.Symbol("x") + 1, 0))
+        '1 - 2 \\mathbf{i}_{1} + \\left(x + 1\\right) \\mathbf{i}_{2}'
+        """
         latex = printer._print if printer is not None else sympy.latex
-        parts = []
+        text = ""
         for k, c in enumerate(self._c):
             if c == 0:
                 continue
+            # the sign goes between the terms: print −c when c has a leading minus
+            negative = not isinstance(c, Add) and c.could_extract_minus_sign()
+            if negative:
+                c = -c
             unit = "" if k == 0 else rf"\mathbf{{i}}_{{{k}}}"
             if k == 0:
                 term = latex(c)
             elif c == 1:
                 term = unit
-            elif c == -1:
-                term = "-" + unit
             elif isinstance(c, Add):
                 term = rf"\left({latex(c)}\right) {unit}"
             else:
                 term = rf"{latex(c)} {unit}"
-            parts.append(term)
-        if not parts:
-            return "0"
-        text = parts[0]
-        for term in parts[1:]:
-            text += (" " + term) if term.startswith("-") else (" + " + term)
-        return text.replace("+ -", "- ")
+            if not text:
+                text = ("-" if negative else "") + term
+            else:
+                text += (" - " if negative else " + ") + term
+        return text or "0"
 
     def _repr_latex_(self) -> str:
         return "$\\displaystyle " + self._latex() + "$"

@@ -20,6 +20,7 @@ otherwise the check could not decide (*failed*) — never *verified*.
 
 from __future__ import annotations
 
+import functools
 import random
 import zlib
 
@@ -74,13 +75,43 @@ def residual(printed, derived) -> list[Expr]:
     return [sympy.sympify(p) - sympy.sympify(d) for p, d in zip(flatten(printed), flatten(derived))]
 
 
+@functools.lru_cache(maxsize=None)
+def _square_rule(relation: Expr, eliminate) -> Expr | None:
+    """``r`` if ``relation`` is ``eliminate² − r`` with r free of ``eliminate``, else None."""
+    rest = sympy.expand(eliminate**2 - relation)
+    if rest.has(eliminate):
+        return None
+    return rest
+
+
+def _rem(expr: Expr, relation: Expr, eliminate) -> Expr:
+    """The remainder of ``expr`` modulo ``relation`` as a polynomial in ``eliminate``.
+
+    For the common relations eliminate² = r (|Λ| = 1, c² + s² = 1) the remainder is computed
+    by rewriting eliminateⁿ as r^(n//2)·eliminate^(n%2), which is the same remainder and an
+    order of magnitude faster than building Poly objects for ``sympy.rem``.
+    """
+    rest = _square_rule(relation, eliminate)
+    if rest is None:
+        return sympy.rem(expr, relation, eliminate)
+
+    def is_high_power(p):
+        return p.is_Pow and p.base == eliminate and p.exp.is_Integer and p.exp > 1
+
+    def lower(p):
+        n = int(p.exp)
+        return rest ** (n // 2) * eliminate ** (n % 2)
+
+    return expr.replace(is_high_power, lower)
+
+
 def _reduce(expr: Expr, assumptions) -> Expr:
     expr = sympy.expand(expr)
     for a in assumptions:
         if a.relation is None or expr == 0:
             continue
         try:
-            expr = sympy.expand(sympy.rem(expr, a.relation, a.eliminate))
+            expr = sympy.expand(_rem(expr, a.relation, a.eliminate))
         except sympy.PolynomialError:
             pass  # not polynomial in the eliminated symbol: leave it to the other rewrites
     return expr

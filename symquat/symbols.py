@@ -29,3 +29,22 @@ e = sympy.Matrix([ex, ey, ez])
 phi, psi, theta = sympy.symbols("varphi psi theta", real=True)
 #: the scalars λ, μ of eq6
 lam, mu = sympy.symbols("lambda mu", real=True)
+
+# -- part «algebra» (eq16, eq17) -----------------------------------------------------------------
+#: a generic rotation matrix: the product of turns about z, x, z with cosines c_k and sines s_k,
+#: a rotation when c_k² + s_k² = 1 (the derivation states that), built from the elementary
+#: matrices rather than from any quaternion formula of the lecture
+rot_c = sympy.symbols("c_1:4", real=True)
+rot_s = sympy.symbols("s_1:4", real=True)
+
+
+def _turn(axis: int, c, s) -> sympy.Matrix:
+    # rows/columns (axis+1, axis+2) cyclically carry the 2×2 block [[c, −s], [s, c]]
+    m = sympy.eye(3)
+    j, k = (axis + 1) % 3, (axis + 2) % 3
+    m[j, j], m[j, k], m[k, j], m[k, k] = c, -s, s, c
+    return m
+
+
+Rot = _turn(2, rot_c[0], rot_s[0]) * _turn(0, rot_c[1], rot_s[1]) * _turn(2, rot_c[2], rot_s[2])
+__all__ += ["rot_c", "rot_s", "Rot"]
