@@ -6,7 +6,6 @@ of the lecture (λ, b) are the vector parts ``L.vector``, ``B.vector`` (3×1 mat
 beside a quaternion is the real quaternion ``scalar·i0``, as in the lecture's λ0 + λ (eq7).
 """
 
-import sympy
 from sympy import Matrix
 
 from symquat.algebra import Quaternion, i0, i1, i2, i3
@@ -81,17 +80,19 @@ def rules():
     table[1, 3] = -i2
     pairs = [(k, m) for k in range(4) for m in range(4)]
     return Formula(
-        # the products the algebra computes (from its table BASIS_PRODUCTS) …
+        # the products the algebra computes (from its table BASIS_PRODUCTS), row k, column m …
         Written(tuple(UNITS[k] * UNITS[m] for k, m in pairs), r"\mathbf{i}_k \circ \mathbf{i}_m"),
-        # … and the right-hand sides as printed on the slide, row k, column m
-        Written(tuple(table[p] for p in pairs),
-                r"\mathbf{i}_0 \circ \mathbf{i}_k = \mathbf{i}_k \circ \mathbf{i}_0 = \mathbf{i}_k,\ "
-                r"\mathbf{i}_k \circ \mathbf{i}_k = -\mathbf{i}_0,\ "
-                r"\mathbf{i}_1 \circ \mathbf{i}_2 = +\mathbf{i}_3,\ \mathbf{i}_2 \circ \mathbf{i}_3 = +\mathbf{i}_1,\ "
-                r"\mathbf{i}_3 \circ \mathbf{i}_1 = +\mathbf{i}_2,\ \mathbf{i}_2 \circ \mathbf{i}_1 = -\mathbf{i}_3,\ "
-                r"\mathbf{i}_3 \circ \mathbf{i}_2 = -\mathbf{i}_1,\ \mathbf{i}_1 \circ \mathbf{i}_3 = -\mathbf{i}_2"),
-        lhs=r"(\mathbf{i}_k \circ \mathbf{i}_m)_{k,m=0..3}",
+        # … and the right-hand sides as printed on the slide
+        Written(tuple(table[p] for p in pairs), SLIDE_TABLE),
     )
+
+
+#: the slide «Правила умножения» as it is printed
+SLIDE_TABLE = (
+    r"\left\{\begin{aligned}i_0 \circ i_k &= i_k, & k &= 0, 1, 2, 3, \\i_k \circ i_0 &= i_k, & k &= 0, 1, 2, 3, "
+    r"\\i_k \circ i_k &= -i_0, & k &= 1, 2, 3, \\i_1 \circ i_2 &= +i_3, \\i_2 \circ i_3 &= +i_1, "
+    r"\\i_3 \circ i_1 &= +i_2, \\i_2 \circ i_1 &= -i_3, \\i_3 \circ i_2 &= -i_1, \\i_1 \circ i_3 &= -i_2\end{aligned}\right."
+)
 
 
 @printed("eq7")
@@ -252,5 +253,4 @@ def eq17():
         Written(c0 + _pure(Rot * cv), r"C_0 + \mathbf{C}'"),
         Written((L.scalar + _pure(Rot * L.vector)) * (B.scalar + _pure(Rot * B.vector)),
                 r"(\Lambda_0 + \boldsymbol{\Lambda}') \circ (B_0 + \mathbf{B}')"),
-        lhs=r"C_0 + A\mathbf{C}",
     )

@@ -1,0 +1,79 @@
+"""``symquat verify``: the table, --json, --id, exit statuses, one-line errors."""
+
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from symquat import catalog, cli
+from symquat.catalog import Result
+
+ROOT = Path(__file__).resolve().parent.parent
+
+
+def _run(capsys, *argv):
+    try:
+        code = cli.main(list(argv))
+    except SystemExit as exc:  # argparse's own errors exit directly
+        code = exc.code
+    out, err = capsys.readouterr()
+    return code, out, err
+
+
+def test_table_has_a_row_per_id_and_a_summary(capsys):
+    code, out, err = _run(capsys, "verify", "--id", "eq9", "--id", "rules")
+    assert code == 0 and err == ""
+    lines = out.splitlines()
+    assert lines[0].split() == ["ID", "status", "seconds", "title"]
+    assert lines[1].split()[:2] == ["eq9", "verified"]
+    assert lines[2].split()[:2] == ["rules", "verified"]
+    assert lines[-1].startswith("2 formulas: 2 verified, 0 erratum, 0 missing, 0 failed")
+
+
+def test_json_fields_and_source_line(capsys):
+    code, out, _ = _run(capsys, "verify", "--json", "--id", "eq13")
+    assert code == 0
+    (entry,) = json.loads(out)
+    for key in ("id", "title", "status", "printed", "derived", "assumptions", "source", "seconds"):
+        assert key in entry
+    assert entry["id"] == "eq13" and entry["status"] == "verified"
+    assert entry["assumptions"] == ["|Λ| ≠ 0"]
+    assert r"\frac{\bar{\Lambda}}{|\Lambda|}" in entry["printed"]
+    path, line = entry["source"].rsplit(":", 1)
+    assert (ROOT / path).read_text(encoding="utf-8").splitlines()[int(line) - 1] == '@printed("eq13")'
+
+
+@pytest.mark.parametrize("argv, words", [
+    (["verify", "--id", "eq99"], "unknown formula ID 'eq99'"),
+    (["verify", "--frobnicate"], "unrecognized arguments"),
+    (["frobnicate"], "invalid choice"),
+    ([], "a command is required"),
+])
+def test_misuse_is_one_line_and_exit_2(capsys, argv, words):
+    code, out, err = _run(capsys, *argv)
+    assert code == 2 and out == ""
+    assert len(err.strip().splitlines()) == 1 and words in err and "Traceback" not in err
+
+
+def _fake(statuses):
+    return lambda ids=None: [Result(id=f"x{k}", slide="s", title="t", status=s) for k, s in enumerate(statuses)]
+
+
+@pytest.mark.parametrize("statuses, code", [
+    (["verified", "verified"], 0),
+    (["verified", "erratum"], 0),
+    (["verified", "missing"], 1),
+    (["failed", "verified"], 1),
+])
+def test_exit_status(capsys, monkeypatch, statuses, code):
+    monkeypatch.setattr(catalog, "verify_all", _fake(statuses))
+    assert _run(capsys, "verify")[0] == code
+
+
+def test_the_command_runs_as_a_module_without_a_traceback():
+    proc = subprocess.run([sys.executable, "-m", "symquat.cli", "verify", "--id", "nope"],
+                          capture_output=True, text=True, cwd=ROOT, timeout=60)
+    assert proc.returncode == 2
+    assert proc.stderr.strip().splitlines() == ["symquat: error: unknown formula ID 'nope' (see EQUATIONS.md; e.g. eq9, rules, cayley-klein)"]
