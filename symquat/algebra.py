@@ -212,7 +212,11 @@ class Quaternion:
 
     @classmethod
     def from_sympy(cls, q: sympy.Quaternion) -> Quaternion:
-        """Convert SymPy's own ``sympy.Quaternion(a, b, c, d)`` (also scalar-first)."""
+        """Convert SymPy's own ``sympy.Quaternion(a, b, c, d)`` (also scalar-first).
+
+        >>> Quaternion.from_sympy(sympy.Quaternion(1, 2, 3, 4))
+        Quaternion(1, 2, 3, 4)
+        """
         if not isinstance(q, sympy.Quaternion):
             raise TypeError(f"q must be a sympy.Quaternion, not {type(q).__name__}")
         return cls(q.a, q.b, q.c, q.d)
@@ -228,7 +232,11 @@ class Quaternion:
     # -- parts ----------------------------------------------------------------------------------
     @property
     def components(self) -> tuple[Expr, Expr, Expr, Expr]:
-        """(λ0, λ1, λ2, λ3)."""
+        """(λ0, λ1, λ2, λ3), scalar first; also ``tuple(q)``.
+
+        >>> Quaternion(1, 2, 3, 4).components == tuple(Quaternion(1, 2, 3, 4))
+        True
+        """
         return self._c
 
     @property
@@ -359,6 +367,11 @@ class Quaternion:
         return Add(*(c**2 for c in self._c))
 
     def __abs__(self) -> Expr:
+        """√|Λ|, the Euclidean length (the lecture's |Λ| is :meth:`norm`, without the root).
+
+        >>> abs(Quaternion(0, 3, 0, 4))
+        5
+        """
         return sqrt(self.norm())
 
     def inverse(self) -> Quaternion:
@@ -396,23 +409,56 @@ class Quaternion:
         return Quaternion(*(f(c) for c in self._c))
 
     def expand(self, **hints) -> Quaternion:
+        """Expand every component (``sympy.expand``).
+
+        >>> x = sympy.Symbol("x")
+        >>> Quaternion((x + 1)**2, 0, 0, 0).expand()
+        Quaternion(x**2 + 2*x + 1, 0, 0, 0)
+        """
         return self.applyfunc(lambda c: sympy.expand(c, **hints))
 
     def simplify(self, **kwargs) -> Quaternion:
+        """Simplify every component (``sympy.simplify``: slow, prefer :meth:`expand`).
+
+        >>> x = sympy.Symbol("x")
+        >>> Quaternion(sympy.sin(x)**2 + sympy.cos(x)**2, 0, 0, 0).simplify()
+        Quaternion(1, 0, 0, 0)
+        """
         return self.applyfunc(lambda c: sympy.simplify(c, **kwargs))
 
     def subs(self, *args, **kwargs) -> Quaternion:
+        """Substitute in every component, as ``Expr.subs``.
+
+        >>> quaternion_symbols("b").subs({sympy.Symbol("b_0", real=True): 0})
+        Quaternion(0, b_1, b_2, b_3)
+        """
         return self.applyfunc(lambda c: c.subs(*args, **kwargs))
 
     def evalf(self, n: int = 15, **options) -> Quaternion:
+        """Evaluate every component numerically to ``n`` digits.
+
+        >>> Quaternion(sympy.pi, 0, 0, 0).evalf(5)
+        Quaternion(3.1416, 0, 0, 0)
+        """
         return self.applyfunc(lambda c: c.evalf(n, **options))
 
     @property
     def free_symbols(self) -> set:
+        """The symbols of all components.
+
+        >>> sorted(quaternion_symbols("b").free_symbols, key=str)
+        [b_0, b_1, b_2, b_3]
+        """
         return set().union(*(c.free_symbols for c in self._c))
 
     def is_zero(self) -> bool | None:
-        """True if every component is provably zero (after expansion), False if some is not."""
+        """True if every component is provably zero (after expansion), False if some is not.
+
+        None when SymPy cannot tell.
+
+        >>> (i1 * i2 + i2 * i1).is_zero(), i1.is_zero()
+        (True, False)
+        """
         values = [sympy.expand(c).is_zero for c in self._c]
         if all(v is True for v in values):
             return True
