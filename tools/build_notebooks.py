@@ -30,8 +30,10 @@ def build(source: Path) -> Path:
     client = NotebookClient(nb, timeout=600, kernel_name="python3", resources={"metadata": {"path": str(NOTEBOOKS)}})
     client.execute()
     # keep the file byte-identical from run to run: no timings in cell metadata
-    for cell in nb.cells:
+    for k, cell in enumerate(nb.cells):
         cell.metadata.pop("execution", None)
+        # jupytext gives each cell a random id: number them instead
+        cell["id"] = f"cell-{k:03d}"
     nb.metadata.pop("widgets", None)
     target = source.with_suffix(".ipynb")
     nbformat.write(nb, target)
