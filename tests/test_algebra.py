@@ -273,3 +273,15 @@ def test_power_needs_an_integer():
 
 def test_fractions_are_exact():
     assert Quaternion(Fraction(1, 3), 0, 0, 0).scalar == Rational(1, 3)
+
+
+def test_conventions_doc_pins_name_existing_tests():
+    """docs/conventions.md names the tests that pin each convention: they must exist."""
+    import re
+    from pathlib import Path
+
+    root = Path(__file__).resolve().parent.parent
+    text = (root / "docs" / "conventions.md").read_text(encoding="utf-8")
+    pins = re.findall(r"`(?:tests/test_algebra\.py)?::(test_\w+)`", text)
+    assert len(pins) >= 4
+    assert all(name in globals() for name in pins), pins
