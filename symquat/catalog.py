@@ -139,6 +139,10 @@ def check(id: str) -> Result:
 
 
 def verify_all(ids=None) -> list[Result]:
-    """Check every formula (or those of ``ids``), in lecture order."""
+    """Check every formula (or those of ``ids``), in lecture order.
+
+    >>> [(r.id, r.status) for r in verify_all(["eq11", "eq12"])]
+    [('eq11', 'verified'), ('eq12', 'verified')]
+    """
     chosen = IDS if ids is None else tuple(ids)
     return [check(i) for i in chosen]

@@ -36,7 +36,11 @@ STRATEGIES = ("expand", "trig")
 
 
 def flatten(obj) -> list[Expr]:
-    """The scalar entries of a Quaternion, Matrix, expression, or nested tuple of them."""
+    """The scalar entries of a Quaternion, Matrix, expression, or nested tuple of them.
+
+    >>> flatten((Quaternion(1, 2, 3, 4), sympy.Matrix([5, 6])))
+    [1, 2, 3, 4, 5, 6]
+    """
     if isinstance(obj, Quaternion):
         return list(obj)
     if isinstance(obj, MatrixBase):
@@ -61,7 +65,11 @@ def _shape(obj):
 
 
 def residual(printed, derived) -> list[Expr]:
-    """printed − derived, entry by entry; a scalar against a Quaternion counts as s·i0."""
+    """printed − derived, entry by entry; a scalar against a Quaternion counts as s·i0.
+
+    >>> residual(Quaternion(1, 2, 3, 4), 1)
+    [0, 2, 3, 4]
+    """
     if isinstance(printed, Quaternion) and not isinstance(derived, (Quaternion, MatrixBase, tuple, list)):
         derived = Quaternion(derived)
     if isinstance(derived, Quaternion) and not isinstance(printed, (Quaternion, MatrixBase, tuple, list)):
@@ -142,7 +150,15 @@ def _trig_normal(expr: Expr) -> Expr:
 
 
 def canonical(expr: Expr, strategy: str, assumptions=()) -> Expr:
-    """The canonical form of ``expr`` under ``strategy`` and the assumptions' relations."""
+    """The canonical form of ``expr`` under ``strategy`` and the assumptions' relations.
+
+    >>> from symquat.derivations import unit_norm
+    >>> from symquat.symbols import L, phi
+    >>> canonical(L[0]**3, "expand", [unit_norm(L)])
+    -lambda_0*lambda_1**2 - lambda_0*lambda_2**2 - lambda_0*lambda_3**2 + lambda_0
+    >>> canonical(sympy.cos(phi/2)**2 - (1 + sympy.cos(phi))/2, "trig")
+    0
+    """
     if strategy not in STRATEGIES:
         raise ValueError(f"strategy must be one of {STRATEGIES}, not {strategy!r}")
     expr = sympy.sympify(expr)
@@ -152,7 +168,14 @@ def canonical(expr: Expr, strategy: str, assumptions=()) -> Expr:
 
 
 def is_zero(exprs, strategy: str, assumptions=()) -> bool:
-    """True if every expression reduces to exactly 0."""
+    """True if every expression reduces to exactly 0.
+
+    >>> from symquat.symbols import phi
+    >>> is_zero([sympy.sin(phi)**2 + sympy.cos(phi)**2 - 1], "trig")
+    True
+    >>> is_zero([sympy.sin(phi)**2 + sympy.cos(phi)**2 - 1], "expand")
+    False
+    """
     return all(canonical(e, strategy, assumptions) == 0 for e in exprs)
 
 
@@ -174,7 +197,15 @@ def _sample(symbols, assumptions, rng: random.Random) -> dict | None:
 
 
 def probe_nonzero(exprs, assumptions=(), key: str = "", trials: int = 3) -> bool:
-    """True if some expression is clearly nonzero at a random point satisfying the assumptions."""
+    """True if some expression is clearly nonzero at a random point satisfying the assumptions.
+
+    A True answer proves the expressions are not all identically zero; False proves nothing.
+
+    >>> from symquat.derivations import unit_norm
+    >>> from symquat.symbols import L
+    >>> probe_nonzero([L.norm() - 1]), probe_nonzero([L.norm() - 1], [unit_norm(L)])
+    (True, False)
+    """
     exprs = [sympy.sympify(e) for e in exprs]
     exprs = [e for e in exprs if e != 0]
     if not exprs:

@@ -50,7 +50,12 @@ class Assumption:
 
 
 def unit_norm(q, name: str = "Λ") -> Assumption:
-    """The assumption |q| = 1 for a quaternion of symbols (eliminates q's scalar component)."""
+    """The assumption |q| = 1 for a quaternion of symbols (eliminates q's scalar component).
+
+    >>> from symquat.symbols import L
+    >>> unit_norm(L).relation
+    lambda_0**2 + lambda_1**2 + lambda_2**2 + lambda_3**2 - 1
+    """
     from symquat.algebra import Quaternion
 
     if not isinstance(q, Quaternion):
@@ -64,7 +69,12 @@ def unit_norm(q, name: str = "Λ") -> Assumption:
 
 
 def unit_vector(v, name: str = "e") -> Assumption:
-    """The assumption |v| = 1 for a 3-vector of symbols (eliminates its last component)."""
+    """The assumption |v| = 1 for a 3-vector of symbols (eliminates its last component).
+
+    >>> from symquat.symbols import e
+    >>> unit_vector(e).text, unit_vector(e).eliminate
+    ('|e| = 1', e_z)
+    """
     comps = list(v)
     return Assumption(
         text=f"|{name}| = 1",
@@ -168,7 +178,11 @@ def _load() -> None:
 
 
 def registered() -> tuple[str, ...]:
-    """The IDs that have a derivation, in lecture order."""
+    """The IDs that have a derivation, in lecture order.
+
+    >>> "eq9" in registered()
+    True
+    """
     _load()
     return tuple(i for i in IDS if i in _REGISTRY)
 
