@@ -7,6 +7,12 @@ tests it for zero.  Canonical forms used:
     polynomial expansion, then reduction modulo each assumption's relation (for |Λ| = 1:
     λ0² ↦ 1 − λ1² − λ2² − λ3², as polynomial division in λ0 — exact, not a substitution
     that could miss λ0³).
+``poly``
+    as ``expand``, but the expansion and the reduction are done in SymPy's sparse polynomial
+    rings over QQ (``sympy.polys.rings``): the same canonical form, several times faster on
+    products of five quaternions (compositions); the eliminated symbols come first in a lex
+    order, so the division by each relation removes every power ≥ 2 of its eliminated symbol.
+    An expression that is not a polynomial over QQ falls back to ``expand``.
 ``trig``
     every angle a that occurs inside sin/cos is written as 2t (so that half angles, sums and
     differences of angles become sin/cos of sums of the t's), ``expand_trig``, then sin t and
@@ -31,7 +37,7 @@ from symquat.algebra import Quaternion
 
 __all__ = ["flatten", "residual", "canonical", "is_zero", "probe_nonzero", "STRATEGIES"]
 
-STRATEGIES = ("expand", "trig")
+STRATEGIES = ("expand", "poly", "trig")
 
 
 def flatten(obj) -> list[Expr]:
@@ -110,11 +116,40 @@ def _trig_normal(expr: Expr) -> Expr:
     return expr
 
 
+def _poly_normal(expr: Expr, assumptions) -> Expr | None:
+    """``expr`` expanded and reduced in a polynomial ring over QQ; None if it is not polynomial."""
+    from sympy.polys.polyerrors import PolynomialError
+    from sympy.polys.rings import ring
+
+    relations = [a for a in assumptions if a.relation is not None]
+    eliminated = []
+    for a in relations:
+        if a.eliminate not in eliminated:
+            eliminated.append(a.eliminate)
+    symbols = set(expr.free_symbols).union(*(a.relation.free_symbols for a in relations))
+    if not symbols:
+        return None
+    rest = sorted(symbols - set(eliminated), key=sympy.default_sort_key)
+    try:
+        R, *_ = ring(eliminated + rest, sympy.QQ, sympy.lex)
+        f = R.from_expr(expr)
+        divisors = [R.from_expr(sympy.expand(a.relation)) for a in relations]
+    except (PolynomialError, ValueError, TypeError, sympy.CoercionFailed):
+        return None
+    if divisors and f:
+        f = f.rem(divisors)
+    return f.as_expr()
+
+
 def canonical(expr: Expr, strategy: str, assumptions=()) -> Expr:
     """The canonical form of ``expr`` under ``strategy`` and the assumptions' relations."""
     if strategy not in STRATEGIES:
         raise ValueError(f"strategy must be one of {STRATEGIES}, not {strategy!r}")
     expr = sympy.sympify(expr)
+    if strategy == "poly":
+        normal = _poly_normal(expr, assumptions)
+        if normal is not None:
+            return normal
     if strategy == "trig":
         expr = _trig_normal(sympy.expand(expr))
     return _reduce(expr, assumptions)

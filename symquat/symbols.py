@@ -29,3 +29,10 @@ e = sympy.Matrix([ex, ey, ez])
 phi, psi, theta = sympy.symbols("varphi psi theta", real=True)
 #: the scalars λ, μ of eq6
 lam, mu = sympy.symbols("lambda mu", real=True)
+
+# -- part «rotation» / «matrices» (issue 3) ---------------------------------------------------
+#: the coordinates x', y', z' of a vector in the turned basis (passive view, eq27)
+xp, yp, zp = sympy.symbols("x' y' z'", real=True)
+#: a generic 3×3 matrix with entries a_ij (eq2, eq29, eq30: "tr A", "a_ii")
+Amat = sympy.Matrix(3, 3, lambda i, j: sympy.Symbol(f"a_{{{i + 1}{j + 1}}}", real=True))
+__all__ += ["xp", "yp", "zp", "Amat"]
