@@ -170,7 +170,13 @@ def _sample(symbols, assumptions, rng: random.Random) -> dict | None:
         point[s] = value if s in positive or rng.random() < 0.5 else -value
     for a in eliminated:
         rest = {k: v for k, v in point.items() if k in a.relation.free_symbols}
-        roots = [r for r in sympy.solve(a.relation.subs(rest), a.eliminate) if r.is_real]
+        # exact roots of a polynomial relation (sympy.roots: no simplify, unlike solve)
+        rel = sympy.expand(a.relation.subs(rest))
+        try:
+            found = sympy.roots(sympy.Poly(rel, a.eliminate))
+        except sympy.PolynomialError:
+            found = sympy.solve(rel, a.eliminate)
+        roots = [r for r in found if r.is_real]
         if not roots:
             return None
         point[a.eliminate] = max(roots, key=lambda r: float(r))
@@ -184,9 +190,13 @@ def probe_nonzero(exprs, assumptions=(), key: str = "", trials: int = 3) -> bool
     if not exprs:
         return False
     symbols = sorted(set().union(*(e.free_symbols for e in exprs)), key=sympy.default_sort_key)
+    # every symbol of a relation must get a value, or the eliminated one has no numeric root
     for a in assumptions:
-        if a.eliminate is not None and a.eliminate not in symbols:
-            symbols.append(a.eliminate)
+        if a.relation is None:
+            continue
+        for sym in sorted(a.relation.free_symbols, key=sympy.default_sort_key):
+            if sym not in symbols:
+                symbols.append(sym)
     rng = random.Random(zlib.crc32(key.encode()))
     for _ in range(trials):
         point = _sample(symbols, assumptions, rng)

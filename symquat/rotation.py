@@ -235,9 +235,19 @@ def _as_matrix3(A) -> Matrix:
         raise TypeError("A must be a 3×3 matrix (SymPy Matrix, nested sequence or array), not a string")
     if isinstance(A, Quaternion):
         raise TypeError("A must be a 3×3 matrix, not a Quaternion")
+    if hasattr(A, "tolist") and not isinstance(A, MatrixBase):
+        A = A.tolist()
+    if not isinstance(A, MatrixBase):
+        # Matrix() would sympify (evaluate) strings: check the raw entries first
+        try:
+            rows = [list(row) if not isinstance(row, (str, bytes)) else [row] for row in A]
+        except TypeError as exc:
+            raise TypeError(f"A must be a 3×3 matrix, not {type(A).__name__}") from exc
+        for i, row in enumerate(rows):
+            for j, a in enumerate(row):
+                if isinstance(a, (str, bytes)):
+                    raise TypeError(f"A[{i}, {j}] must be a number or a SymPy expression, not a string ({a!r})")
     try:
-        if hasattr(A, "tolist") and not isinstance(A, MatrixBase):
-            A = A.tolist()
         M = Matrix(A)
     except (TypeError, ValueError, sympy.SympifyError) as exc:
         raise TypeError(f"A must be a 3×3 matrix, not {type(A).__name__}") from exc

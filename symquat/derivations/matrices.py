@@ -90,6 +90,15 @@ def _unit_matrix() -> Matrix:
     return derive("quat-to-matrix").result
 
 
+def _solve_linear(expr, u):
+    """The root of ``expr`` = c1 u + c0 (raises if ``expr`` is not linear in u)."""
+    p = sympy.Poly(sympy.expand(expr), u)
+    if p.degree() != 1:
+        raise ValueError(f"not linear in {u}: {expr}")
+    c1, c0 = p.all_coeffs()
+    return sympy.expand(-c0 / c1)
+
+
 def _square_in_trace(d, which: int):
     """λ_which² from the diagonal of A(Λ), as a function of a generic matrix (a_ij)."""
     u = sympy.Dummy("u")
@@ -99,7 +108,7 @@ def _square_in_trace(d, which: int):
     trace = sympy.expand(sympy.rem(sympy.expand(a.trace()), sympy.expand(L.norm() - 1), L[1]))
     d.step("tr A(Λ), with λ1² + λ2² + λ3² = 1 − λ0²", trace)
     # tr A is linear in λ0²: solve it for λ0² (u), then for λi² from a_ii
-    l0_sq = sympy.solve(trace.subs(L[0] ** 2, u) - t_sym, u)[0]
+    l0_sq = _solve_linear(trace.subs(L[0] ** 2, u) - t_sym, u)
     d.step("solved for λ0²", sympy.Eq(L[0] ** 2, l0_sq))
     if which == 0:
         result = l0_sq
@@ -107,7 +116,7 @@ def _square_in_trace(d, which: int):
         a_ii = sympy.Symbol(f"a_{{{which}{which}}}")
         diag = sympy.expand(a[which - 1, which - 1])
         d.step(f"a_{which}{which}(Λ)", diag)
-        li_sq = sympy.solve(diag.subs(L[which] ** 2, u).subs(L[0] ** 2, l0_sq) - a_ii, u)[0]
+        li_sq = _solve_linear(diag.subs(L[which] ** 2, u).subs(L[0] ** 2, l0_sq) - a_ii, u)
         d.step(f"solved for λ{which}², λ0² from the trace", sympy.Eq(L[which] ** 2, sympy.expand(li_sq)))
         result = li_sq.subs(a_ii, Amat[which - 1, which - 1])
     return sympy.expand(result.subs(t_sym, Amat.trace()))
@@ -160,7 +169,8 @@ def _branch_templates():
     products = _products_from_off_diagonal()
     branches = []
     for p in range(4):
-        lp = sqrt(squares[p])  # the root taken positive: Λ and −Λ are the same turn
+        # λp = ½√(4λp²), the root taken positive: Λ and −Λ are the same turn
+        lp = sqrt(sympy.expand(4 * squares[p])) / 2
         comps = [None] * 4
         comps[p] = lp
         for q in range(4):
