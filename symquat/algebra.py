@@ -483,11 +483,16 @@ class Quaternion:
 
     # -- conversions (defined in the modules named; methods delegate so one class holds the API) --
     @classmethod
-    def from_axis_angle(cls, axis, angle) -> Quaternion:
-        """Λ = cos(φ/2) + e sin(φ/2) (trig form, eq28); see :func:`symquat.rotation.from_axis_angle`."""
+    def from_axis_angle(cls, axis, angle, **kwargs) -> Quaternion:
+        """Λ = cos(φ/2) + e sin(φ/2) (trig form, eq28); see :func:`symquat.rotation.from_axis_angle`.
+
+        >>> from sympy import pi
+        >>> Quaternion.from_axis_angle([0, 0, 1], pi)
+        Quaternion(0, 0, 0, 1)
+        """
         from symquat.rotation import from_axis_angle
 
-        return from_axis_angle(axis, angle)
+        return from_axis_angle(axis, angle, **kwargs)
 
     def to_axis_angle(self):
         """(e, φ) with Λ = cos(φ/2) + e sin(φ/2); see :func:`symquat.rotation.to_axis_angle`."""
