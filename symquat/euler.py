@@ -173,7 +173,7 @@ def euler_product(angles, seq: str) -> Quaternion:
 
     >>> from symquat.symbols import psi, theta, phi
     >>> euler_product([psi, theta, phi], "ZXZ").scalar
-    -sin(phi/2)*sin(psi/2)*cos(theta/2) + cos(phi/2)*cos(psi/2)*cos(theta/2)
+    -sin(psi/2)*sin(varphi/2)*cos(theta/2) + cos(psi/2)*cos(theta/2)*cos(varphi/2)
     """
     result = Quaternion(1)
     for axis, angle in _factors(angles, seq):
@@ -203,7 +203,7 @@ def from_euler(angles, seq: str) -> Quaternion:
     >>> from symquat import Quaternion
     >>> from symquat.symbols import psi, theta, phi
     >>> from_euler([psi, theta, phi], "ZXZ")   # the lecture's slide «Углы Эйлера (Z-X-Z) → Λ»
-    Quaternion(cos(theta/2)*cos(phi/2 + psi/2), sin(theta/2)*cos(phi/2 - psi/2), -sin(theta/2)*sin(phi/2 - psi/2), sin(phi/2 + psi/2)*cos(theta/2))
+    Quaternion(cos(theta/2)*cos(psi/2 + varphi/2), sin(theta/2)*cos(psi/2 - varphi/2), sin(theta/2)*sin(psi/2 - varphi/2), sin(psi/2 + varphi/2)*cos(theta/2))
     >>> from_euler([psi, 0, 0], "XYZ")
     Quaternion(cos(psi/2), sin(psi/2), 0, 0)
     >>> from_euler([1, 2], "XYZ")
@@ -310,9 +310,11 @@ def to_euler(q, seq: str, *, gimbal_tol: float = 1e-7):
     >>> angles = to_euler(from_euler([0.1, 0.2, 0.3], "ZXZ"), "ZXZ")
     >>> [round(a, 12) for a in angles]
     [0.1, 0.2, 0.3]
-    >>> from sympy import pi
-    >>> to_euler(from_euler([pi/3, pi/2, -pi/4], "xyz"), "xyz")
-    (pi/3, pi/2, -pi/4)
+    >>> to_euler(Quaternion(1, 1, 0, 0), "XYZ")   # exact input, exact angles
+    (pi/2, 0, 0)
+    >>> from symquat.symbols import L
+    >>> to_euler(L, "ZXZ")[1]                     # symbols: atan2 expressions
+    2*atan2(sqrt(lambda_1**2 + lambda_2**2), sqrt(lambda_0**2 + lambda_3**2))
     >>> import warnings
     >>> with warnings.catch_warnings(record=True) as w:
     ...     warnings.simplefilter("always")
@@ -366,11 +368,13 @@ def to_euler(q, seq: str, *, gimbal_tol: float = 1e-7):
     eps, n = _unit_product(i, j)
     assert n == m
     l0, li, lj, lm = qs[0], qs[i], qs[j], eps * qs[m]
+    # the middle angle where the symmetric form's β' is 0 and π
+    locks = ("0", "π") if symmetric else ("−π/2", "π/2")
 
     numeric = all(c.is_number for c in q) and any(c.has(Float) for c in q)
     if numeric:
         angles = _angles_float(
-            *(complex(v).real for v in (l0, li, lj, lm)), gimbal_tol, third_is_gamma=not intrinsic
+            *(complex(v).real for v in (l0, li, lj, lm)), gimbal_tol, third_is_gamma=not intrinsic, locks=locks
         )
         alpha, beta, gamma = angles
         if not symmetric:
@@ -380,7 +384,7 @@ def to_euler(q, seq: str, *, gimbal_tol: float = 1e-7):
     else:
         exact = all(c.is_number for c in q)
         alpha, beta, gamma = _angles_sympy(
-            l0, li, lj, lm, exact, third_is_gamma=not intrinsic, gamma_sign=1 if symmetric else eps
+            l0, li, lj, lm, exact, third_is_gamma=not intrinsic, locks=locks, gamma_sign=1 if symmetric else eps
         )
         if not symmetric:
             beta = beta - pi / 2
@@ -390,26 +394,25 @@ def to_euler(q, seq: str, *, gimbal_tol: float = 1e-7):
     return result[::-1] if intrinsic else result
 
 
-_LOCK_TEXT = (
-    "gimbal lock: the middle angle is {where}, so only {combo} is determined; "
-    "the third angle is set to 0"
-)
+def _warn_lock(lock: str, combo: str) -> None:
+    warnings.warn(
+        f"gimbal lock: the middle angle is {lock}, so only the {combo} of the first and third "
+        "angles is determined; the third angle is set to 0",
+        GimbalLockWarning,
+        stacklevel=4,
+    )
 
 
-def _warn_lock(where: str, combo: str) -> None:
-    warnings.warn(_LOCK_TEXT.format(where=where, combo=combo), GimbalLockWarning, stacklevel=4)
-
-
-def _angles_float(l0, li, lj, lm, tol, *, third_is_gamma):
+def _angles_float(l0, li, lj, lm, tol, *, third_is_gamma, locks):
     """(α, β, γ) of the symmetric fixed-axes form from floats (see :func:`to_euler` Notes)."""
     n1, n2 = math.hypot(l0, li), math.hypot(lj, lm)
     beta = 2.0 * math.atan2(n2, n1)
     if beta <= tol:  # θ− undetermined: only γ + α = 2θ+
-        _warn_lock("0 (symmetric) or +π/2 (asymmetric)", "the sum of the first and third angles")
+        _warn_lock(locks[0], "sum")
         total = 2.0 * math.atan2(li, l0)
         return (total, beta, 0.0) if third_is_gamma else (0.0, beta, total)
     if math.pi - beta <= tol:  # θ+ undetermined: only γ − α = 2θ−
-        _warn_lock("π (symmetric) or −π/2 (asymmetric)", "the difference of the first and third angles")
+        _warn_lock(locks[1], "difference")
         diff = 2.0 * math.atan2(lm, lj)
         return (-diff, beta, 0.0) if third_is_gamma else (0.0, beta, diff)
     gamma = math.atan2(li * lj + l0 * lm, l0 * lj - li * lm)
@@ -425,16 +428,16 @@ def _wrap_float(a: float) -> float:
     return a
 
 
-def _angles_sympy(l0, li, lj, lm, exact: bool, *, third_is_gamma, gamma_sign=1):
+def _angles_sympy(l0, li, lj, lm, exact: bool, *, third_is_gamma, locks, gamma_sign=1):
     """As :func:`_angles_float`, in SymPy; ``gamma_sign`` = ε folds γ = εγ' into its atan2."""
     n1, n2 = sqrt(sympy.expand(l0**2 + li**2)), sqrt(sympy.expand(lj**2 + lm**2))
     beta = 2 * sympy.atan2(n2, n1)
     if exact and _is_exact_zero(n2):
-        _warn_lock("0 (symmetric) or +π/2 (asymmetric)", "the sum of the first and third angles")
+        _warn_lock(locks[0], "sum")
         total = 2 * sympy.atan2(li, l0)
         return (total, sympy.S.Zero, sympy.S.Zero) if third_is_gamma else (sympy.S.Zero, sympy.S.Zero, gamma_sign * total)
     if exact and _is_exact_zero(n1):
-        _warn_lock("π (symmetric) or −π/2 (asymmetric)", "the difference of the first and third angles")
+        _warn_lock(locks[1], "difference")
         diff = 2 * sympy.atan2(lm, lj)
         return (-diff, pi, sympy.S.Zero) if third_is_gamma else (sympy.S.Zero, pi, gamma_sign * diff)
     gamma = sympy.atan2(gamma_sign * sympy.expand(li * lj + l0 * lm), sympy.expand(l0 * lj - li * lm))
