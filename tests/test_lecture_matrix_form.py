@@ -22,7 +22,7 @@ def test_entry_is_verified_quickly(id):
 
 
 def test_printed_module_imports_only_the_vocabulary():
-    tree = ast.parse(Path(__file__).resolve().parents[1] / "symquat/lecture/matrix_form.py".read_text(encoding="utf-8"))
+    tree = ast.parse((Path(__file__).resolve().parents[1] / "symquat/lecture/matrix_form.py").read_text(encoding="utf-8"))
     modules = {n.module for n in ast.walk(tree) if isinstance(n, ast.ImportFrom)}
     assert modules <= {"sympy", "symquat.algebra", "symquat.lecture", "symquat.symbols"}
 
