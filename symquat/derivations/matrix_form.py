@@ -25,12 +25,11 @@ def matrix_basis(d):
     x = Quaternion(*sympy.symbols("x_0:4", real=True))
     d.step("split X = z1 + i2∘z2 with z1, z2 in span(i0, i3), i3 ↦ i (complex numbers)", complex_pair(x))
     d.step(
-        "the images of the complex basis (i0, i2) under left multiplication by i0, i1, i2, i3",
-        tuple((complex_pair(u * Quaternion.basis(0)), complex_pair(u * Quaternion.basis(2)))
-              for u in (Quaternion.basis(k) for k in range(4))),
+        "i_k∘i0 and i_k∘i2 for k = 0..3, from the table (their pairs are the columns below)",
+        tuple(u * Quaternion.basis(m) for u in (Quaternion.basis(k) for k in range(4)) for m in (0, 2)),
     )
     d.step(
-        "their columns: the matrices of X ↦ i_k∘X",
+        "the matrices of X ↦ i_k∘X: columns are the pairs (z1, z2) of i_k∘i0 and i_k∘i2",
         tuple(left_multiplication_matrix(Quaternion.basis(k)) for k in range(4)),
     )
 
