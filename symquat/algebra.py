@@ -516,32 +516,55 @@ class Quaternion:
 
     @classmethod
     def from_euler(cls, angles, seq: str) -> Quaternion:
-        """Λ = Λψ∘Λθ∘Λφ (eq34) for any of the twelve sequences; see :func:`symquat.euler.from_euler`."""
+        """Λ = Λψ∘Λθ∘Λφ (eq34) for any of the twelve sequences; see :func:`symquat.euler.from_euler`.
+
+        >>> from sympy import pi
+        >>> Quaternion.from_euler([pi, pi, 0], "XYZ")   # i1∘i2 = i3
+        Quaternion(0, 0, 0, 1)
+        """
         from symquat.euler import from_euler
 
         return from_euler(angles, seq)
 
     def to_euler(self, seq: str, **kwargs):
-        """The angles of ``seq`` for this rotation; see :func:`symquat.euler.to_euler`."""
+        """The angles of ``seq`` for this rotation; see :func:`symquat.euler.to_euler`.
+
+        >>> Quaternion(1, 1, 0, 0).to_euler("XYZ")
+        (pi/2, 0, 0)
+        """
         from symquat.euler import to_euler
 
         return to_euler(self, seq, **kwargs)
 
     def to_complex_matrix(self) -> Matrix:
-        """The 2×2 complex matrix of the slide «Матричная интерпретация»; see :mod:`symquat.matrix_form`."""
+        """The 2×2 complex matrix of the slide «Матричная интерпретация»; see :mod:`symquat.matrix_form`.
+
+        >>> Quaternion(1, 2, 3, 4).to_complex_matrix()
+        Matrix([
+        [1 + 4*I, -3 + 2*I],
+        [3 + 2*I,  1 - 4*I]])
+        """
         from symquat.matrix_form import to_complex_matrix
 
         return to_complex_matrix(self)
 
     @classmethod
     def from_complex_matrix(cls, M) -> Quaternion:
-        """Inverse of :meth:`to_complex_matrix`; see :func:`symquat.matrix_form.from_complex_matrix`."""
+        """Inverse of :meth:`to_complex_matrix`; see :func:`symquat.matrix_form.from_complex_matrix`.
+
+        >>> Quaternion.from_complex_matrix(Quaternion(1, 2, 3, 4).to_complex_matrix())
+        Quaternion(1, 2, 3, 4)
+        """
         from symquat.matrix_form import from_complex_matrix
 
         return from_complex_matrix(M)
 
     def cayley_klein(self):
-        """The Cayley–Klein parameters (a, b); see :func:`symquat.matrix_form.cayley_klein`."""
+        """The Cayley–Klein parameters (a, b); see :func:`symquat.matrix_form.cayley_klein`.
+
+        >>> Quaternion(1, 2, 3, 4).cayley_klein()
+        (1 + 4*I, 3 + 2*I)
+        """
         from symquat.matrix_form import cayley_klein
 
         return cayley_klein(self)
