@@ -128,7 +128,15 @@ class Quaternion:
     # numpy must defer to our operators instead of broadcasting over a quaternion
     __array_ufunc__ = None
 
-    def __init__(self, l0, l1=0, l2=0, l3=0):
+    def __init__(self, l0, *rest):
+        # one argument is a real quaternion l0·i0; otherwise all four components, so that a
+        # forgotten component is an error rather than a silent zero
+        if len(rest) not in (0, 3):
+            raise TypeError(
+                f"Quaternion takes 4 components (l0, l1, l2, l3), or 1 for a real quaternion, "
+                f"got {1 + len(rest)}"
+            )
+        l1, l2, l3 = rest or (0, 0, 0)
         for k, value in enumerate((l0, l1, l2, l3)):
             if isinstance(value, (list, tuple, MatrixBase)) or (
                 hasattr(value, "shape") and getattr(value, "shape", ()) != ()
@@ -195,13 +203,20 @@ class Quaternion:
         >>> Quaternion.basis(2)
         Quaternion(0, 0, 1, 0)
         """
-        if isinstance(k, bool) or not isinstance(k, int) or not 0 <= k <= 3:
+        if isinstance(k, bool) or not hasattr(k, "__index__"):
+            raise TypeError(f"k must be an integer 0, 1, 2 or 3, not {k!r}")
+        k = k.__index__()
+        if not 0 <= k <= 3:
             raise ValueError(f"k must be one of 0, 1, 2, 3, not {k!r}")
         return cls(*[1 if m == k else 0 for m in range(4)])
 
     @classmethod
     def from_sympy(cls, q: sympy.Quaternion) -> Quaternion:
-        """Convert SymPy's own ``sympy.Quaternion(a, b, c, d)`` (also scalar-first)."""
+        """Convert SymPy's own ``sympy.Quaternion(a, b, c, d)`` (also scalar-first).
+
+        >>> Quaternion.from_sympy(sympy.Quaternion(1, 2, 3, 4))
+        Quaternion(1, 2, 3, 4)
+        """
         if not isinstance(q, sympy.Quaternion):
             raise TypeError(f"q must be a sympy.Quaternion, not {type(q).__name__}")
         return cls(q.a, q.b, q.c, q.d)
@@ -217,7 +232,11 @@ class Quaternion:
     # -- parts ----------------------------------------------------------------------------------
     @property
     def components(self) -> tuple[Expr, Expr, Expr, Expr]:
-        """(λ0, λ1, λ2, λ3)."""
+        """(λ0, λ1, λ2, λ3), scalar first; also ``tuple(q)``.
+
+        >>> Quaternion(1, 2, 3, 4).components == tuple(Quaternion(1, 2, 3, 4))
+        True
+        """
         return self._c
 
     @property
@@ -348,6 +367,11 @@ class Quaternion:
         return Add(*(c**2 for c in self._c))
 
     def __abs__(self) -> Expr:
+        """√|Λ|, the Euclidean length (the lecture's |Λ| is :meth:`norm`, without the root).
+
+        >>> abs(Quaternion(0, 3, 0, 4))
+        5
+        """
         return sqrt(self.norm())
 
     def inverse(self) -> Quaternion:
@@ -385,23 +409,56 @@ class Quaternion:
         return Quaternion(*(f(c) for c in self._c))
 
     def expand(self, **hints) -> Quaternion:
+        """Expand every component (``sympy.expand``).
+
+        >>> x = sympy.Symbol("x")
+        >>> Quaternion((x + 1)**2, 0, 0, 0).expand()
+        Quaternion(x**2 + 2*x + 1, 0, 0, 0)
+        """
         return self.applyfunc(lambda c: sympy.expand(c, **hints))
 
     def simplify(self, **kwargs) -> Quaternion:
+        """Simplify every component (``sympy.simplify``: slow, prefer :meth:`expand`).
+
+        >>> x = sympy.Symbol("x")
+        >>> Quaternion(sympy.sin(x)**2 + sympy.cos(x)**2, 0, 0, 0).simplify()
+        Quaternion(1, 0, 0, 0)
+        """
         return self.applyfunc(lambda c: sympy.simplify(c, **kwargs))
 
     def subs(self, *args, **kwargs) -> Quaternion:
+        """Substitute in every component, as ``Expr.subs``.
+
+        >>> quaternion_symbols("b").subs({sympy.Symbol("b_0", real=True): 0})
+        Quaternion(0, b_1, b_2, b_3)
+        """
         return self.applyfunc(lambda c: c.subs(*args, **kwargs))
 
     def evalf(self, n: int = 15, **options) -> Quaternion:
+        """Evaluate every component numerically to ``n`` digits.
+
+        >>> Quaternion(sympy.pi, 0, 0, 0).evalf(5)
+        Quaternion(3.1416, 0, 0, 0)
+        """
         return self.applyfunc(lambda c: c.evalf(n, **options))
 
     @property
     def free_symbols(self) -> set:
+        """The symbols of all components.
+
+        >>> sorted(quaternion_symbols("b").free_symbols, key=str)
+        [b_0, b_1, b_2, b_3]
+        """
         return set().union(*(c.free_symbols for c in self._c))
 
     def is_zero(self) -> bool | None:
-        """True if every component is provably zero (after expansion), False if some is not."""
+        """True if every component is provably zero (after expansion), False if some is not.
+
+        None when SymPy cannot tell.
+
+        >>> (i1 * i2 + i2 * i1).is_zero(), i1.is_zero()
+        (True, False)
+        """
         values = [sympy.expand(c).is_zero for c in self._c]
         if all(v is True for v in values):
             return True
@@ -445,6 +502,9 @@ class Quaternion:
         return self._c == (scalar, S.Zero, S.Zero, S.Zero)
 
     def __hash__(self):
+        # a real quaternion equals its scalar (q == 2), so it must hash like it
+        if self._c[1:] == (S.Zero, S.Zero, S.Zero):
+            return hash(self._c[0])
         return hash(("symquat.Quaternion", self._c))
 
     def __repr__(self):
@@ -453,41 +513,50 @@ class Quaternion:
     __str__ = __repr__
 
     def _latex(self, printer=None) -> str:
-        """LaTeX as λ0 + λ1 i1 + λ2 i2 + λ3 i3, zero terms left out (SymPy printer hook)."""
+        r"""LaTeX as λ0 + λ1 i1 + λ2 i2 + λ3 i3, zero terms left out (SymPy printer hook).
+
+        >>> sympy.latex(Quaternion(1, -2, sympy.Symbol("x") + 1, 0))
+        '1 - 2 \\mathbf{i}_{1} + \\left(x + 1\\right) \\mathbf{i}_{2}'
+        """
         latex = printer._print if printer is not None else sympy.latex
-        parts = []
+        text = ""
         for k, c in enumerate(self._c):
             if c == 0:
                 continue
+            # the sign goes between the terms: print −c when c has a leading minus
+            negative = not isinstance(c, Add) and c.could_extract_minus_sign()
+            if negative:
+                c = -c
             unit = "" if k == 0 else rf"\mathbf{{i}}_{{{k}}}"
             if k == 0:
                 term = latex(c)
             elif c == 1:
                 term = unit
-            elif c == -1:
-                term = "-" + unit
             elif isinstance(c, Add):
                 term = rf"\left({latex(c)}\right) {unit}"
             else:
                 term = rf"{latex(c)} {unit}"
-            parts.append(term)
-        if not parts:
-            return "0"
-        text = parts[0]
-        for term in parts[1:]:
-            text += (" " + term) if term.startswith("-") else (" + " + term)
-        return text.replace("+ -", "- ")
+            if not text:
+                text = ("-" if negative else "") + term
+            else:
+                text += (" - " if negative else " + ") + term
+        return text or "0"
 
     def _repr_latex_(self) -> str:
         return "$\\displaystyle " + self._latex() + "$"
 
     # -- conversions (defined in the modules named; methods delegate so one class holds the API) --
     @classmethod
-    def from_axis_angle(cls, axis, angle) -> Quaternion:
-        """Λ = cos(φ/2) + e sin(φ/2) (trig form, eq28); see :func:`symquat.rotation.from_axis_angle`."""
+    def from_axis_angle(cls, axis, angle, **kwargs) -> Quaternion:
+        """Λ = cos(φ/2) + e sin(φ/2) (trig form, eq28); see :func:`symquat.rotation.from_axis_angle`.
+
+        >>> from sympy import pi
+        >>> Quaternion.from_axis_angle([0, 0, 1], pi)
+        Quaternion(0, 0, 0, 1)
+        """
         from symquat.rotation import from_axis_angle
 
-        return from_axis_angle(axis, angle)
+        return from_axis_angle(axis, angle, **kwargs)
 
     def to_axis_angle(self):
         """(e, φ) with Λ = cos(φ/2) + e sin(φ/2); see :func:`symquat.rotation.to_axis_angle`."""
@@ -516,32 +585,55 @@ class Quaternion:
 
     @classmethod
     def from_euler(cls, angles, seq: str) -> Quaternion:
-        """Λ = Λψ∘Λθ∘Λφ (eq34) for any of the twelve sequences; see :func:`symquat.euler.from_euler`."""
+        """Λ = Λψ∘Λθ∘Λφ (eq34) for any of the twelve sequences; see :func:`symquat.euler.from_euler`.
+
+        >>> from sympy import pi
+        >>> Quaternion.from_euler([pi, pi, 0], "XYZ")   # i1∘i2 = i3
+        Quaternion(0, 0, 0, 1)
+        """
         from symquat.euler import from_euler
 
         return from_euler(angles, seq)
 
     def to_euler(self, seq: str, **kwargs):
-        """The angles of ``seq`` for this rotation; see :func:`symquat.euler.to_euler`."""
+        """The angles of ``seq`` for this rotation; see :func:`symquat.euler.to_euler`.
+
+        >>> Quaternion(1, 1, 0, 0).to_euler("XYZ")
+        (pi/2, 0, 0)
+        """
         from symquat.euler import to_euler
 
         return to_euler(self, seq, **kwargs)
 
     def to_complex_matrix(self) -> Matrix:
-        """The 2×2 complex matrix of the slide «Матричная интерпретация»; see :mod:`symquat.matrix_form`."""
+        """The 2×2 complex matrix of the slide «Матричная интерпретация»; see :mod:`symquat.matrix_form`.
+
+        >>> Quaternion(1, 2, 3, 4).to_complex_matrix()
+        Matrix([
+        [1 + 4*I, -3 + 2*I],
+        [3 + 2*I,  1 - 4*I]])
+        """
         from symquat.matrix_form import to_complex_matrix
 
         return to_complex_matrix(self)
 
     @classmethod
     def from_complex_matrix(cls, M) -> Quaternion:
-        """Inverse of :meth:`to_complex_matrix`; see :func:`symquat.matrix_form.from_complex_matrix`."""
+        """Inverse of :meth:`to_complex_matrix`; see :func:`symquat.matrix_form.from_complex_matrix`.
+
+        >>> Quaternion.from_complex_matrix(Quaternion(1, 2, 3, 4).to_complex_matrix())
+        Quaternion(1, 2, 3, 4)
+        """
         from symquat.matrix_form import from_complex_matrix
 
         return from_complex_matrix(M)
 
     def cayley_klein(self):
-        """The Cayley–Klein parameters (a, b); see :func:`symquat.matrix_form.cayley_klein`."""
+        """The Cayley–Klein parameters (a, b); see :func:`symquat.matrix_form.cayley_klein`.
+
+        >>> Quaternion(1, 2, 3, 4).cayley_klein()
+        (1 + 4*I, 3 + 2*I)
+        """
         from symquat.matrix_form import cayley_klein
 
         return cayley_klein(self)
