@@ -7,6 +7,12 @@ tests it for zero.  Canonical forms used:
     polynomial expansion, then reduction modulo each assumption's relation (for |Λ| = 1:
     λ0² ↦ 1 − λ1² − λ2² − λ3², as polynomial division in λ0 — exact, not a substitution
     that could miss λ0³).
+``poly``
+    as ``expand``, but the expansion and the reduction are done in SymPy's sparse polynomial
+    rings over QQ (``sympy.polys.rings``): the same canonical form, several times faster on
+    products of five quaternions (compositions); the eliminated symbols come first in a lex
+    order, so the division by each relation removes every power ≥ 2 of its eliminated symbol.
+    An expression that is not a polynomial over QQ falls back to ``expand``.
 ``trig``
     every angle a that occurs inside sin/cos is written as 2t (so that half angles, sums and
     differences of angles become sin/cos of sums of the t's), ``expand_trig``, then sin t and
@@ -20,6 +26,7 @@ otherwise the check could not decide (*failed*) — never *verified*.
 
 from __future__ import annotations
 
+import functools
 import random
 import zlib
 
@@ -31,11 +38,15 @@ from symquat.algebra import Quaternion
 
 __all__ = ["flatten", "residual", "canonical", "is_zero", "probe_nonzero", "STRATEGIES"]
 
-STRATEGIES = ("expand", "trig")
+STRATEGIES = ("expand", "poly", "trig")
 
 
 def flatten(obj) -> list[Expr]:
-    """The scalar entries of a Quaternion, Matrix, expression, or nested tuple of them."""
+    """The scalar entries of a Quaternion, Matrix, expression, or nested tuple of them.
+
+    >>> flatten((Quaternion(1, 2, 3, 4), sympy.Matrix([5, 6])))
+    [1, 2, 3, 4, 5, 6]
+    """
     if isinstance(obj, Quaternion):
         return list(obj)
     if isinstance(obj, MatrixBase):
@@ -60,7 +71,11 @@ def _shape(obj):
 
 
 def residual(printed, derived) -> list[Expr]:
-    """printed − derived, entry by entry; a scalar against a Quaternion counts as s·i0."""
+    """printed − derived, entry by entry; a scalar against a Quaternion counts as s·i0.
+
+    >>> residual(Quaternion(1, 2, 3, 4), 1)
+    [0, 2, 3, 4]
+    """
     if isinstance(printed, Quaternion) and not isinstance(derived, (Quaternion, MatrixBase, tuple, list)):
         derived = Quaternion(derived)
     if isinstance(derived, Quaternion) and not isinstance(printed, (Quaternion, MatrixBase, tuple, list)):
@@ -74,13 +89,43 @@ def residual(printed, derived) -> list[Expr]:
     return [sympy.sympify(p) - sympy.sympify(d) for p, d in zip(flatten(printed), flatten(derived))]
 
 
+@functools.lru_cache(maxsize=None)
+def _square_rule(relation: Expr, eliminate) -> Expr | None:
+    """``r`` if ``relation`` is ``eliminate² − r`` with r free of ``eliminate``, else None."""
+    rest = sympy.expand(eliminate**2 - relation)
+    if rest.has(eliminate):
+        return None
+    return rest
+
+
+def _rem(expr: Expr, relation: Expr, eliminate) -> Expr:
+    """The remainder of ``expr`` modulo ``relation`` as a polynomial in ``eliminate``.
+
+    For the common relations eliminate² = r (|Λ| = 1, c² + s² = 1) the remainder is computed
+    by rewriting eliminateⁿ as r^(n//2)·eliminate^(n%2), which is the same remainder and an
+    order of magnitude faster than building Poly objects for ``sympy.rem``.
+    """
+    rest = _square_rule(relation, eliminate)
+    if rest is None:
+        return sympy.rem(expr, relation, eliminate)
+
+    def is_high_power(p):
+        return p.is_Pow and p.base == eliminate and p.exp.is_Integer and p.exp > 1
+
+    def lower(p):
+        n = int(p.exp)
+        return rest ** (n // 2) * eliminate ** (n % 2)
+
+    return expr.replace(is_high_power, lower)
+
+
 def _reduce(expr: Expr, assumptions) -> Expr:
     expr = sympy.expand(expr)
     for a in assumptions:
         if a.relation is None or expr == 0:
             continue
         try:
-            expr = sympy.expand(sympy.rem(expr, a.relation, a.eliminate))
+            expr = sympy.expand(_rem(expr, a.relation, a.eliminate))
         except sympy.PolynomialError:
             pass  # not polynomial in the eliminated symbol: leave it to the other rewrites
     return expr
@@ -110,18 +155,62 @@ def _trig_normal(expr: Expr) -> Expr:
     return expr
 
 
+def _poly_normal(expr: Expr, assumptions) -> Expr | None:
+    """``expr`` expanded and reduced in a polynomial ring over QQ; None if it is not polynomial."""
+    from sympy.polys.polyerrors import PolynomialError
+    from sympy.polys.rings import ring
+
+    relations = [a for a in assumptions if a.relation is not None]
+    eliminated = []
+    for a in relations:
+        if a.eliminate not in eliminated:
+            eliminated.append(a.eliminate)
+    symbols = set(expr.free_symbols).union(*(a.relation.free_symbols for a in relations))
+    if not symbols:
+        return None
+    rest = sorted(symbols - set(eliminated), key=sympy.default_sort_key)
+    try:
+        R, *_ = ring(eliminated + rest, sympy.QQ, sympy.lex)
+        f = R.from_expr(expr)
+        divisors = [R.from_expr(sympy.expand(a.relation)) for a in relations]
+    except (PolynomialError, ValueError, TypeError, sympy.CoercionFailed):
+        return None
+    if divisors and f:
+        f = f.rem(divisors)
+    return f.as_expr()
+
+
 def canonical(expr: Expr, strategy: str, assumptions=()) -> Expr:
-    """The canonical form of ``expr`` under ``strategy`` and the assumptions' relations."""
+    """The canonical form of ``expr`` under ``strategy`` and the assumptions' relations.
+
+    >>> from symquat.derivations import unit_norm
+    >>> from symquat.symbols import L, phi
+    >>> canonical(L[0]**3, "expand", [unit_norm(L)])
+    -lambda_0*lambda_1**2 - lambda_0*lambda_2**2 - lambda_0*lambda_3**2 + lambda_0
+    >>> canonical(sympy.cos(phi/2)**2 - (1 + sympy.cos(phi))/2, "trig")
+    0
+    """
     if strategy not in STRATEGIES:
         raise ValueError(f"strategy must be one of {STRATEGIES}, not {strategy!r}")
     expr = sympy.sympify(expr)
+    if strategy == "poly":
+        normal = _poly_normal(expr, assumptions)
+        if normal is not None:
+            return normal
     if strategy == "trig":
         expr = _trig_normal(sympy.expand(expr))
     return _reduce(expr, assumptions)
 
 
 def is_zero(exprs, strategy: str, assumptions=()) -> bool:
-    """True if every expression reduces to exactly 0."""
+    """True if every expression reduces to exactly 0.
+
+    >>> from symquat.symbols import phi
+    >>> is_zero([sympy.sin(phi)**2 + sympy.cos(phi)**2 - 1], "trig")
+    True
+    >>> is_zero([sympy.sin(phi)**2 + sympy.cos(phi)**2 - 1], "expand")
+    False
+    """
     return all(canonical(e, strategy, assumptions) == 0 for e in exprs)
 
 
@@ -135,7 +224,13 @@ def _sample(symbols, assumptions, rng: random.Random) -> dict | None:
         point[s] = value if s in positive or rng.random() < 0.5 else -value
     for a in eliminated:
         rest = {k: v for k, v in point.items() if k in a.relation.free_symbols}
-        roots = [r for r in sympy.solve(a.relation.subs(rest), a.eliminate) if r.is_real]
+        # exact roots of a polynomial relation (sympy.roots: no simplify, unlike solve)
+        rel = sympy.expand(a.relation.subs(rest))
+        try:
+            found = sympy.roots(sympy.Poly(rel, a.eliminate))
+        except sympy.PolynomialError:
+            found = sympy.solve(rel, a.eliminate)
+        roots = [r for r in found if r.is_real]
         if not roots:
             return None
         point[a.eliminate] = max(roots, key=lambda r: float(r))
@@ -143,15 +238,27 @@ def _sample(symbols, assumptions, rng: random.Random) -> dict | None:
 
 
 def probe_nonzero(exprs, assumptions=(), key: str = "", trials: int = 3) -> bool:
-    """True if some expression is clearly nonzero at a random point satisfying the assumptions."""
+    """True if some expression is clearly nonzero at a random point satisfying the assumptions.
+
+    A True answer proves the expressions are not all identically zero; False proves nothing.
+
+    >>> from symquat.derivations import unit_norm
+    >>> from symquat.symbols import L
+    >>> probe_nonzero([L.norm() - 1]), probe_nonzero([L.norm() - 1], [unit_norm(L)])
+    (True, False)
+    """
     exprs = [sympy.sympify(e) for e in exprs]
     exprs = [e for e in exprs if e != 0]
     if not exprs:
         return False
     symbols = sorted(set().union(*(e.free_symbols for e in exprs)), key=sympy.default_sort_key)
+    # every symbol of a relation must get a value, or the eliminated one has no numeric root
     for a in assumptions:
-        if a.eliminate is not None and a.eliminate not in symbols:
-            symbols.append(a.eliminate)
+        if a.relation is None:
+            continue
+        for sym in sorted(a.relation.free_symbols, key=sympy.default_sort_key):
+            if sym not in symbols:
+                symbols.append(sym)
     rng = random.Random(zlib.crc32(key.encode()))
     for _ in range(trials):
         point = _sample(symbols, assumptions, rng)
