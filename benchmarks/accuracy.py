@@ -56,6 +56,7 @@ import _native  # noqa: E402
 mp.dps = 50
 EPS = np.spacing(1.0)       # 2**-52, one ulp of 1.0
 TARGET = 4.0
+ROUNDING = "rounding only (unit-norm form at the given q)"
 
 # ---------------------------------------------------------------------------------------------
 # mpmath references (one sample at a time; inputs are exact float64 values)
@@ -91,6 +92,23 @@ def rotate(q, v):
 def to_matrix(q):
     cols = [rotate(q, [mpf(int(i == k)) for i in range(3)]) for k in range(3)]
     return [[cols[c][r] for c in range(3)] for r in range(3)]
+
+
+def rotate_poly(q, v):
+    """v + 2λ0 (λ×v) + 2 λ×(λ×v) at the GIVEN q: the unit-norm form, not normalised."""
+    w, u = q[0], q[1:]
+    def cross(a, b):
+        return [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
+    t = [2 * c for c in cross(u, v)]
+    return [v[k] + w * t[k] + c for k, c in enumerate(cross(u, t))]
+
+
+def to_matrix_poly(q):
+    """The matrix with diagonal 1 − 2(λj² + λk²) (|Λ| = 1 used) at the GIVEN q."""
+    w, x, y, z = q
+    return [1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y),
+            2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x),
+            2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)]
 
 
 def from_matrix(m):
@@ -236,7 +254,7 @@ def cases_quats(rng, n):
     k = max(n // 20, 8)
     out = [Case("random", (unit_rows(rng.standard_normal((n, 4))),))]
     ax = unit_rows(rng.standard_normal((k, 3)))
-    for t in (1e-300, 1e-12, 1e-6):
+    for t in (1e-300, 1e-160, 1e-150, 1e-12, 1e-6):
         out.append(Case(f"angle {t:g}", (angle_quats(ax, np.full(k, t)),)))
     for d in (0.0, 1e-12, 1e-6):
         out.append(Case(f"angle π−{d:g}", (angle_quats(ax, np.full(k, np.pi - d)),)))
@@ -346,6 +364,9 @@ class Spec:
     outputs: tuple = ("",)
     condition: str = ""
     extra: dict = field(default_factory=dict)
+    #: a second reference (its error is the second output): the unit-norm form evaluated
+    #: exactly at the given, not exactly unit, float quaternion -- the rounding error alone
+    ref2: Callable | None = None
 
 
 def c_euler(pattern, seq):
@@ -365,9 +386,11 @@ def specs(seqs):
              lambda q: [t / mpmath.fsum(s * s for s in M(q)) for t in conj(M(q))],
              lambda m, q: m.quat_inv(q), "symquat_quat_inv_n", ((4,),)),
         Spec("quat_rotate", cases_rotate, lambda q, v: rotate(M(q), M(v)),
-             lambda m, q, v: m.quat_rotate(q, v), "symquat_quat_rotate_n", ((3,),)),
+             lambda m, q, v: m.quat_rotate(q, v), "symquat_quat_rotate_n", ((3,),),
+             outputs=("", ROUNDING), ref2=lambda q, v: rotate_poly(M(q), M(v))),
         Spec("quat_to_matrix", lambda rng, n: cases_quats(rng, n), lambda q: sum(to_matrix(M(q)), []),
-             lambda m, q: m.quat_to_matrix(q), "symquat_quat_to_matrix_n", ((3, 3),)),
+             lambda m, q: m.quat_to_matrix(q), "symquat_quat_to_matrix_n", ((3, 3),),
+             outputs=("", ROUNDING), ref2=lambda q: to_matrix_poly(M(q))),
         Spec("matrix_to_quat", cases_matrix,
              lambda mat: from_matrix([M(row) for row in mat]),
              lambda m, mat: m.matrix_to_quat(mat), "symquat_matrix_to_quat_n", ((4,),), measure="sign"),
@@ -459,6 +482,8 @@ def evaluate(sp, fn, case):
     """Errors (one list per output) of ``fn`` on one case, or a reason string."""
     try:
         out = fn(*case.inputs)
+    except AttributeError as exc:  # the function is not (yet) in the module
+        return "not available" if "has no attribute" in str(exc) else f"AttributeError: {exc}"
     except Exception as exc:
         return f"{type(exc).__name__}: {exc}"
     if out is None:
@@ -475,6 +500,8 @@ def evaluate(sp, fn, case):
             errs[1].append(eg)
             continue
         x = outs[0][s]
+        if sp.ref2 is not None:
+            errs[1].append(err_ulp(x, case.refs2[s]))
         if sp.measure == "sign":
             errs[0].append(err_sign(x, ref))
         elif sp.measure == "angles":
@@ -566,6 +593,8 @@ def main(argv=None) -> int:
         cases = sp.cases(rng, args.n)
         for case in cases:
             case.refs = [sp.ref(*sample) for sample in zip(*case.inputs)]
+            if sp.ref2 is not None:
+                case.refs2 = [sp.ref2(*sample) for sample in zip(*case.inputs)]
         row = {"function": sp.name, "cases": {}, "candidates": {}}
         for cname in names:
             fn = candidates[cname].get(sp.name)
