@@ -37,6 +37,7 @@ __all__ = ['quat_mul',
            'axis_angle_to_quat',
            'quat_to_axis_angle',
            'euler_to_quat',
+           'quat_to_euler',
            'quat_to_complex_matrix']
 
 
@@ -170,8 +171,8 @@ def quat_mul(p, q, out=None):
 
     Notes
     -----
-    Generated from the catalog: eq9 (notebook 02_algebra);
-    source: FALLBACK: L*B by the algebra (eq9 not derived on this branch).
+    Generated from the catalog: eq9 (notebook 01_algebra);
+    source: derive("eq9").result.
     Total ops: 28.
     (p∘q)_0 = p_0 q_0 − p·q,  vec(p∘q) = p_0 q + q_0 p + p × q.
 
@@ -290,7 +291,7 @@ def quat_inv(q, out=None):
     Notes
     -----
     Generated from the catalog: eq13 (notebook 01_algebra);
-    source: FALLBACK: L.inverse() (eq13 not derived).
+    source: derive("eq13").result.
     Total ops: 15.
     q⁻¹ = q̄ / (q0² + q1² + q2² + q3²).
 
@@ -338,8 +339,8 @@ def quat_rotate(q, v, out=None):
 
     Notes
     -----
-    Generated from the catalog: eq18, eq10 (notebook 03_rotation);
-    source: FALLBACK: vec(Λ∘R∘Λ̄) by the algebra (eq18 not derived on this branch).
+    Generated from the catalog: eq18, eq10 (notebook 02_rotation);
+    source: derive("eq18").result, vector part, r0 = 0.
     Total ops: 30.
     printed as v' = v + q0 t + q×t, t = 2 q×v (q the vector part), proved equal to vec(q∘v∘q̄) for |q| = 1; for |q| ≠ 1 the result is not |q| v'.
 
@@ -397,8 +398,8 @@ def quat_to_matrix(q, out=None):
 
     Notes
     -----
-    Generated from the catalog: rotation-coordinates (notebook 03_rotation);
-    source: FALLBACK: columns vec(Λ∘i_k∘Λ̄) (quat-to-matrix not derived on this branch).
+    Generated from the catalog: quat-to-matrix (notebook 03_matrices);
+    source: derive("quat-to-matrix").result.
     Total ops: 25.
     diagonal 1 − 2(q_j² + q_k²): the lecture's 2(q0² + q_i²) − 1 with |q| = 1.
 
@@ -498,8 +499,8 @@ def matrix_to_quat(m, out=None):
 
     Notes
     -----
-    Generated from the catalog: eq29, eq30, quat-to-matrix (notebook 03_rotation);
-    source: solved from the entries of quat-to-matrix: 4 q_j q_k as combinations of the entries.
+    Generated from the catalog: eq29, eq30, quat-to-matrix (notebook 03_matrices);
+    source: symquat.rotation.matrix_to_quat_branches (eq29, eq30), each proved equal to the branch solved here from quat-to-matrix; sign chosen for q0 ≥ 0.
     Total ops: 33 per element (the selection 23 and the longest branch), 62 in all branches.
     branch k is taken where 4 q_k² (1 + tr m, 1 + 2 m_kk − tr m) is the largest: the square root is of a number ≥ 1 and no quotient is by a small number, so the result is exact at 180°; the sign makes q0 ≥ 0.
 
@@ -544,8 +545,8 @@ def axis_angle_to_quat(axis, angle, out=None):
 
     Notes
     -----
-    Generated from the catalog: trig-form, eq28 (notebook 03_rotation);
-    source: FALLBACK: cos(φ/2) + e sin(φ/2) (trig-form not derived on this branch).
+    Generated from the catalog: trig-form, eq28 (notebook 02_rotation);
+    source: derive("trig-form").result.
     Total ops: 6.
     axis must be a unit vector (it is not normalised).
 
@@ -590,7 +591,7 @@ def quat_to_axis_angle(q, out=None):
 
     Notes
     -----
-    Generated from the catalog: trig-form, eq28 (notebook 03_rotation);
+    Generated from the catalog: trig-form, eq28 (notebook 02_rotation);
     source: inverse of the trig form: φ/2 = atan2(|q|, |q0|), e = sign(q0) q/|q| (vector part q).
     Total ops: 18.
     no arccos: accurate at tiny angles; any |q| > 0 (only the direction matters); for a zero vector part (no turn) the axis is (1, 0, 0) and the angle 0.
@@ -1087,6 +1088,546 @@ def _euler_zyz_fixed_to_quat(angles, out, out_buf):
     out.reshape(len(out), 4)[...] = out_.T
 
 
+def _quat_to_euler_xyz(q, angles, angles_buf):
+    q0, q1, q2, q3 = q.T
+    angles_ = angles_buf[:, :len(angles)]
+    x0 = np.arctan2(q1 - q3, q0 - q2)
+    x1 = 2*x0
+    x2 = 2*q2
+    x3 = q0*x2
+    x4 = 2*q1
+    x5 = q3*x4
+    x6 = q0**2
+    x7 = q3**2
+    x8 = q1**2
+    x9 = q2**2
+    x10 = x6 + x7 + x8 + x9
+    x11 = 2*np.arctan2(np.sqrt(x10 + x3 + x5), np.sqrt(x10 - x3 - x5)) - 1.5707963267948966
+    x12 = np.less_equal(x11, -1.5707962267948967)
+    x13 = np.arctan2(q1 + q3, q0 + q2)
+    x14 = 2*x13
+    x15 = np.greater_equal(x11, 1.5707962267948967)
+    x16 = x6 - x9
+    angles_[0] = np.select([x12,x15,True], [np.select([np.greater(x0, 1.5707963267948966),np.less(x0, -1.5707963267948966),True], [x1 - 6.283185307179586,x1 + 6.283185307179586,x1], default=np.nan),np.select([np.greater(x13, 1.5707963267948966),np.less(x13, -1.5707963267948966),True], [x14 - 6.283185307179586,x14 + 6.283185307179586,x14], default=np.nan),np.arctan2(q0*x4 - q3*x2, x16 + x7 - x8)], default=np.nan)
+    angles_[1] = x11
+    angles_[2] = np.where(np.logical_or.reduce((x12,x15)), 0, np.arctan2(2*q0*q3 - q1*x2, x16 - x7 + x8))
+    angles.reshape(len(angles), 3)[...] = angles_.T
+
+
+def _quat_to_euler_xzy(q, angles, angles_buf):
+    q0, q1, q2, q3 = q.T
+    angles_ = angles_buf[:, :len(angles)]
+    x0 = np.arctan2(q1 + q2, q0 - q3)
+    x1 = 2*x0
+    x2 = 2*q1
+    x3 = q2*x2
+    x4 = 2*q3
+    x5 = q0*x4
+    x6 = q0**2
+    x7 = q2**2
+    x8 = q1**2
+    x9 = q3**2
+    x10 = x6 + x7 + x8 + x9
+    x11 = 2*np.arctan2(np.sqrt(x10 - x3 + x5), np.sqrt(x10 + x3 - x5)) - 1.5707963267948966
+    x12 = np.less_equal(x11, -1.5707962267948967)
+    x13 = np.arctan2(q1 - q2, q0 + q3)
+    x14 = 2*x13
+    x15 = np.greater_equal(x11, 1.5707962267948967)
+    x16 = x6 - x9
+    angles_[0] = np.select([x12,x15,True], [np.select([np.greater(x0, 1.5707963267948966),np.less(x0, -1.5707963267948966),True], [x1 - 6.283185307179586,x1 + 6.283185307179586,x1], default=np.nan),np.select([np.greater(x13, 1.5707963267948966),np.less(x13, -1.5707963267948966),True], [x14 - 6.283185307179586,x14 + 6.283185307179586,x14], default=np.nan),np.arctan2(q0*x2 + q2*x4, x16 + x7 - x8)], default=np.nan)
+    angles_[1] = x11
+    angles_[2] = np.where(np.logical_or.reduce((x12,x15)), 0, np.arctan2(2*q0*q2 + q3*x2, x16 - x7 + x8))
+    angles.reshape(len(angles), 3)[...] = angles_.T
+
+
+def _quat_to_euler_yxz(q, angles, angles_buf):
+    q0, q1, q2, q3 = q.T
+    angles_ = angles_buf[:, :len(angles)]
+    x0 = np.arctan2(q2 + q3, q0 - q1)
+    x1 = 2*x0
+    x2 = 2*q2
+    x3 = q3*x2
+    x4 = 2*q1
+    x5 = q0*x4
+    x6 = q0**2
+    x7 = q3**2
+    x8 = q2**2
+    x9 = q1**2
+    x10 = x6 + x7 + x8 + x9
+    x11 = 2*np.arctan2(np.sqrt(x10 - x3 + x5), np.sqrt(x10 + x3 - x5)) - 1.5707963267948966
+    x12 = np.less_equal(x11, -1.5707962267948967)
+    x13 = np.arctan2(q2 - q3, q0 + q1)
+    x14 = 2*x13
+    x15 = np.greater_equal(x11, 1.5707962267948967)
+    x16 = x6 - x9
+    angles_[0] = np.select([x12,x15,True], [np.select([np.greater(x0, 1.5707963267948966),np.less(x0, -1.5707963267948966),True], [x1 - 6.283185307179586,x1 + 6.283185307179586,x1], default=np.nan),np.select([np.greater(x13, 1.5707963267948966),np.less(x13, -1.5707963267948966),True], [x14 - 6.283185307179586,x14 + 6.283185307179586,x14], default=np.nan),np.arctan2(q0*x2 + q3*x4, x16 + x7 - x8)], default=np.nan)
+    angles_[1] = x11
+    angles_[2] = np.where(np.logical_or.reduce((x12,x15)), 0, np.arctan2(2*q0*q3 + q1*x2, x16 - x7 + x8))
+    angles.reshape(len(angles), 3)[...] = angles_.T
+
+
+def _quat_to_euler_yzx(q, angles, angles_buf):
+    q0, q1, q2, q3 = q.T
+    angles_ = angles_buf[:, :len(angles)]
+    x0 = np.arctan2(-q1 + q2, q0 - q3)
+    x1 = 2*x0
+    x2 = 2*q3
+    x3 = q0*x2
+    x4 = 2*q2
+    x5 = q1*x4
+    x6 = q0**2
+    x7 = q1**2
+    x8 = q2**2
+    x9 = q3**2
+    x10 = x6 + x7 + x8 + x9
+    x11 = 2*np.arctan2(np.sqrt(x10 + x3 + x5), np.sqrt(x10 - x3 - x5)) - 1.5707963267948966
+    x12 = np.less_equal(x11, -1.5707962267948967)
+    x13 = np.arctan2(q1 + q2, q0 + q3)
+    x14 = 2*x13
+    x15 = np.greater_equal(x11, 1.5707962267948967)
+    x16 = x6 - x9
+    angles_[0] = np.select([x12,x15,True], [np.select([np.greater(x0, 1.5707963267948966),np.less(x0, -1.5707963267948966),True], [x1 - 6.283185307179586,x1 + 6.283185307179586,x1], default=np.nan),np.select([np.greater(x13, 1.5707963267948966),np.less(x13, -1.5707963267948966),True], [x14 - 6.283185307179586,x14 + 6.283185307179586,x14], default=np.nan),np.arctan2(q0*x4 - q1*x2, x16 + x7 - x8)], default=np.nan)
+    angles_[1] = x11
+    angles_[2] = np.where(np.logical_or.reduce((x12,x15)), 0, np.arctan2(2*q0*q1 - q2*x2, x16 - x7 + x8))
+    angles.reshape(len(angles), 3)[...] = angles_.T
+
+
+def _quat_to_euler_zxy(q, angles, angles_buf):
+    q0, q1, q2, q3 = q.T
+    angles_ = angles_buf[:, :len(angles)]
+    x0 = np.arctan2(-q2 + q3, q0 - q1)
+    x1 = 2*x0
+    x2 = 2*q1
+    x3 = q0*x2
+    x4 = 2*q3
+    x5 = q2*x4
+    x6 = q0**2
+    x7 = q2**2
+    x8 = q3**2
+    x9 = q1**2
+    x10 = x6 + x7 + x8 + x9
+    x11 = 2*np.arctan2(np.sqrt(x10 + x3 + x5), np.sqrt(x10 - x3 - x5)) - 1.5707963267948966
+    x12 = np.less_equal(x11, -1.5707962267948967)
+    x13 = np.arctan2(q2 + q3, q0 + q1)
+    x14 = 2*x13
+    x15 = np.greater_equal(x11, 1.5707962267948967)
+    x16 = x6 - x9
+    angles_[0] = np.select([x12,x15,True], [np.select([np.greater(x0, 1.5707963267948966),np.less(x0, -1.5707963267948966),True], [x1 - 6.283185307179586,x1 + 6.283185307179586,x1], default=np.nan),np.select([np.greater(x13, 1.5707963267948966),np.less(x13, -1.5707963267948966),True], [x14 - 6.283185307179586,x14 + 6.283185307179586,x14], default=np.nan),np.arctan2(q0*x4 - q2*x2, x16 + x7 - x8)], default=np.nan)
+    angles_[1] = x11
+    angles_[2] = np.where(np.logical_or.reduce((x12,x15)), 0, np.arctan2(2*q0*q2 - q3*x2, x16 - x7 + x8))
+    angles.reshape(len(angles), 3)[...] = angles_.T
+
+
+def _quat_to_euler_zyx(q, angles, angles_buf):
+    q0, q1, q2, q3 = q.T
+    angles_ = angles_buf[:, :len(angles)]
+    x0 = np.arctan2(q1 + q3, q0 - q2)
+    x1 = 2*x0
+    x2 = 2*q3
+    x3 = q1*x2
+    x4 = 2*q2
+    x5 = q0*x4
+    x6 = q0**2
+    x7 = q1**2
+    x8 = q3**2
+    x9 = q2**2
+    x10 = x6 + x7 + x8 + x9
+    x11 = 2*np.arctan2(np.sqrt(x10 - x3 + x5), np.sqrt(x10 + x3 - x5)) - 1.5707963267948966
+    x12 = np.less_equal(x11, -1.5707962267948967)
+    x13 = np.arctan2(-q1 + q3, q0 + q2)
+    x14 = 2*x13
+    x15 = np.greater_equal(x11, 1.5707962267948967)
+    x16 = x6 - x9
+    angles_[0] = np.select([x12,x15,True], [np.select([np.greater(x0, 1.5707963267948966),np.less(x0, -1.5707963267948966),True], [x1 - 6.283185307179586,x1 + 6.283185307179586,x1], default=np.nan),np.select([np.greater(x13, 1.5707963267948966),np.less(x13, -1.5707963267948966),True], [x14 - 6.283185307179586,x14 + 6.283185307179586,x14], default=np.nan),np.arctan2(q0*x2 + q1*x4, x16 + x7 - x8)], default=np.nan)
+    angles_[1] = x11
+    angles_[2] = np.where(np.logical_or.reduce((x12,x15)), 0, np.arctan2(2*q0*q1 + q2*x2, x16 - x7 + x8))
+    angles.reshape(len(angles), 3)[...] = angles_.T
+
+
+def _quat_to_euler_xyx(q, angles, angles_buf):
+    q0, q1, q2, q3 = q.T
+    angles_ = angles_buf[:, :len(angles)]
+    x0 = np.arctan2(q1, q0)
+    x1 = 2*x0
+    x2 = np.arctan2(np.sqrt(q2**2 + q3**2), np.sqrt(q0**2 + q1**2))
+    x3 = np.less_equal(x2, 5e-08)
+    x4 = np.arctan2(q3, q2)
+    x5 = 2*x4
+    x6 = np.greater_equal(x2, 1.5707962767948966)
+    x7 = q0*q3
+    x8 = q0*q2
+    x9 = q1*q3
+    angles_[0] = np.select([x3,x6,True], [np.select([np.greater(x0, 1.5707963267948966),np.less(x0, -1.5707963267948966),True], [x1 - 6.283185307179586,x1 + 6.283185307179586,x1], default=np.nan),np.select([np.greater(x4, 1.5707963267948966),np.less(x4, -1.5707963267948966),True], [x5 - 6.283185307179586,x5 + 6.283185307179586,x5], default=np.nan),np.arctan2(q1*q2 + x7, x8 - x9)], default=np.nan)
+    angles_[1] = 2*x2
+    angles_[2] = np.where(np.logical_or.reduce((x3,x6)), 0, np.arctan2(q1*q2 - x7, x8 + x9))
+    angles.reshape(len(angles), 3)[...] = angles_.T
+
+
+def _quat_to_euler_xzx(q, angles, angles_buf):
+    q0, q1, q2, q3 = q.T
+    angles_ = angles_buf[:, :len(angles)]
+    x0 = np.arctan2(q1, q0)
+    x1 = 2*x0
+    x2 = np.arctan2(np.sqrt(q2**2 + q3**2), np.sqrt(q0**2 + q1**2))
+    x3 = np.less_equal(x2, 5e-08)
+    x4 = np.arctan2(-q2, q3)
+    x5 = 2*x4
+    x6 = np.greater_equal(x2, 1.5707962767948966)
+    x7 = q0*q2
+    x8 = q0*q3
+    x9 = q1*q2
+    angles_[0] = np.select([x3,x6,True], [np.select([np.greater(x0, 1.5707963267948966),np.less(x0, -1.5707963267948966),True], [x1 - 6.283185307179586,x1 + 6.283185307179586,x1], default=np.nan),np.select([np.greater(x4, 1.5707963267948966),np.less(x4, -1.5707963267948966),True], [x5 - 6.283185307179586,x5 + 6.283185307179586,x5], default=np.nan),np.arctan2(q1*q3 - x7, x8 + x9)], default=np.nan)
+    angles_[1] = 2*x2
+    angles_[2] = np.where(np.logical_or.reduce((x3,x6)), 0, np.arctan2(q1*q3 + x7, x8 - x9))
+    angles.reshape(len(angles), 3)[...] = angles_.T
+
+
+def _quat_to_euler_yxy(q, angles, angles_buf):
+    q0, q1, q2, q3 = q.T
+    angles_ = angles_buf[:, :len(angles)]
+    x0 = np.arctan2(q2, q0)
+    x1 = 2*x0
+    x2 = np.arctan2(np.sqrt(q1**2 + q3**2), np.sqrt(q0**2 + q2**2))
+    x3 = np.less_equal(x2, 5e-08)
+    x4 = np.arctan2(-q3, q1)
+    x5 = 2*x4
+    x6 = np.greater_equal(x2, 1.5707962767948966)
+    x7 = q0*q3
+    x8 = q0*q1
+    x9 = q2*q3
+    angles_[0] = np.select([x3,x6,True], [np.select([np.greater(x0, 1.5707963267948966),np.less(x0, -1.5707963267948966),True], [x1 - 6.283185307179586,x1 + 6.283185307179586,x1], default=np.nan),np.select([np.greater(x4, 1.5707963267948966),np.less(x4, -1.5707963267948966),True], [x5 - 6.283185307179586,x5 + 6.283185307179586,x5], default=np.nan),np.arctan2(q1*q2 - x7, x8 + x9)], default=np.nan)
+    angles_[1] = 2*x2
+    angles_[2] = np.where(np.logical_or.reduce((x3,x6)), 0, np.arctan2(q1*q2 + x7, x8 - x9))
+    angles.reshape(len(angles), 3)[...] = angles_.T
+
+
+def _quat_to_euler_yzy(q, angles, angles_buf):
+    q0, q1, q2, q3 = q.T
+    angles_ = angles_buf[:, :len(angles)]
+    x0 = np.arctan2(q2, q0)
+    x1 = 2*x0
+    x2 = np.arctan2(np.sqrt(q1**2 + q3**2), np.sqrt(q0**2 + q2**2))
+    x3 = np.less_equal(x2, 5e-08)
+    x4 = np.arctan2(q1, q3)
+    x5 = 2*x4
+    x6 = np.greater_equal(x2, 1.5707962767948966)
+    x7 = q0*q1
+    x8 = q0*q3
+    x9 = q1*q2
+    angles_[0] = np.select([x3,x6,True], [np.select([np.greater(x0, 1.5707963267948966),np.less(x0, -1.5707963267948966),True], [x1 - 6.283185307179586,x1 + 6.283185307179586,x1], default=np.nan),np.select([np.greater(x4, 1.5707963267948966),np.less(x4, -1.5707963267948966),True], [x5 - 6.283185307179586,x5 + 6.283185307179586,x5], default=np.nan),np.arctan2(q2*q3 + x7, x8 - x9)], default=np.nan)
+    angles_[1] = 2*x2
+    angles_[2] = np.where(np.logical_or.reduce((x3,x6)), 0, np.arctan2(q2*q3 - x7, x8 + x9))
+    angles.reshape(len(angles), 3)[...] = angles_.T
+
+
+def _quat_to_euler_zxz(q, angles, angles_buf):
+    q0, q1, q2, q3 = q.T
+    angles_ = angles_buf[:, :len(angles)]
+    x0 = np.arctan2(q3, q0)
+    x1 = 2*x0
+    x2 = np.arctan2(np.sqrt(q1**2 + q2**2), np.sqrt(q0**2 + q3**2))
+    x3 = np.less_equal(x2, 5e-08)
+    x4 = np.arctan2(q2, q1)
+    x5 = 2*x4
+    x6 = np.greater_equal(x2, 1.5707962767948966)
+    x7 = q0*q2
+    x8 = q0*q1
+    x9 = q2*q3
+    angles_[0] = np.select([x3,x6,True], [np.select([np.greater(x0, 1.5707963267948966),np.less(x0, -1.5707963267948966),True], [x1 - 6.283185307179586,x1 + 6.283185307179586,x1], default=np.nan),np.select([np.greater(x4, 1.5707963267948966),np.less(x4, -1.5707963267948966),True], [x5 - 6.283185307179586,x5 + 6.283185307179586,x5], default=np.nan),np.arctan2(q1*q3 + x7, x8 - x9)], default=np.nan)
+    angles_[1] = 2*x2
+    angles_[2] = np.where(np.logical_or.reduce((x3,x6)), 0, np.arctan2(q1*q3 - x7, x8 + x9))
+    angles.reshape(len(angles), 3)[...] = angles_.T
+
+
+def _quat_to_euler_zyz(q, angles, angles_buf):
+    q0, q1, q2, q3 = q.T
+    angles_ = angles_buf[:, :len(angles)]
+    x0 = np.arctan2(q3, q0)
+    x1 = 2*x0
+    x2 = np.arctan2(np.sqrt(q1**2 + q2**2), np.sqrt(q0**2 + q3**2))
+    x3 = np.less_equal(x2, 5e-08)
+    x4 = np.arctan2(-q1, q2)
+    x5 = 2*x4
+    x6 = np.greater_equal(x2, 1.5707962767948966)
+    x7 = q0*q1
+    x8 = q0*q2
+    x9 = q1*q3
+    angles_[0] = np.select([x3,x6,True], [np.select([np.greater(x0, 1.5707963267948966),np.less(x0, -1.5707963267948966),True], [x1 - 6.283185307179586,x1 + 6.283185307179586,x1], default=np.nan),np.select([np.greater(x4, 1.5707963267948966),np.less(x4, -1.5707963267948966),True], [x5 - 6.283185307179586,x5 + 6.283185307179586,x5], default=np.nan),np.arctan2(q2*q3 - x7, x8 + x9)], default=np.nan)
+    angles_[1] = 2*x2
+    angles_[2] = np.where(np.logical_or.reduce((x3,x6)), 0, np.arctan2(q2*q3 + x7, x8 - x9))
+    angles.reshape(len(angles), 3)[...] = angles_.T
+
+
+def _quat_to_euler_xyz_fixed(q, angles, angles_buf):
+    q0, q1, q2, q3 = q.T
+    angles_ = angles_buf[:, :len(angles)]
+    x0 = np.arctan2(q1 + q3, q0 - q2)
+    x1 = 2*x0
+    x2 = 2*q1
+    x3 = q3*x2
+    x4 = 2*q2
+    x5 = q0*x4
+    x6 = q0**2
+    x7 = q3**2
+    x8 = q1**2
+    x9 = q2**2
+    x10 = x6 + x7 + x8 + x9
+    x11 = 2*np.arctan2(np.sqrt(x10 - x3 + x5), np.sqrt(x10 + x3 - x5)) - 1.5707963267948966
+    x12 = np.less_equal(x11, -1.5707962267948967)
+    x13 = np.arctan2(q1 - q3, q0 + q2)
+    x14 = 2*x13
+    x15 = np.greater_equal(x11, 1.5707962267948967)
+    x16 = x6 - x9
+    angles_[0] = np.select([x12,x15,True], [np.select([np.greater(x0, 1.5707963267948966),np.less(x0, -1.5707963267948966),True], [x1 - 6.283185307179586,x1 + 6.283185307179586,x1], default=np.nan),np.select([np.greater(x13, 1.5707963267948966),np.less(x13, -1.5707963267948966),True], [x14 - 6.283185307179586,x14 + 6.283185307179586,x14], default=np.nan),np.arctan2(q0*x2 + q3*x4, x16 + x7 - x8)], default=np.nan)
+    angles_[1] = x11
+    angles_[2] = np.where(np.logical_or.reduce((x12,x15)), 0, np.arctan2(2*q0*q3 + q2*x2, x16 - x7 + x8))
+    angles.reshape(len(angles), 3)[...] = angles_.T
+
+
+def _quat_to_euler_xzy_fixed(q, angles, angles_buf):
+    q0, q1, q2, q3 = q.T
+    angles_ = angles_buf[:, :len(angles)]
+    x0 = np.arctan2(q1 - q2, q0 - q3)
+    x1 = 2*x0
+    x2 = 2*q3
+    x3 = q0*x2
+    x4 = 2*q1
+    x5 = q2*x4
+    x6 = q0**2
+    x7 = q2**2
+    x8 = q1**2
+    x9 = q3**2
+    x10 = x6 + x7 + x8 + x9
+    x11 = 2*np.arctan2(np.sqrt(x10 + x3 + x5), np.sqrt(x10 - x3 - x5)) - 1.5707963267948966
+    x12 = np.less_equal(x11, -1.5707962267948967)
+    x13 = np.arctan2(q1 + q2, q0 + q3)
+    x14 = 2*x13
+    x15 = np.greater_equal(x11, 1.5707962267948967)
+    x16 = x6 - x9
+    angles_[0] = np.select([x12,x15,True], [np.select([np.greater(x0, 1.5707963267948966),np.less(x0, -1.5707963267948966),True], [x1 - 6.283185307179586,x1 + 6.283185307179586,x1], default=np.nan),np.select([np.greater(x13, 1.5707963267948966),np.less(x13, -1.5707963267948966),True], [x14 - 6.283185307179586,x14 + 6.283185307179586,x14], default=np.nan),np.arctan2(q0*x4 - q2*x2, x16 + x7 - x8)], default=np.nan)
+    angles_[1] = x11
+    angles_[2] = np.where(np.logical_or.reduce((x12,x15)), 0, np.arctan2(2*q0*q2 - q1*x2, x16 - x7 + x8))
+    angles.reshape(len(angles), 3)[...] = angles_.T
+
+
+def _quat_to_euler_yxz_fixed(q, angles, angles_buf):
+    q0, q1, q2, q3 = q.T
+    angles_ = angles_buf[:, :len(angles)]
+    x0 = np.arctan2(q2 - q3, q0 - q1)
+    x1 = 2*x0
+    x2 = 2*q1
+    x3 = q0*x2
+    x4 = 2*q2
+    x5 = q3*x4
+    x6 = q0**2
+    x7 = q3**2
+    x8 = q2**2
+    x9 = q1**2
+    x10 = x6 + x7 + x8 + x9
+    x11 = 2*np.arctan2(np.sqrt(x10 + x3 + x5), np.sqrt(x10 - x3 - x5)) - 1.5707963267948966
+    x12 = np.less_equal(x11, -1.5707962267948967)
+    x13 = np.arctan2(q2 + q3, q0 + q1)
+    x14 = 2*x13
+    x15 = np.greater_equal(x11, 1.5707962267948967)
+    x16 = x6 - x9
+    angles_[0] = np.select([x12,x15,True], [np.select([np.greater(x0, 1.5707963267948966),np.less(x0, -1.5707963267948966),True], [x1 - 6.283185307179586,x1 + 6.283185307179586,x1], default=np.nan),np.select([np.greater(x13, 1.5707963267948966),np.less(x13, -1.5707963267948966),True], [x14 - 6.283185307179586,x14 + 6.283185307179586,x14], default=np.nan),np.arctan2(q0*x4 - q3*x2, x16 + x7 - x8)], default=np.nan)
+    angles_[1] = x11
+    angles_[2] = np.where(np.logical_or.reduce((x12,x15)), 0, np.arctan2(2*q0*q3 - q2*x2, x16 - x7 + x8))
+    angles.reshape(len(angles), 3)[...] = angles_.T
+
+
+def _quat_to_euler_yzx_fixed(q, angles, angles_buf):
+    q0, q1, q2, q3 = q.T
+    angles_ = angles_buf[:, :len(angles)]
+    x0 = np.arctan2(q1 + q2, q0 - q3)
+    x1 = 2*x0
+    x2 = 2*q2
+    x3 = q1*x2
+    x4 = 2*q3
+    x5 = q0*x4
+    x6 = q0**2
+    x7 = q1**2
+    x8 = q2**2
+    x9 = q3**2
+    x10 = x6 + x7 + x8 + x9
+    x11 = 2*np.arctan2(np.sqrt(x10 - x3 + x5), np.sqrt(x10 + x3 - x5)) - 1.5707963267948966
+    x12 = np.less_equal(x11, -1.5707962267948967)
+    x13 = np.arctan2(-q1 + q2, q0 + q3)
+    x14 = 2*x13
+    x15 = np.greater_equal(x11, 1.5707962267948967)
+    x16 = x6 - x9
+    angles_[0] = np.select([x12,x15,True], [np.select([np.greater(x0, 1.5707963267948966),np.less(x0, -1.5707963267948966),True], [x1 - 6.283185307179586,x1 + 6.283185307179586,x1], default=np.nan),np.select([np.greater(x13, 1.5707963267948966),np.less(x13, -1.5707963267948966),True], [x14 - 6.283185307179586,x14 + 6.283185307179586,x14], default=np.nan),np.arctan2(q0*x2 + q1*x4, x16 + x7 - x8)], default=np.nan)
+    angles_[1] = x11
+    angles_[2] = np.where(np.logical_or.reduce((x12,x15)), 0, np.arctan2(2*q0*q1 + q3*x2, x16 - x7 + x8))
+    angles.reshape(len(angles), 3)[...] = angles_.T
+
+
+def _quat_to_euler_zxy_fixed(q, angles, angles_buf):
+    q0, q1, q2, q3 = q.T
+    angles_ = angles_buf[:, :len(angles)]
+    x0 = np.arctan2(q2 + q3, q0 - q1)
+    x1 = 2*x0
+    x2 = 2*q3
+    x3 = q2*x2
+    x4 = 2*q1
+    x5 = q0*x4
+    x6 = q0**2
+    x7 = q2**2
+    x8 = q3**2
+    x9 = q1**2
+    x10 = x6 + x7 + x8 + x9
+    x11 = 2*np.arctan2(np.sqrt(x10 - x3 + x5), np.sqrt(x10 + x3 - x5)) - 1.5707963267948966
+    x12 = np.less_equal(x11, -1.5707962267948967)
+    x13 = np.arctan2(-q2 + q3, q0 + q1)
+    x14 = 2*x13
+    x15 = np.greater_equal(x11, 1.5707962267948967)
+    x16 = x6 - x9
+    angles_[0] = np.select([x12,x15,True], [np.select([np.greater(x0, 1.5707963267948966),np.less(x0, -1.5707963267948966),True], [x1 - 6.283185307179586,x1 + 6.283185307179586,x1], default=np.nan),np.select([np.greater(x13, 1.5707963267948966),np.less(x13, -1.5707963267948966),True], [x14 - 6.283185307179586,x14 + 6.283185307179586,x14], default=np.nan),np.arctan2(q0*x2 + q2*x4, x16 + x7 - x8)], default=np.nan)
+    angles_[1] = x11
+    angles_[2] = np.where(np.logical_or.reduce((x12,x15)), 0, np.arctan2(2*q0*q2 + q1*x2, x16 - x7 + x8))
+    angles.reshape(len(angles), 3)[...] = angles_.T
+
+
+def _quat_to_euler_zyx_fixed(q, angles, angles_buf):
+    q0, q1, q2, q3 = q.T
+    angles_ = angles_buf[:, :len(angles)]
+    x0 = np.arctan2(-q1 + q3, q0 - q2)
+    x1 = 2*x0
+    x2 = 2*q2
+    x3 = q0*x2
+    x4 = 2*q3
+    x5 = q1*x4
+    x6 = q0**2
+    x7 = q1**2
+    x8 = q3**2
+    x9 = q2**2
+    x10 = x6 + x7 + x8 + x9
+    x11 = 2*np.arctan2(np.sqrt(x10 + x3 + x5), np.sqrt(x10 - x3 - x5)) - 1.5707963267948966
+    x12 = np.less_equal(x11, -1.5707962267948967)
+    x13 = np.arctan2(q1 + q3, q0 + q2)
+    x14 = 2*x13
+    x15 = np.greater_equal(x11, 1.5707962267948967)
+    x16 = x6 - x9
+    angles_[0] = np.select([x12,x15,True], [np.select([np.greater(x0, 1.5707963267948966),np.less(x0, -1.5707963267948966),True], [x1 - 6.283185307179586,x1 + 6.283185307179586,x1], default=np.nan),np.select([np.greater(x13, 1.5707963267948966),np.less(x13, -1.5707963267948966),True], [x14 - 6.283185307179586,x14 + 6.283185307179586,x14], default=np.nan),np.arctan2(q0*x4 - q1*x2, x16 + x7 - x8)], default=np.nan)
+    angles_[1] = x11
+    angles_[2] = np.where(np.logical_or.reduce((x12,x15)), 0, np.arctan2(2*q0*q1 - q3*x2, x16 - x7 + x8))
+    angles.reshape(len(angles), 3)[...] = angles_.T
+
+
+def _quat_to_euler_xyx_fixed(q, angles, angles_buf):
+    q0, q1, q2, q3 = q.T
+    angles_ = angles_buf[:, :len(angles)]
+    x0 = np.arctan2(q1, q0)
+    x1 = 2*x0
+    x2 = np.arctan2(np.sqrt(q2**2 + q3**2), np.sqrt(q0**2 + q1**2))
+    x3 = np.less_equal(x2, 5e-08)
+    x4 = np.arctan2(-q3, q2)
+    x5 = 2*x4
+    x6 = np.greater_equal(x2, 1.5707962767948966)
+    x7 = q0*q3
+    x8 = q0*q2
+    x9 = q1*q3
+    angles_[0] = np.select([x3,x6,True], [np.select([np.greater(x0, 1.5707963267948966),np.less(x0, -1.5707963267948966),True], [x1 - 6.283185307179586,x1 + 6.283185307179586,x1], default=np.nan),np.select([np.greater(x4, 1.5707963267948966),np.less(x4, -1.5707963267948966),True], [x5 - 6.283185307179586,x5 + 6.283185307179586,x5], default=np.nan),np.arctan2(q1*q2 - x7, x8 + x9)], default=np.nan)
+    angles_[1] = 2*x2
+    angles_[2] = np.where(np.logical_or.reduce((x3,x6)), 0, np.arctan2(q1*q2 + x7, x8 - x9))
+    angles.reshape(len(angles), 3)[...] = angles_.T
+
+
+def _quat_to_euler_xzx_fixed(q, angles, angles_buf):
+    q0, q1, q2, q3 = q.T
+    angles_ = angles_buf[:, :len(angles)]
+    x0 = np.arctan2(q1, q0)
+    x1 = 2*x0
+    x2 = np.arctan2(np.sqrt(q2**2 + q3**2), np.sqrt(q0**2 + q1**2))
+    x3 = np.less_equal(x2, 5e-08)
+    x4 = np.arctan2(q2, q3)
+    x5 = 2*x4
+    x6 = np.greater_equal(x2, 1.5707962767948966)
+    x7 = q0*q2
+    x8 = q0*q3
+    x9 = q1*q2
+    angles_[0] = np.select([x3,x6,True], [np.select([np.greater(x0, 1.5707963267948966),np.less(x0, -1.5707963267948966),True], [x1 - 6.283185307179586,x1 + 6.283185307179586,x1], default=np.nan),np.select([np.greater(x4, 1.5707963267948966),np.less(x4, -1.5707963267948966),True], [x5 - 6.283185307179586,x5 + 6.283185307179586,x5], default=np.nan),np.arctan2(q1*q3 + x7, x8 - x9)], default=np.nan)
+    angles_[1] = 2*x2
+    angles_[2] = np.where(np.logical_or.reduce((x3,x6)), 0, np.arctan2(q1*q3 - x7, x8 + x9))
+    angles.reshape(len(angles), 3)[...] = angles_.T
+
+
+def _quat_to_euler_yxy_fixed(q, angles, angles_buf):
+    q0, q1, q2, q3 = q.T
+    angles_ = angles_buf[:, :len(angles)]
+    x0 = np.arctan2(q2, q0)
+    x1 = 2*x0
+    x2 = np.arctan2(np.sqrt(q1**2 + q3**2), np.sqrt(q0**2 + q2**2))
+    x3 = np.less_equal(x2, 5e-08)
+    x4 = np.arctan2(q3, q1)
+    x5 = 2*x4
+    x6 = np.greater_equal(x2, 1.5707962767948966)
+    x7 = q0*q3
+    x8 = q0*q1
+    x9 = q2*q3
+    angles_[0] = np.select([x3,x6,True], [np.select([np.greater(x0, 1.5707963267948966),np.less(x0, -1.5707963267948966),True], [x1 - 6.283185307179586,x1 + 6.283185307179586,x1], default=np.nan),np.select([np.greater(x4, 1.5707963267948966),np.less(x4, -1.5707963267948966),True], [x5 - 6.283185307179586,x5 + 6.283185307179586,x5], default=np.nan),np.arctan2(q1*q2 + x7, x8 - x9)], default=np.nan)
+    angles_[1] = 2*x2
+    angles_[2] = np.where(np.logical_or.reduce((x3,x6)), 0, np.arctan2(q1*q2 - x7, x8 + x9))
+    angles.reshape(len(angles), 3)[...] = angles_.T
+
+
+def _quat_to_euler_yzy_fixed(q, angles, angles_buf):
+    q0, q1, q2, q3 = q.T
+    angles_ = angles_buf[:, :len(angles)]
+    x0 = np.arctan2(q2, q0)
+    x1 = 2*x0
+    x2 = np.arctan2(np.sqrt(q1**2 + q3**2), np.sqrt(q0**2 + q2**2))
+    x3 = np.less_equal(x2, 5e-08)
+    x4 = np.arctan2(-q1, q3)
+    x5 = 2*x4
+    x6 = np.greater_equal(x2, 1.5707962767948966)
+    x7 = q0*q1
+    x8 = q0*q3
+    x9 = q1*q2
+    angles_[0] = np.select([x3,x6,True], [np.select([np.greater(x0, 1.5707963267948966),np.less(x0, -1.5707963267948966),True], [x1 - 6.283185307179586,x1 + 6.283185307179586,x1], default=np.nan),np.select([np.greater(x4, 1.5707963267948966),np.less(x4, -1.5707963267948966),True], [x5 - 6.283185307179586,x5 + 6.283185307179586,x5], default=np.nan),np.arctan2(q2*q3 - x7, x8 + x9)], default=np.nan)
+    angles_[1] = 2*x2
+    angles_[2] = np.where(np.logical_or.reduce((x3,x6)), 0, np.arctan2(q2*q3 + x7, x8 - x9))
+    angles.reshape(len(angles), 3)[...] = angles_.T
+
+
+def _quat_to_euler_zxz_fixed(q, angles, angles_buf):
+    q0, q1, q2, q3 = q.T
+    angles_ = angles_buf[:, :len(angles)]
+    x0 = np.arctan2(q3, q0)
+    x1 = 2*x0
+    x2 = np.arctan2(np.sqrt(q1**2 + q2**2), np.sqrt(q0**2 + q3**2))
+    x3 = np.less_equal(x2, 5e-08)
+    x4 = np.arctan2(-q2, q1)
+    x5 = 2*x4
+    x6 = np.greater_equal(x2, 1.5707962767948966)
+    x7 = q0*q2
+    x8 = q0*q1
+    x9 = q2*q3
+    angles_[0] = np.select([x3,x6,True], [np.select([np.greater(x0, 1.5707963267948966),np.less(x0, -1.5707963267948966),True], [x1 - 6.283185307179586,x1 + 6.283185307179586,x1], default=np.nan),np.select([np.greater(x4, 1.5707963267948966),np.less(x4, -1.5707963267948966),True], [x5 - 6.283185307179586,x5 + 6.283185307179586,x5], default=np.nan),np.arctan2(q1*q3 - x7, x8 + x9)], default=np.nan)
+    angles_[1] = 2*x2
+    angles_[2] = np.where(np.logical_or.reduce((x3,x6)), 0, np.arctan2(q1*q3 + x7, x8 - x9))
+    angles.reshape(len(angles), 3)[...] = angles_.T
+
+
+def _quat_to_euler_zyz_fixed(q, angles, angles_buf):
+    q0, q1, q2, q3 = q.T
+    angles_ = angles_buf[:, :len(angles)]
+    x0 = np.arctan2(q3, q0)
+    x1 = 2*x0
+    x2 = np.arctan2(np.sqrt(q1**2 + q2**2), np.sqrt(q0**2 + q3**2))
+    x3 = np.less_equal(x2, 5e-08)
+    x4 = np.arctan2(q1, q2)
+    x5 = 2*x4
+    x6 = np.greater_equal(x2, 1.5707962767948966)
+    x7 = q0*q1
+    x8 = q0*q2
+    x9 = q1*q3
+    angles_[0] = np.select([x3,x6,True], [np.select([np.greater(x0, 1.5707963267948966),np.less(x0, -1.5707963267948966),True], [x1 - 6.283185307179586,x1 + 6.283185307179586,x1], default=np.nan),np.select([np.greater(x4, 1.5707963267948966),np.less(x4, -1.5707963267948966),True], [x5 - 6.283185307179586,x5 + 6.283185307179586,x5], default=np.nan),np.arctan2(q2*q3 + x7, x8 - x9)], default=np.nan)
+    angles_[1] = 2*x2
+    angles_[2] = np.where(np.logical_or.reduce((x3,x6)), 0, np.arctan2(q2*q3 - x7, x8 + x9))
+    angles.reshape(len(angles), 3)[...] = angles_.T
+
+
 def _quat_to_complex_matrix(q, out, out_buf):
     q0, q1, q2, q3 = q.T
     out_ = out_buf[:, :len(out)]
@@ -1216,3 +1757,91 @@ def euler_to_quat(angles, seq, out=None):
     """
     kernel = _sequence(seq, _EULER_TO_QUAT, 'euler_to_quat')
     return _run(kernel, 'euler_to_quat', ((angles, 'angles', 'angles'), ), (('quat', _F64), ), out)
+
+
+_QUAT_TO_EULER = {
+    'XYZ': _quat_to_euler_xyz,
+    'XZY': _quat_to_euler_xzy,
+    'YXZ': _quat_to_euler_yxz,
+    'YZX': _quat_to_euler_yzx,
+    'ZXY': _quat_to_euler_zxy,
+    'ZYX': _quat_to_euler_zyx,
+    'XYX': _quat_to_euler_xyx,
+    'XZX': _quat_to_euler_xzx,
+    'YXY': _quat_to_euler_yxy,
+    'YZY': _quat_to_euler_yzy,
+    'ZXZ': _quat_to_euler_zxz,
+    'ZYZ': _quat_to_euler_zyz,
+    'xyz': _quat_to_euler_xyz_fixed,
+    'xzy': _quat_to_euler_xzy_fixed,
+    'yxz': _quat_to_euler_yxz_fixed,
+    'yzx': _quat_to_euler_yzx_fixed,
+    'zxy': _quat_to_euler_zxy_fixed,
+    'zyx': _quat_to_euler_zyx_fixed,
+    'xyx': _quat_to_euler_xyx_fixed,
+    'xzx': _quat_to_euler_xzx_fixed,
+    'yxy': _quat_to_euler_yxy_fixed,
+    'yzy': _quat_to_euler_yzy_fixed,
+    'zxz': _quat_to_euler_zxz_fixed,
+    'zyz': _quat_to_euler_zyz_fixed,
+}
+
+
+def quat_to_euler(q, seq, out=None):
+    """The three angles of ``seq`` whose turns give the rotation of ``q``.
+
+    Parameters
+    ----------
+    q : array_like, shape (..., 4)
+        A quaternion (λ0, λ1, λ2, λ3), scalar first.
+    seq : str
+        One of the twelve sequences: upper case (``'ZXZ'``, ``'XYZ'``, …) for turns about
+        the turned axes (the lecture's convention, SciPy's intrinsic), lower case for the fixed
+        axes (SciPy's extrinsic).
+    out : ndarray, optional
+        Where to write the result (its shape and dtype exactly).
+
+    Returns
+    -------
+    angles : ndarray, shape (..., 3), float64
+        Three angles in radians, in the order of the sequence.
+
+    Notes
+    -----
+    Generated from the catalog: eq34, zxz-explicit (notebook 04_angles);
+    source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
+    Total ops per sequence:
+
+    - ``XYZ``: 60
+    - ``XZY``: 60
+    - ``YXZ``: 60
+    - ``YZX``: 60
+    - ``ZXY``: 60
+    - ``ZYX``: 60
+    - ``XYX``: 43
+    - ``XZX``: 44
+    - ``YXY``: 44
+    - ``YZY``: 43
+    - ``ZXZ``: 43
+    - ``ZYZ``: 44
+    - ``xyz``: 60
+    - ``xzy``: 60
+    - ``yxz``: 60
+    - ``yzx``: 60
+    - ``zxy``: 60
+    - ``zyx``: 60
+    - ``xyx``: 44
+    - ``xzx``: 43
+    - ``yxy``: 43
+    - ``yzy``: 44
+    - ``zxz``: 44
+    - ``zyz``: 43
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> np.round(quat_to_euler([0.5, 0.5, 0.5, 0.5], 'ZXZ'), 12) + 0.0
+    array([1.57079633, 1.57079633, 0.        ])
+    """
+    kernel = _sequence(seq, _QUAT_TO_EULER, 'quat_to_euler')
+    return _run(kernel, 'quat_to_euler', ((q, 'q', 'quat'), ), (('angles', _F64), ), out, quiet=True)

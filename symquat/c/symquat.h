@@ -22,7 +22,7 @@ extern "C" {
 #endif
 
 /* quat_mul: The product p∘q (Hamilton: i1∘i2 = i3).
- * Catalog: eq9 (notebook 02_algebra); source: FALLBACK: L*B by the algebra (eq9 not derived on this branch).
+ * Catalog: eq9 (notebook 01_algebra); source: derive("eq9").result.
  * Total ops: 28.
  * Arrays: p[4], q[4] -> out[4] per element.
  * (p∘q)_0 = p_0 q_0 − p·q,  vec(p∘q) = p_0 q + q_0 p + p × q.
@@ -49,7 +49,7 @@ void symquat_quat_norm(const double *q, double *out);
 void symquat_quat_norm_n(size_t n, const double *q, double *out);
 
 /* quat_inv: The inverse q⁻¹ = q̄ / |q| (inf/nan for q = 0, as a division by zero).
- * Catalog: eq13 (notebook 01_algebra); source: FALLBACK: L.inverse() (eq13 not derived).
+ * Catalog: eq13 (notebook 01_algebra); source: derive("eq13").result.
  * Total ops: 15.
  * Arrays: q[4] -> out[4] per element.
  * q⁻¹ = q̄ / (q0² + q1² + q2² + q3²).
@@ -58,7 +58,7 @@ void symquat_quat_inv(const double *q, double *out);
 void symquat_quat_inv_n(size_t n, const double *q, double *out);
 
 /* quat_rotate: The rotated vector v' = vec(q∘v∘q̄) of a unit quaternion q (active view).
- * Catalog: eq18, eq10 (notebook 03_rotation); source: FALLBACK: vec(Λ∘R∘Λ̄) by the algebra (eq18 not derived on this branch).
+ * Catalog: eq18, eq10 (notebook 02_rotation); source: derive("eq18").result, vector part, r0 = 0.
  * Total ops: 30.
  * Arrays: q[4], v[3] -> out[3] per element.
  * printed as v' = v + q0 t + q×t, t = 2 q×v (q the vector part), proved equal to vec(q∘v∘q̄) for |q| = 1; for |q| ≠ 1 the result is not |q| v'.
@@ -67,7 +67,7 @@ void symquat_quat_rotate(const double *q, const double *v, double *out);
 void symquat_quat_rotate_n(size_t n, const double *q, const double *v, double *out);
 
 /* quat_to_matrix: The rotation matrix A of v ↦ q∘v∘q̄ (v' = A v) for a unit quaternion q.
- * Catalog: rotation-coordinates (notebook 03_rotation); source: FALLBACK: columns vec(Λ∘i_k∘Λ̄) (quat-to-matrix not derived on this branch).
+ * Catalog: quat-to-matrix (notebook 03_matrices); source: derive("quat-to-matrix").result.
  * Total ops: 25.
  * Arrays: q[4] -> out[9] per element.
  * diagonal 1 − 2(q_j² + q_k²): the lecture's 2(q0² + q_i²) − 1 with |q| = 1.
@@ -76,7 +76,7 @@ void symquat_quat_to_matrix(const double *q, double *out);
 void symquat_quat_to_matrix_n(size_t n, const double *q, double *out);
 
 /* matrix_to_quat: The unit quaternion q of a rotation matrix m (v' = m v), with q0 ≥ 0.
- * Catalog: eq29, eq30, quat-to-matrix (notebook 03_rotation); source: solved from the entries of quat-to-matrix: 4 q_j q_k as combinations of the entries.
+ * Catalog: eq29, eq30, quat-to-matrix (notebook 03_matrices); source: symquat.rotation.matrix_to_quat_branches (eq29, eq30), each proved equal to the branch solved here from quat-to-matrix; sign chosen for q0 ≥ 0.
  * Total ops: 33 (selection 23 + longest branch; 62 in all branches).
  * Arrays: m[9] -> out[4] per element.
  * branch k is taken where 4 q_k² (1 + tr m, 1 + 2 m_kk − tr m) is the largest: the square root is of a number ≥ 1 and no quotient is by a small number, so the result is exact at 180°; the sign makes q0 ≥ 0.
@@ -85,7 +85,7 @@ void symquat_matrix_to_quat(const double *m, double *out);
 void symquat_matrix_to_quat_n(size_t n, const double *m, double *out);
 
 /* axis_angle_to_quat: The quaternion cos(φ/2) + e sin(φ/2) of a turn by φ about the unit axis e.
- * Catalog: trig-form, eq28 (notebook 03_rotation); source: FALLBACK: cos(φ/2) + e sin(φ/2) (trig-form not derived on this branch).
+ * Catalog: trig-form, eq28 (notebook 02_rotation); source: derive("trig-form").result.
  * Total ops: 6.
  * Arrays: axis[3], angle[1] -> out[4] per element.
  * axis must be a unit vector (it is not normalised).
@@ -94,7 +94,7 @@ void symquat_axis_angle_to_quat(const double *axis, const double *angle, double 
 void symquat_axis_angle_to_quat_n(size_t n, const double *axis, const double *angle, double *out);
 
 /* quat_to_axis_angle: The unit axis e and the angle φ ∈ [0, π] with q ∝ ±(cos(φ/2) + e sin(φ/2)).
- * Catalog: trig-form, eq28 (notebook 03_rotation); source: inverse of the trig form: φ/2 = atan2(|q|, |q0|), e = sign(q0) q/|q| (vector part q).
+ * Catalog: trig-form, eq28 (notebook 02_rotation); source: inverse of the trig form: φ/2 = atan2(|q|, |q0|), e = sign(q0) q/|q| (vector part q).
  * Total ops: 18.
  * Arrays: q[4] -> axis[3], angle[1] per element.
  * no arccos: accurate at tiny angles; any |q| > 0 (only the direction matters); for a zero vector part (no turn) the axis is (1, 0, 0) and the angle 0.
@@ -293,6 +293,222 @@ void symquat_euler_zxz_fixed_to_quat_n(size_t n, const double *angles, double *o
  */
 void symquat_euler_zyz_fixed_to_quat(const double *angles, double *out);
 void symquat_euler_zyz_fixed_to_quat_n(size_t n, const double *angles, double *out);
+
+/* quat_to_euler_xyz: The angles of the X-Y-Z turns about the turned axes (intrinsic) that give the rotation of q.
+ * Catalog: eq34, xyz-explicit (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
+ * Total ops: 60.
+ * Arrays: q[4] -> angles[3] per element.
+ * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
+ */
+void symquat_quat_to_euler_xyz(const double *q, double *angles);
+void symquat_quat_to_euler_xyz_n(size_t n, const double *q, double *angles);
+
+/* quat_to_euler_xzy: The angles of the X-Z-Y turns about the turned axes (intrinsic) that give the rotation of q.
+ * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
+ * Total ops: 60.
+ * Arrays: q[4] -> angles[3] per element.
+ * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
+ */
+void symquat_quat_to_euler_xzy(const double *q, double *angles);
+void symquat_quat_to_euler_xzy_n(size_t n, const double *q, double *angles);
+
+/* quat_to_euler_yxz: The angles of the Y-X-Z turns about the turned axes (intrinsic) that give the rotation of q.
+ * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
+ * Total ops: 60.
+ * Arrays: q[4] -> angles[3] per element.
+ * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
+ */
+void symquat_quat_to_euler_yxz(const double *q, double *angles);
+void symquat_quat_to_euler_yxz_n(size_t n, const double *q, double *angles);
+
+/* quat_to_euler_yzx: The angles of the Y-Z-X turns about the turned axes (intrinsic) that give the rotation of q.
+ * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
+ * Total ops: 60.
+ * Arrays: q[4] -> angles[3] per element.
+ * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
+ */
+void symquat_quat_to_euler_yzx(const double *q, double *angles);
+void symquat_quat_to_euler_yzx_n(size_t n, const double *q, double *angles);
+
+/* quat_to_euler_zxy: The angles of the Z-X-Y turns about the turned axes (intrinsic) that give the rotation of q.
+ * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
+ * Total ops: 60.
+ * Arrays: q[4] -> angles[3] per element.
+ * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
+ */
+void symquat_quat_to_euler_zxy(const double *q, double *angles);
+void symquat_quat_to_euler_zxy_n(size_t n, const double *q, double *angles);
+
+/* quat_to_euler_zyx: The angles of the Z-Y-X turns about the turned axes (intrinsic) that give the rotation of q.
+ * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
+ * Total ops: 60.
+ * Arrays: q[4] -> angles[3] per element.
+ * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
+ */
+void symquat_quat_to_euler_zyx(const double *q, double *angles);
+void symquat_quat_to_euler_zyx_n(size_t n, const double *q, double *angles);
+
+/* quat_to_euler_xyx: The angles of the X-Y-X turns about the turned axes (intrinsic) that give the rotation of q.
+ * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
+ * Total ops: 43.
+ * Arrays: q[4] -> angles[3] per element.
+ * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
+ */
+void symquat_quat_to_euler_xyx(const double *q, double *angles);
+void symquat_quat_to_euler_xyx_n(size_t n, const double *q, double *angles);
+
+/* quat_to_euler_xzx: The angles of the X-Z-X turns about the turned axes (intrinsic) that give the rotation of q.
+ * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
+ * Total ops: 44.
+ * Arrays: q[4] -> angles[3] per element.
+ * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
+ */
+void symquat_quat_to_euler_xzx(const double *q, double *angles);
+void symquat_quat_to_euler_xzx_n(size_t n, const double *q, double *angles);
+
+/* quat_to_euler_yxy: The angles of the Y-X-Y turns about the turned axes (intrinsic) that give the rotation of q.
+ * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
+ * Total ops: 44.
+ * Arrays: q[4] -> angles[3] per element.
+ * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
+ */
+void symquat_quat_to_euler_yxy(const double *q, double *angles);
+void symquat_quat_to_euler_yxy_n(size_t n, const double *q, double *angles);
+
+/* quat_to_euler_yzy: The angles of the Y-Z-Y turns about the turned axes (intrinsic) that give the rotation of q.
+ * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
+ * Total ops: 43.
+ * Arrays: q[4] -> angles[3] per element.
+ * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
+ */
+void symquat_quat_to_euler_yzy(const double *q, double *angles);
+void symquat_quat_to_euler_yzy_n(size_t n, const double *q, double *angles);
+
+/* quat_to_euler_zxz: The angles of the Z-X-Z turns about the turned axes (intrinsic) that give the rotation of q.
+ * Catalog: eq34, zxz-explicit (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
+ * Total ops: 43.
+ * Arrays: q[4] -> angles[3] per element.
+ * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
+ */
+void symquat_quat_to_euler_zxz(const double *q, double *angles);
+void symquat_quat_to_euler_zxz_n(size_t n, const double *q, double *angles);
+
+/* quat_to_euler_zyz: The angles of the Z-Y-Z turns about the turned axes (intrinsic) that give the rotation of q.
+ * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
+ * Total ops: 44.
+ * Arrays: q[4] -> angles[3] per element.
+ * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
+ */
+void symquat_quat_to_euler_zyz(const double *q, double *angles);
+void symquat_quat_to_euler_zyz_n(size_t n, const double *q, double *angles);
+
+/* quat_to_euler_xyz_fixed: The angles of the X-Y-Z turns about the fixed axes (extrinsic) that give the rotation of q.
+ * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
+ * Total ops: 60.
+ * Arrays: q[4] -> angles[3] per element.
+ * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
+ */
+void symquat_quat_to_euler_xyz_fixed(const double *q, double *angles);
+void symquat_quat_to_euler_xyz_fixed_n(size_t n, const double *q, double *angles);
+
+/* quat_to_euler_xzy_fixed: The angles of the X-Z-Y turns about the fixed axes (extrinsic) that give the rotation of q.
+ * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
+ * Total ops: 60.
+ * Arrays: q[4] -> angles[3] per element.
+ * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
+ */
+void symquat_quat_to_euler_xzy_fixed(const double *q, double *angles);
+void symquat_quat_to_euler_xzy_fixed_n(size_t n, const double *q, double *angles);
+
+/* quat_to_euler_yxz_fixed: The angles of the Y-X-Z turns about the fixed axes (extrinsic) that give the rotation of q.
+ * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
+ * Total ops: 60.
+ * Arrays: q[4] -> angles[3] per element.
+ * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
+ */
+void symquat_quat_to_euler_yxz_fixed(const double *q, double *angles);
+void symquat_quat_to_euler_yxz_fixed_n(size_t n, const double *q, double *angles);
+
+/* quat_to_euler_yzx_fixed: The angles of the Y-Z-X turns about the fixed axes (extrinsic) that give the rotation of q.
+ * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
+ * Total ops: 60.
+ * Arrays: q[4] -> angles[3] per element.
+ * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
+ */
+void symquat_quat_to_euler_yzx_fixed(const double *q, double *angles);
+void symquat_quat_to_euler_yzx_fixed_n(size_t n, const double *q, double *angles);
+
+/* quat_to_euler_zxy_fixed: The angles of the Z-X-Y turns about the fixed axes (extrinsic) that give the rotation of q.
+ * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
+ * Total ops: 60.
+ * Arrays: q[4] -> angles[3] per element.
+ * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
+ */
+void symquat_quat_to_euler_zxy_fixed(const double *q, double *angles);
+void symquat_quat_to_euler_zxy_fixed_n(size_t n, const double *q, double *angles);
+
+/* quat_to_euler_zyx_fixed: The angles of the Z-Y-X turns about the fixed axes (extrinsic) that give the rotation of q.
+ * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
+ * Total ops: 60.
+ * Arrays: q[4] -> angles[3] per element.
+ * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
+ */
+void symquat_quat_to_euler_zyx_fixed(const double *q, double *angles);
+void symquat_quat_to_euler_zyx_fixed_n(size_t n, const double *q, double *angles);
+
+/* quat_to_euler_xyx_fixed: The angles of the X-Y-X turns about the fixed axes (extrinsic) that give the rotation of q.
+ * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
+ * Total ops: 44.
+ * Arrays: q[4] -> angles[3] per element.
+ * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
+ */
+void symquat_quat_to_euler_xyx_fixed(const double *q, double *angles);
+void symquat_quat_to_euler_xyx_fixed_n(size_t n, const double *q, double *angles);
+
+/* quat_to_euler_xzx_fixed: The angles of the X-Z-X turns about the fixed axes (extrinsic) that give the rotation of q.
+ * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
+ * Total ops: 43.
+ * Arrays: q[4] -> angles[3] per element.
+ * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
+ */
+void symquat_quat_to_euler_xzx_fixed(const double *q, double *angles);
+void symquat_quat_to_euler_xzx_fixed_n(size_t n, const double *q, double *angles);
+
+/* quat_to_euler_yxy_fixed: The angles of the Y-X-Y turns about the fixed axes (extrinsic) that give the rotation of q.
+ * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
+ * Total ops: 43.
+ * Arrays: q[4] -> angles[3] per element.
+ * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
+ */
+void symquat_quat_to_euler_yxy_fixed(const double *q, double *angles);
+void symquat_quat_to_euler_yxy_fixed_n(size_t n, const double *q, double *angles);
+
+/* quat_to_euler_yzy_fixed: The angles of the Y-Z-Y turns about the fixed axes (extrinsic) that give the rotation of q.
+ * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
+ * Total ops: 44.
+ * Arrays: q[4] -> angles[3] per element.
+ * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
+ */
+void symquat_quat_to_euler_yzy_fixed(const double *q, double *angles);
+void symquat_quat_to_euler_yzy_fixed_n(size_t n, const double *q, double *angles);
+
+/* quat_to_euler_zxz_fixed: The angles of the Z-X-Z turns about the fixed axes (extrinsic) that give the rotation of q.
+ * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
+ * Total ops: 44.
+ * Arrays: q[4] -> angles[3] per element.
+ * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
+ */
+void symquat_quat_to_euler_zxz_fixed(const double *q, double *angles);
+void symquat_quat_to_euler_zxz_fixed_n(size_t n, const double *q, double *angles);
+
+/* quat_to_euler_zyz_fixed: The angles of the Z-Y-Z turns about the fixed axes (extrinsic) that give the rotation of q.
+ * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
+ * Total ops: 43.
+ * Arrays: q[4] -> angles[3] per element.
+ * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
+ */
+void symquat_quat_to_euler_zyz_fixed(const double *q, double *angles);
+void symquat_quat_to_euler_zyz_fixed_n(size_t n, const double *q, double *angles);
 
 #ifdef __cplusplus
 }

@@ -63,6 +63,9 @@ class NumpyPrinter(NumPyPrinter):
     def _print_Half(self, expr):
         return literal(expr)
 
+    def _print_Float(self, expr):
+        return literal(expr)
+
     def _print_copysign(self, expr):
         return "np.copysign({}, {})".format(*(self._print(a) for a in expr.args))
 
@@ -86,6 +89,9 @@ class CPrinter(C99CodePrinter):
         return literal(expr)
 
     def _print_Half(self, expr):
+        return literal(expr)
+
+    def _print_Float(self, expr):
         return literal(expr)
 
     def _print_Integer(self, expr):

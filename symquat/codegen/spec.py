@@ -207,7 +207,7 @@ def _algebra_functions():
     out.append(Function(
         "quat_mul", "The product p∘q (Hamilton: i1∘i2 = i3).",
         (p, q), (Output("out", "quat", tuple(sympy.expand(c).xreplace(on_pq) for c in comps)),),
-        ("eq9",), "02_algebra", src,
+        ("eq9",), "01_algebra", src,
         notes=(r"(p∘q)_0 = p_0 q_0 − p·q,  vec(p∘q) = p_0 q + q_0 p + p × q",),
     ))
 
@@ -287,7 +287,7 @@ def _rotation_functions():
     out.append(Function(
         "quat_rotate", "The rotated vector v' = vec(q∘v∘q̄) of a unit quaternion q (active view).",
         (qa, va), (Output("out", "vec", tuple(c.xreplace(code) for c in rprime)),),
-        ("eq18", "eq10"), "03_rotation", src,
+        ("eq18", "eq10"), "02_rotation", src,
         notes=("printed as v' = v + q0 t + q×t, t = 2 q×v (q the vector part), proved equal to "
                "vec(q∘v∘q̄) for |q| = 1; for |q| ≠ 1 the result is not |q| v'",),
         pre=tuple((T[k], 2 * qa.symbols[k + 1]) for k in range(3)),
@@ -317,7 +317,7 @@ def _rotation_functions():
     out.append(Function(
         "quat_to_matrix", "The rotation matrix A of v ↦ q∘v∘q̄ (v' = A v) for a unit quaternion q.",
         (qa,), (Output("out", "mat", tuple(a.xreplace(on_q) for a in scaled)),),
-        ids, "03_rotation", src,
+        ids, "03_matrices", src,
         notes=("diagonal 1 − 2(q_j² + q_k²): the lecture's 2(q0² + q_i²) − 1 with |q| = 1",),
         pre=tuple((T[k], 2 * qa.symbols[k + 1]) for k in range(3)),
     ))
@@ -359,6 +359,25 @@ def _matrix_to_quat(A, L, unit):
         return sol[0] + sum(s * e for s, e in zip(sol[1:], ma.symbols))
 
     four = {(i, j): combination(4 * L[i] * L[j]) for i in range(4) for j in range(i, 4)}
+    # the library's branches and the catalog's eq29/eq30, when present, in the code's symbols
+    theirs = squares = None
+    src = "solved here from the entries of quat-to-matrix: 4 q_j q_k as combinations of the entries"
+    try:
+        from symquat.rotation import matrix_to_quat_branches
+
+        theirs = [tuple(b) for b in matrix_to_quat_branches(a)]
+        src = ("symquat.rotation.matrix_to_quat_branches (eq29, eq30), each proved equal to the "
+               "branch solved here from quat-to-matrix; sign chosen for q0 ≥ 0")
+    except ImportError:
+        pass
+    d29, d30 = _derived("eq29"), _derived("eq30")
+    if d29 is not None and d30 is not None:
+        from symquat.symbols import Amat
+
+        on_m = dict(zip(Amat, ma.symbols))
+        r29 = d29.result.rhs if isinstance(d29.result, sympy.Eq) else d29.result
+        r30 = [r.rhs if isinstance(r, sympy.Eq) else r for r in d30.result]
+        squares = [sympy.sympify(r).xreplace(on_m) for r in [r29, *r30]]
     assert len(monos) == len(four)
     selectors, cases = [], []
     for k in range(4):
@@ -375,14 +394,20 @@ def _matrix_to_quat(A, L, unit):
         prove([sympy.numer(sympy.together(g - l)) for g, l in zip(generic, L)], [0] * 4, [unit],
               what=f"matrix → quaternion branch {k}")
         prove([sympy.expand(dk.xreplace(on_A))], [4 * L[k] ** 2], [unit], what=f"selector {k}")
+        if theirs is not None:
+            # the library's branch (positive root) is this one with σ = +sqrt(4λk²)
+            prove([sympy.numer(sympy.together(c.xreplace({s: sqrt(dk)}) - t))
+                   for c, t in zip(with_s, theirs[k])], [0] * 4,
+                  what=f"branch {k} = symquat.rotation.matrix_to_quat_branches()[{k}]")
+        if squares is not None:
+            prove([dk], [4 * squares[k]], what=f"selector {k} = 4 × (eq29, eq30)[{k}]")
         comps = [c.xreplace({s: sigma}) for c in with_s]
         cases.append(tuple(comps))
     return Function(
         "matrix_to_quat",
         "The unit quaternion q of a rotation matrix m (v' = m v), with q0 ≥ 0.",
         (ma,), (Output("out", "quat", None),),
-        ("eq29", "eq30", "quat-to-matrix"), "03_rotation",
-        "solved from the entries of quat-to-matrix: 4 q_j q_k as combinations of the entries",
+        ("eq29", "eq30", "quat-to-matrix"), "03_matrices", src,
         notes=("branch k is taken where 4 q_k² (1 + tr m, 1 + 2 m_kk − tr m) is the largest: "
                "the square root is of a number ≥ 1 and no quotient is by a small number, so the "
                "result is exact at 180°; the sign makes q0 ≥ 0",),
@@ -410,7 +435,7 @@ def _axis_angle_functions():
     out.append(Function(
         "axis_angle_to_quat", "The quaternion cos(φ/2) + e sin(φ/2) of a turn by φ about the unit axis e.",
         (ea, ang), (Output("out", "quat", tuple(sympy.sympify(c).xreplace(on) for c in comps)),),
-        ("trig-form", "eq28"), "03_rotation", src,
+        ("trig-form", "eq28"), "02_rotation", src,
         notes=("axis must be a unit vector (it is not normalised)",),
     ))
 
@@ -428,7 +453,7 @@ def _axis_angle_functions():
         "quat_to_axis_angle",
         "The unit axis e and the angle φ ∈ [0, π] with q ∝ ±(cos(φ/2) + e sin(φ/2)).",
         (qa,), (Output("axis", "vec", axis), Output("angle", "scalar", (angle,))),
-        ("trig-form", "eq28"), "03_rotation",
+        ("trig-form", "eq28"), "02_rotation",
         "inverse of the trig form: φ/2 = atan2(|q|, |q0|), e = sign(q0) q/|q| (vector part q)",
         notes=("no arccos: accurate at tiny angles; any |q| > 0 (only the direction matters); "
                "for a zero vector part (no turn) the axis is (1, 0, 0) and the angle 0",),
@@ -464,7 +489,79 @@ def _euler_functions():
                 ("eq31", "eq32", "eq33", "eq34") + (("zxz-explicit",) if s == "ZXZ" else ("xyz-explicit",) if s == "XYZ" else ()),
                 "04_angles", src, family="euler_to_quat", seq=s,
             ))
-    return to_quat
+    return to_quat + _euler_inverse_functions()
+
+
+#: a middle angle this close (radians) to a gimbal-lock value counts as gimbal lock, as in
+#: :func:`symquat.euler.to_euler` (its ``gimbal_tol``)
+GIMBAL_TOL = 1e-7
+
+
+def _euler_inverse_functions():
+    """quat → angles for every sequence: :func:`symquat.euler.to_euler` of a symbolic quaternion,
+    with the gimbal-lock branches of its numeric path (the third angle 0)."""
+    try:
+        from symquat.euler import from_euler, to_euler
+    except ImportError:
+        return []
+    from sympy import pi
+
+    S = _lecture_symbols()
+    L = S.L
+    qa = _quat_arg("q")
+    on_q = dict(zip(L, qa.symbols))
+    a = Symbol("alpha", real=True)
+    tol = sympy.Float(GIMBAL_TOL)
+    out = []
+    for case in ("upper", "lower"):
+        for seq in SEQUENCES:
+            s = seq if case == "upper" else seq.lower()
+            regular = [sympy.sympify(e) for e in to_euler(L, s)]
+            beta = regular[1]
+            locks = (0, pi) if seq[0] == seq[2] else (-pi / 2, pi / 2)
+            firsts = []
+            for lock in locks:
+                # at lock only the first angle is free: Λ(α) = from_euler([α, lock, 0]) =
+                # cos(α/2) C + sin(α/2) S with C = Λ(0), S = Λ(π), ⟨C, S⟩ = 0, |C| = |S|, so
+                # α/2 = atan2(⟨S, λ⟩, ⟨C, λ⟩) (the projection: least squares near the lock)
+                Q = from_euler([a, lock, 0], s)
+                C = [sympy.nsimplify(c.subs(a, 0)) for c in Q]
+                Sv = [sympy.nsimplify(c.subs(a, pi)) for c in Q]
+                prove(list(Q), [sympy.cos(a / 2) * c + sympy.sin(a / 2) * v for c, v in zip(C, Sv)],
+                      strategy="trig", what=f"{s} at gimbal lock is linear in cos(α/2), sin(α/2)")
+                assert sympy.expand(sum(c * v for c, v in zip(C, Sv))) == 0
+                assert sympy.expand(sum(c * c - v * v for c, v in zip(C, Sv))) == 0
+                k = max(abs(c) for c in C)
+                y = sum((v / k) * l for v, l in zip(Sv, L))
+                x = sum((c / k) * l for c, l in zip(C, L))
+                total = 2 * atan2(y, x)
+                # into [−π, π], as the library does
+                firsts.append(sympy.Piecewise((total - 2 * pi, total > pi), (total + 2 * pi, total < -pi),
+                                              (total, True)))
+            low = beta <= locks[0] + tol
+            high = beta >= locks[1] - tol
+            angles = (
+                sympy.Piecewise((firsts[0], low), (firsts[1], high), (regular[0], True)),
+                beta,
+                sympy.Piecewise((0, low), (0, high), (regular[2], True)),
+            )
+            # π and its multiples as doubles: constants, not operations of the code
+            angles = tuple(sympy.sympify(e).xreplace({pi: sympy.Float(pi, 20)}) for e in angles)
+            tag = seq.lower() + ("" if case == "upper" else "_fixed")
+            what = ("turns about the turned axes (intrinsic)" if case == "upper"
+                    else "turns about the fixed axes (extrinsic)")
+            out.append(Function(
+                f"quat_to_euler_{tag}", f"The angles of the {seq[0]}-{seq[1]}-{seq[2]} {what} that give the rotation of q.",
+                (qa,), (Output("angles", "angles", tuple(e.xreplace(on_q) for e in angles)),),
+                ("eq34",) + (("zxz-explicit",) if s == "ZXZ" else ("xyz-explicit",) if s == "XYZ" else ()),
+                "04_angles", "symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler",
+                notes=(f"any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle "
+                       f"in {'[0, π]' if seq[0] == seq[2] else '[−π/2, π/2]'}; gimbal lock (the middle angle "
+                       f"within {GIMBAL_TOL:g} of {'0 or π' if seq[0] == seq[2] else '±π/2'}): the third "
+                       f"angle is 0, the first carries the whole turn (as symquat.euler.to_euler)",),
+                family="quat_to_euler", seq=s,
+            ))
+    return out
 
 
 def _euler_fallback(angles, s):
