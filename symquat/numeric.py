@@ -1091,156 +1091,150 @@ def _euler_zyz_fixed_to_quat(angles, out, out_buf):
 def _quat_to_euler_xyz(q, angles, angles_buf):
     q0, q1, q2, q3 = q.T
     angles_ = angles_buf[:, :len(angles)]
-    x0 = np.arctan2(q1 - q3, q0 - q2)
-    x1 = 2*x0
-    x2 = 2*q2
-    x3 = q0*x2
-    x4 = 2*q1
-    x5 = q3*x4
-    x6 = q0**2
-    x7 = q3**2
-    x8 = q1**2
-    x9 = q2**2
-    x10 = x6 + x7 + x8 + x9
-    x11 = 2*np.arctan2(np.sqrt(x10 + x3 + x5), np.sqrt(x10 - x3 - x5)) - 1.5707963267948966
-    x12 = np.less_equal(x11, -1.5707962267948967)
-    x13 = np.arctan2(q1 + q3, q0 + q2)
-    x14 = 2*x13
-    x15 = np.greater_equal(x11, 1.5707962267948967)
-    x16 = x6 - x9
-    angles_[0] = np.select([x12,x15,True], [np.select([np.greater(x0, 1.5707963267948966),np.less(x0, -1.5707963267948966),True], [x1 - 6.283185307179586,x1 + 6.283185307179586,x1], default=np.nan),np.select([np.greater(x13, 1.5707963267948966),np.less(x13, -1.5707963267948966),True], [x14 - 6.283185307179586,x14 + 6.283185307179586,x14], default=np.nan),np.arctan2(q0*x4 - q3*x2, x16 + x7 - x8)], default=np.nan)
-    angles_[1] = x11
-    angles_[2] = np.where(np.logical_or.reduce((x12,x15)), 0, np.arctan2(2*q0*q3 - q1*x2, x16 - x7 + x8))
+    x0 = q1 - q3
+    x1 = q0 - q2
+    x2 = np.arctan2(x0, x1)
+    x3 = 2*x2
+    x4 = q0 + q2
+    x5 = q1 + q3
+    x6 = 2*np.arctan2(np.sqrt(x4**2 + x5**2), np.sqrt(x0**2 + x1**2)) - 1.5707963267948966
+    x7 = np.less_equal(x6, -1.5707962267948967)
+    x8 = np.arctan2(x5, x4)
+    x9 = 2*x8
+    x10 = np.greater_equal(x6, 1.5707962267948967)
+    x11 = 2*q0
+    x12 = 2*q2
+    x13 = q3**2
+    x14 = q1**2
+    x15 = q0**2 - q2**2
+    angles_[0] = np.select([x7,x10,True], [np.select([np.greater(x2, 1.5707963267948966),np.less(x2, -1.5707963267948966),True], [x3 - 6.283185307179586,x3 + 6.283185307179586,x3], default=np.nan),np.select([np.greater(x8, 1.5707963267948966),np.less(x8, -1.5707963267948966),True], [x9 - 6.283185307179586,x9 + 6.283185307179586,x9], default=np.nan),np.arctan2(q1*x11 - q3*x12, x13 - x14 + x15)], default=np.nan)
+    angles_[1] = x6
+    angles_[2] = np.where(np.logical_or.reduce((x10,x7)), 0, np.arctan2(-q1*x12 + q3*x11, -x13 + x14 + x15))
     angles.reshape(len(angles), 3)[...] = angles_.T
 
 
 def _quat_to_euler_xzy(q, angles, angles_buf):
     q0, q1, q2, q3 = q.T
     angles_ = angles_buf[:, :len(angles)]
-    x0 = np.arctan2(q1 + q2, q0 - q3)
-    x1 = 2*x0
-    x2 = 2*q1
-    x3 = q2*x2
-    x4 = 2*q3
-    x5 = q0*x4
-    x6 = q0**2
-    x7 = q2**2
-    x8 = q1**2
-    x9 = q3**2
-    x10 = x6 + x7 + x8 + x9
-    x11 = 2*np.arctan2(np.sqrt(x10 - x3 + x5), np.sqrt(x10 + x3 - x5)) - 1.5707963267948966
-    x12 = np.less_equal(x11, -1.5707962267948967)
-    x13 = np.arctan2(q1 - q2, q0 + q3)
-    x14 = 2*x13
-    x15 = np.greater_equal(x11, 1.5707962267948967)
-    x16 = x6 - x9
-    angles_[0] = np.select([x12,x15,True], [np.select([np.greater(x0, 1.5707963267948966),np.less(x0, -1.5707963267948966),True], [x1 - 6.283185307179586,x1 + 6.283185307179586,x1], default=np.nan),np.select([np.greater(x13, 1.5707963267948966),np.less(x13, -1.5707963267948966),True], [x14 - 6.283185307179586,x14 + 6.283185307179586,x14], default=np.nan),np.arctan2(q0*x2 + q2*x4, x16 + x7 - x8)], default=np.nan)
-    angles_[1] = x11
-    angles_[2] = np.where(np.logical_or.reduce((x12,x15)), 0, np.arctan2(2*q0*q2 + q3*x2, x16 - x7 + x8))
+    x0 = q1 + q2
+    x1 = q0 - q3
+    x2 = np.arctan2(x0, x1)
+    x3 = 2*x2
+    x4 = q0 + q3
+    x5 = q1 - q2
+    x6 = 2*np.arctan2(np.sqrt(x4**2 + x5**2), np.sqrt(x0**2 + x1**2)) - 1.5707963267948966
+    x7 = np.less_equal(x6, -1.5707962267948967)
+    x8 = np.arctan2(x5, x4)
+    x9 = 2*x8
+    x10 = np.greater_equal(x6, 1.5707962267948967)
+    x11 = 2*q0
+    x12 = 2*q3
+    x13 = q2**2
+    x14 = q1**2
+    x15 = q0**2 - q3**2
+    angles_[0] = np.select([x7,x10,True], [np.select([np.greater(x2, 1.5707963267948966),np.less(x2, -1.5707963267948966),True], [x3 - 6.283185307179586,x3 + 6.283185307179586,x3], default=np.nan),np.select([np.greater(x8, 1.5707963267948966),np.less(x8, -1.5707963267948966),True], [x9 - 6.283185307179586,x9 + 6.283185307179586,x9], default=np.nan),np.arctan2(q1*x11 + q2*x12, x13 - x14 + x15)], default=np.nan)
+    angles_[1] = x6
+    angles_[2] = np.where(np.logical_or.reduce((x10,x7)), 0, np.arctan2(q1*x12 + q2*x11, -x13 + x14 + x15))
     angles.reshape(len(angles), 3)[...] = angles_.T
 
 
 def _quat_to_euler_yxz(q, angles, angles_buf):
     q0, q1, q2, q3 = q.T
     angles_ = angles_buf[:, :len(angles)]
-    x0 = np.arctan2(q2 + q3, q0 - q1)
-    x1 = 2*x0
-    x2 = 2*q2
-    x3 = q3*x2
-    x4 = 2*q1
-    x5 = q0*x4
-    x6 = q0**2
-    x7 = q3**2
-    x8 = q2**2
-    x9 = q1**2
-    x10 = x6 + x7 + x8 + x9
-    x11 = 2*np.arctan2(np.sqrt(x10 - x3 + x5), np.sqrt(x10 + x3 - x5)) - 1.5707963267948966
-    x12 = np.less_equal(x11, -1.5707962267948967)
-    x13 = np.arctan2(q2 - q3, q0 + q1)
-    x14 = 2*x13
-    x15 = np.greater_equal(x11, 1.5707962267948967)
-    x16 = x6 - x9
-    angles_[0] = np.select([x12,x15,True], [np.select([np.greater(x0, 1.5707963267948966),np.less(x0, -1.5707963267948966),True], [x1 - 6.283185307179586,x1 + 6.283185307179586,x1], default=np.nan),np.select([np.greater(x13, 1.5707963267948966),np.less(x13, -1.5707963267948966),True], [x14 - 6.283185307179586,x14 + 6.283185307179586,x14], default=np.nan),np.arctan2(q0*x2 + q3*x4, x16 + x7 - x8)], default=np.nan)
-    angles_[1] = x11
-    angles_[2] = np.where(np.logical_or.reduce((x12,x15)), 0, np.arctan2(2*q0*q3 + q1*x2, x16 - x7 + x8))
+    x0 = q2 + q3
+    x1 = q0 - q1
+    x2 = np.arctan2(x0, x1)
+    x3 = 2*x2
+    x4 = q0 + q1
+    x5 = q2 - q3
+    x6 = 2*np.arctan2(np.sqrt(x4**2 + x5**2), np.sqrt(x0**2 + x1**2)) - 1.5707963267948966
+    x7 = np.less_equal(x6, -1.5707962267948967)
+    x8 = np.arctan2(x5, x4)
+    x9 = 2*x8
+    x10 = np.greater_equal(x6, 1.5707962267948967)
+    x11 = 2*q0
+    x12 = 2*q1
+    x13 = q3**2
+    x14 = q2**2
+    x15 = q0**2 - q1**2
+    angles_[0] = np.select([x7,x10,True], [np.select([np.greater(x2, 1.5707963267948966),np.less(x2, -1.5707963267948966),True], [x3 - 6.283185307179586,x3 + 6.283185307179586,x3], default=np.nan),np.select([np.greater(x8, 1.5707963267948966),np.less(x8, -1.5707963267948966),True], [x9 - 6.283185307179586,x9 + 6.283185307179586,x9], default=np.nan),np.arctan2(q2*x11 + q3*x12, x13 - x14 + x15)], default=np.nan)
+    angles_[1] = x6
+    angles_[2] = np.where(np.logical_or.reduce((x10,x7)), 0, np.arctan2(q2*x12 + q3*x11, -x13 + x14 + x15))
     angles.reshape(len(angles), 3)[...] = angles_.T
 
 
 def _quat_to_euler_yzx(q, angles, angles_buf):
     q0, q1, q2, q3 = q.T
     angles_ = angles_buf[:, :len(angles)]
-    x0 = np.arctan2(-q1 + q2, q0 - q3)
-    x1 = 2*x0
-    x2 = 2*q3
-    x3 = q0*x2
-    x4 = 2*q2
-    x5 = q1*x4
-    x6 = q0**2
-    x7 = q1**2
-    x8 = q2**2
-    x9 = q3**2
-    x10 = x6 + x7 + x8 + x9
-    x11 = 2*np.arctan2(np.sqrt(x10 + x3 + x5), np.sqrt(x10 - x3 - x5)) - 1.5707963267948966
-    x12 = np.less_equal(x11, -1.5707962267948967)
-    x13 = np.arctan2(q1 + q2, q0 + q3)
-    x14 = 2*x13
-    x15 = np.greater_equal(x11, 1.5707962267948967)
-    x16 = x6 - x9
-    angles_[0] = np.select([x12,x15,True], [np.select([np.greater(x0, 1.5707963267948966),np.less(x0, -1.5707963267948966),True], [x1 - 6.283185307179586,x1 + 6.283185307179586,x1], default=np.nan),np.select([np.greater(x13, 1.5707963267948966),np.less(x13, -1.5707963267948966),True], [x14 - 6.283185307179586,x14 + 6.283185307179586,x14], default=np.nan),np.arctan2(q0*x4 - q1*x2, x16 + x7 - x8)], default=np.nan)
-    angles_[1] = x11
-    angles_[2] = np.where(np.logical_or.reduce((x12,x15)), 0, np.arctan2(2*q0*q1 - q2*x2, x16 - x7 + x8))
+    x0 = q1 - q2
+    x1 = q0 - q3
+    x2 = np.arctan2(-x0, x1)
+    x3 = 2*x2
+    x4 = q0 + q3
+    x5 = q1 + q2
+    x6 = 2*np.arctan2(np.sqrt(x4**2 + x5**2), np.sqrt(x0**2 + x1**2)) - 1.5707963267948966
+    x7 = np.less_equal(x6, -1.5707962267948967)
+    x8 = np.arctan2(x5, x4)
+    x9 = 2*x8
+    x10 = np.greater_equal(x6, 1.5707962267948967)
+    x11 = 2*q0
+    x12 = 2*q3
+    x13 = q1**2
+    x14 = q2**2
+    x15 = q0**2 - q3**2
+    angles_[0] = np.select([x7,x10,True], [np.select([np.greater(x2, 1.5707963267948966),np.less(x2, -1.5707963267948966),True], [x3 - 6.283185307179586,x3 + 6.283185307179586,x3], default=np.nan),np.select([np.greater(x8, 1.5707963267948966),np.less(x8, -1.5707963267948966),True], [x9 - 6.283185307179586,x9 + 6.283185307179586,x9], default=np.nan),np.arctan2(-q1*x12 + q2*x11, x13 - x14 + x15)], default=np.nan)
+    angles_[1] = x6
+    angles_[2] = np.where(np.logical_or.reduce((x10,x7)), 0, np.arctan2(q1*x11 - q2*x12, -x13 + x14 + x15))
     angles.reshape(len(angles), 3)[...] = angles_.T
 
 
 def _quat_to_euler_zxy(q, angles, angles_buf):
     q0, q1, q2, q3 = q.T
     angles_ = angles_buf[:, :len(angles)]
-    x0 = np.arctan2(-q2 + q3, q0 - q1)
-    x1 = 2*x0
-    x2 = 2*q1
-    x3 = q0*x2
-    x4 = 2*q3
-    x5 = q2*x4
-    x6 = q0**2
-    x7 = q2**2
-    x8 = q3**2
-    x9 = q1**2
-    x10 = x6 + x7 + x8 + x9
-    x11 = 2*np.arctan2(np.sqrt(x10 + x3 + x5), np.sqrt(x10 - x3 - x5)) - 1.5707963267948966
-    x12 = np.less_equal(x11, -1.5707962267948967)
-    x13 = np.arctan2(q2 + q3, q0 + q1)
-    x14 = 2*x13
-    x15 = np.greater_equal(x11, 1.5707962267948967)
-    x16 = x6 - x9
-    angles_[0] = np.select([x12,x15,True], [np.select([np.greater(x0, 1.5707963267948966),np.less(x0, -1.5707963267948966),True], [x1 - 6.283185307179586,x1 + 6.283185307179586,x1], default=np.nan),np.select([np.greater(x13, 1.5707963267948966),np.less(x13, -1.5707963267948966),True], [x14 - 6.283185307179586,x14 + 6.283185307179586,x14], default=np.nan),np.arctan2(q0*x4 - q2*x2, x16 + x7 - x8)], default=np.nan)
-    angles_[1] = x11
-    angles_[2] = np.where(np.logical_or.reduce((x12,x15)), 0, np.arctan2(2*q0*q2 - q3*x2, x16 - x7 + x8))
+    x0 = q2 - q3
+    x1 = q0 - q1
+    x2 = np.arctan2(-x0, x1)
+    x3 = 2*x2
+    x4 = q0 + q1
+    x5 = q2 + q3
+    x6 = 2*np.arctan2(np.sqrt(x4**2 + x5**2), np.sqrt(x0**2 + x1**2)) - 1.5707963267948966
+    x7 = np.less_equal(x6, -1.5707962267948967)
+    x8 = np.arctan2(x5, x4)
+    x9 = 2*x8
+    x10 = np.greater_equal(x6, 1.5707962267948967)
+    x11 = 2*q0
+    x12 = 2*q1
+    x13 = q2**2
+    x14 = q3**2
+    x15 = q0**2 - q1**2
+    angles_[0] = np.select([x7,x10,True], [np.select([np.greater(x2, 1.5707963267948966),np.less(x2, -1.5707963267948966),True], [x3 - 6.283185307179586,x3 + 6.283185307179586,x3], default=np.nan),np.select([np.greater(x8, 1.5707963267948966),np.less(x8, -1.5707963267948966),True], [x9 - 6.283185307179586,x9 + 6.283185307179586,x9], default=np.nan),np.arctan2(-q2*x12 + q3*x11, x13 - x14 + x15)], default=np.nan)
+    angles_[1] = x6
+    angles_[2] = np.where(np.logical_or.reduce((x10,x7)), 0, np.arctan2(q2*x11 - q3*x12, -x13 + x14 + x15))
     angles.reshape(len(angles), 3)[...] = angles_.T
 
 
 def _quat_to_euler_zyx(q, angles, angles_buf):
     q0, q1, q2, q3 = q.T
     angles_ = angles_buf[:, :len(angles)]
-    x0 = np.arctan2(q1 + q3, q0 - q2)
-    x1 = 2*x0
-    x2 = 2*q3
-    x3 = q1*x2
-    x4 = 2*q2
-    x5 = q0*x4
-    x6 = q0**2
-    x7 = q1**2
-    x8 = q3**2
-    x9 = q2**2
-    x10 = x6 + x7 + x8 + x9
-    x11 = 2*np.arctan2(np.sqrt(x10 - x3 + x5), np.sqrt(x10 + x3 - x5)) - 1.5707963267948966
-    x12 = np.less_equal(x11, -1.5707962267948967)
-    x13 = np.arctan2(-q1 + q3, q0 + q2)
-    x14 = 2*x13
-    x15 = np.greater_equal(x11, 1.5707962267948967)
-    x16 = x6 - x9
-    angles_[0] = np.select([x12,x15,True], [np.select([np.greater(x0, 1.5707963267948966),np.less(x0, -1.5707963267948966),True], [x1 - 6.283185307179586,x1 + 6.283185307179586,x1], default=np.nan),np.select([np.greater(x13, 1.5707963267948966),np.less(x13, -1.5707963267948966),True], [x14 - 6.283185307179586,x14 + 6.283185307179586,x14], default=np.nan),np.arctan2(q0*x2 + q1*x4, x16 + x7 - x8)], default=np.nan)
-    angles_[1] = x11
-    angles_[2] = np.where(np.logical_or.reduce((x12,x15)), 0, np.arctan2(2*q0*q1 + q2*x2, x16 - x7 + x8))
+    x0 = q1 + q3
+    x1 = q0 - q2
+    x2 = np.arctan2(x0, x1)
+    x3 = 2*x2
+    x4 = q0 + q2
+    x5 = -q1 + q3
+    x6 = 2*np.arctan2(np.sqrt(x4**2 + x5**2), np.sqrt(x0**2 + x1**2)) - 1.5707963267948966
+    x7 = np.less_equal(x6, -1.5707962267948967)
+    x8 = np.arctan2(x5, x4)
+    x9 = 2*x8
+    x10 = np.greater_equal(x6, 1.5707962267948967)
+    x11 = 2*q0
+    x12 = 2*q2
+    x13 = q1**2
+    x14 = q3**2
+    x15 = q0**2 - q2**2
+    angles_[0] = np.select([x7,x10,True], [np.select([np.greater(x2, 1.5707963267948966),np.less(x2, -1.5707963267948966),True], [x3 - 6.283185307179586,x3 + 6.283185307179586,x3], default=np.nan),np.select([np.greater(x8, 1.5707963267948966),np.less(x8, -1.5707963267948966),True], [x9 - 6.283185307179586,x9 + 6.283185307179586,x9], default=np.nan),np.arctan2(q1*x12 + q3*x11, x13 - x14 + x15)], default=np.nan)
+    angles_[1] = x6
+    angles_[2] = np.where(np.logical_or.reduce((x10,x7)), 0, np.arctan2(q1*x11 + q3*x12, -x13 + x14 + x15))
     angles.reshape(len(angles), 3)[...] = angles_.T
 
 
@@ -1361,156 +1355,150 @@ def _quat_to_euler_zyz(q, angles, angles_buf):
 def _quat_to_euler_xyz_fixed(q, angles, angles_buf):
     q0, q1, q2, q3 = q.T
     angles_ = angles_buf[:, :len(angles)]
-    x0 = np.arctan2(q1 + q3, q0 - q2)
-    x1 = 2*x0
-    x2 = 2*q1
-    x3 = q3*x2
-    x4 = 2*q2
-    x5 = q0*x4
-    x6 = q0**2
-    x7 = q3**2
-    x8 = q1**2
-    x9 = q2**2
-    x10 = x6 + x7 + x8 + x9
-    x11 = 2*np.arctan2(np.sqrt(x10 - x3 + x5), np.sqrt(x10 + x3 - x5)) - 1.5707963267948966
-    x12 = np.less_equal(x11, -1.5707962267948967)
-    x13 = np.arctan2(q1 - q3, q0 + q2)
-    x14 = 2*x13
-    x15 = np.greater_equal(x11, 1.5707962267948967)
-    x16 = x6 - x9
-    angles_[0] = np.select([x12,x15,True], [np.select([np.greater(x0, 1.5707963267948966),np.less(x0, -1.5707963267948966),True], [x1 - 6.283185307179586,x1 + 6.283185307179586,x1], default=np.nan),np.select([np.greater(x13, 1.5707963267948966),np.less(x13, -1.5707963267948966),True], [x14 - 6.283185307179586,x14 + 6.283185307179586,x14], default=np.nan),np.arctan2(q0*x2 + q3*x4, x16 + x7 - x8)], default=np.nan)
-    angles_[1] = x11
-    angles_[2] = np.where(np.logical_or.reduce((x12,x15)), 0, np.arctan2(2*q0*q3 + q2*x2, x16 - x7 + x8))
+    x0 = q1 + q3
+    x1 = q0 - q2
+    x2 = np.arctan2(x0, x1)
+    x3 = 2*x2
+    x4 = q0 + q2
+    x5 = q1 - q3
+    x6 = 2*np.arctan2(np.sqrt(x4**2 + x5**2), np.sqrt(x0**2 + x1**2)) - 1.5707963267948966
+    x7 = np.less_equal(x6, -1.5707962267948967)
+    x8 = np.arctan2(x5, x4)
+    x9 = 2*x8
+    x10 = np.greater_equal(x6, 1.5707962267948967)
+    x11 = 2*q0
+    x12 = 2*q2
+    x13 = q3**2
+    x14 = q1**2
+    x15 = q0**2 - q2**2
+    angles_[0] = np.select([x7,x10,True], [np.select([np.greater(x2, 1.5707963267948966),np.less(x2, -1.5707963267948966),True], [x3 - 6.283185307179586,x3 + 6.283185307179586,x3], default=np.nan),np.select([np.greater(x8, 1.5707963267948966),np.less(x8, -1.5707963267948966),True], [x9 - 6.283185307179586,x9 + 6.283185307179586,x9], default=np.nan),np.arctan2(q1*x11 + q3*x12, x13 - x14 + x15)], default=np.nan)
+    angles_[1] = x6
+    angles_[2] = np.where(np.logical_or.reduce((x10,x7)), 0, np.arctan2(q1*x12 + q3*x11, -x13 + x14 + x15))
     angles.reshape(len(angles), 3)[...] = angles_.T
 
 
 def _quat_to_euler_xzy_fixed(q, angles, angles_buf):
     q0, q1, q2, q3 = q.T
     angles_ = angles_buf[:, :len(angles)]
-    x0 = np.arctan2(q1 - q2, q0 - q3)
-    x1 = 2*x0
-    x2 = 2*q3
-    x3 = q0*x2
-    x4 = 2*q1
-    x5 = q2*x4
-    x6 = q0**2
-    x7 = q2**2
-    x8 = q1**2
-    x9 = q3**2
-    x10 = x6 + x7 + x8 + x9
-    x11 = 2*np.arctan2(np.sqrt(x10 + x3 + x5), np.sqrt(x10 - x3 - x5)) - 1.5707963267948966
-    x12 = np.less_equal(x11, -1.5707962267948967)
-    x13 = np.arctan2(q1 + q2, q0 + q3)
-    x14 = 2*x13
-    x15 = np.greater_equal(x11, 1.5707962267948967)
-    x16 = x6 - x9
-    angles_[0] = np.select([x12,x15,True], [np.select([np.greater(x0, 1.5707963267948966),np.less(x0, -1.5707963267948966),True], [x1 - 6.283185307179586,x1 + 6.283185307179586,x1], default=np.nan),np.select([np.greater(x13, 1.5707963267948966),np.less(x13, -1.5707963267948966),True], [x14 - 6.283185307179586,x14 + 6.283185307179586,x14], default=np.nan),np.arctan2(q0*x4 - q2*x2, x16 + x7 - x8)], default=np.nan)
-    angles_[1] = x11
-    angles_[2] = np.where(np.logical_or.reduce((x12,x15)), 0, np.arctan2(2*q0*q2 - q1*x2, x16 - x7 + x8))
+    x0 = q1 - q2
+    x1 = q0 - q3
+    x2 = np.arctan2(x0, x1)
+    x3 = 2*x2
+    x4 = q0 + q3
+    x5 = q1 + q2
+    x6 = 2*np.arctan2(np.sqrt(x4**2 + x5**2), np.sqrt(x0**2 + x1**2)) - 1.5707963267948966
+    x7 = np.less_equal(x6, -1.5707962267948967)
+    x8 = np.arctan2(x5, x4)
+    x9 = 2*x8
+    x10 = np.greater_equal(x6, 1.5707962267948967)
+    x11 = 2*q0
+    x12 = 2*q3
+    x13 = q2**2
+    x14 = q1**2
+    x15 = q0**2 - q3**2
+    angles_[0] = np.select([x7,x10,True], [np.select([np.greater(x2, 1.5707963267948966),np.less(x2, -1.5707963267948966),True], [x3 - 6.283185307179586,x3 + 6.283185307179586,x3], default=np.nan),np.select([np.greater(x8, 1.5707963267948966),np.less(x8, -1.5707963267948966),True], [x9 - 6.283185307179586,x9 + 6.283185307179586,x9], default=np.nan),np.arctan2(q1*x11 - q2*x12, x13 - x14 + x15)], default=np.nan)
+    angles_[1] = x6
+    angles_[2] = np.where(np.logical_or.reduce((x10,x7)), 0, np.arctan2(-q1*x12 + q2*x11, -x13 + x14 + x15))
     angles.reshape(len(angles), 3)[...] = angles_.T
 
 
 def _quat_to_euler_yxz_fixed(q, angles, angles_buf):
     q0, q1, q2, q3 = q.T
     angles_ = angles_buf[:, :len(angles)]
-    x0 = np.arctan2(q2 - q3, q0 - q1)
-    x1 = 2*x0
-    x2 = 2*q1
-    x3 = q0*x2
-    x4 = 2*q2
-    x5 = q3*x4
-    x6 = q0**2
-    x7 = q3**2
-    x8 = q2**2
-    x9 = q1**2
-    x10 = x6 + x7 + x8 + x9
-    x11 = 2*np.arctan2(np.sqrt(x10 + x3 + x5), np.sqrt(x10 - x3 - x5)) - 1.5707963267948966
-    x12 = np.less_equal(x11, -1.5707962267948967)
-    x13 = np.arctan2(q2 + q3, q0 + q1)
-    x14 = 2*x13
-    x15 = np.greater_equal(x11, 1.5707962267948967)
-    x16 = x6 - x9
-    angles_[0] = np.select([x12,x15,True], [np.select([np.greater(x0, 1.5707963267948966),np.less(x0, -1.5707963267948966),True], [x1 - 6.283185307179586,x1 + 6.283185307179586,x1], default=np.nan),np.select([np.greater(x13, 1.5707963267948966),np.less(x13, -1.5707963267948966),True], [x14 - 6.283185307179586,x14 + 6.283185307179586,x14], default=np.nan),np.arctan2(q0*x4 - q3*x2, x16 + x7 - x8)], default=np.nan)
-    angles_[1] = x11
-    angles_[2] = np.where(np.logical_or.reduce((x12,x15)), 0, np.arctan2(2*q0*q3 - q2*x2, x16 - x7 + x8))
+    x0 = q2 - q3
+    x1 = q0 - q1
+    x2 = np.arctan2(x0, x1)
+    x3 = 2*x2
+    x4 = q0 + q1
+    x5 = q2 + q3
+    x6 = 2*np.arctan2(np.sqrt(x4**2 + x5**2), np.sqrt(x0**2 + x1**2)) - 1.5707963267948966
+    x7 = np.less_equal(x6, -1.5707962267948967)
+    x8 = np.arctan2(x5, x4)
+    x9 = 2*x8
+    x10 = np.greater_equal(x6, 1.5707962267948967)
+    x11 = 2*q0
+    x12 = 2*q1
+    x13 = q3**2
+    x14 = q2**2
+    x15 = q0**2 - q1**2
+    angles_[0] = np.select([x7,x10,True], [np.select([np.greater(x2, 1.5707963267948966),np.less(x2, -1.5707963267948966),True], [x3 - 6.283185307179586,x3 + 6.283185307179586,x3], default=np.nan),np.select([np.greater(x8, 1.5707963267948966),np.less(x8, -1.5707963267948966),True], [x9 - 6.283185307179586,x9 + 6.283185307179586,x9], default=np.nan),np.arctan2(q2*x11 - q3*x12, x13 - x14 + x15)], default=np.nan)
+    angles_[1] = x6
+    angles_[2] = np.where(np.logical_or.reduce((x10,x7)), 0, np.arctan2(-q2*x12 + q3*x11, -x13 + x14 + x15))
     angles.reshape(len(angles), 3)[...] = angles_.T
 
 
 def _quat_to_euler_yzx_fixed(q, angles, angles_buf):
     q0, q1, q2, q3 = q.T
     angles_ = angles_buf[:, :len(angles)]
-    x0 = np.arctan2(q1 + q2, q0 - q3)
-    x1 = 2*x0
-    x2 = 2*q2
-    x3 = q1*x2
-    x4 = 2*q3
-    x5 = q0*x4
-    x6 = q0**2
-    x7 = q1**2
-    x8 = q2**2
-    x9 = q3**2
-    x10 = x6 + x7 + x8 + x9
-    x11 = 2*np.arctan2(np.sqrt(x10 - x3 + x5), np.sqrt(x10 + x3 - x5)) - 1.5707963267948966
-    x12 = np.less_equal(x11, -1.5707962267948967)
-    x13 = np.arctan2(-q1 + q2, q0 + q3)
-    x14 = 2*x13
-    x15 = np.greater_equal(x11, 1.5707962267948967)
-    x16 = x6 - x9
-    angles_[0] = np.select([x12,x15,True], [np.select([np.greater(x0, 1.5707963267948966),np.less(x0, -1.5707963267948966),True], [x1 - 6.283185307179586,x1 + 6.283185307179586,x1], default=np.nan),np.select([np.greater(x13, 1.5707963267948966),np.less(x13, -1.5707963267948966),True], [x14 - 6.283185307179586,x14 + 6.283185307179586,x14], default=np.nan),np.arctan2(q0*x2 + q1*x4, x16 + x7 - x8)], default=np.nan)
-    angles_[1] = x11
-    angles_[2] = np.where(np.logical_or.reduce((x12,x15)), 0, np.arctan2(2*q0*q1 + q3*x2, x16 - x7 + x8))
+    x0 = q1 + q2
+    x1 = q0 - q3
+    x2 = np.arctan2(x0, x1)
+    x3 = 2*x2
+    x4 = q0 + q3
+    x5 = q1 - q2
+    x6 = 2*np.arctan2(np.sqrt(x4**2 + x5**2), np.sqrt(x0**2 + x1**2)) - 1.5707963267948966
+    x7 = np.less_equal(x6, -1.5707962267948967)
+    x8 = np.arctan2(-x5, x4)
+    x9 = 2*x8
+    x10 = np.greater_equal(x6, 1.5707962267948967)
+    x11 = 2*q0
+    x12 = 2*q3
+    x13 = q1**2
+    x14 = q2**2
+    x15 = q0**2 - q3**2
+    angles_[0] = np.select([x7,x10,True], [np.select([np.greater(x2, 1.5707963267948966),np.less(x2, -1.5707963267948966),True], [x3 - 6.283185307179586,x3 + 6.283185307179586,x3], default=np.nan),np.select([np.greater(x8, 1.5707963267948966),np.less(x8, -1.5707963267948966),True], [x9 - 6.283185307179586,x9 + 6.283185307179586,x9], default=np.nan),np.arctan2(q1*x12 + q2*x11, x13 - x14 + x15)], default=np.nan)
+    angles_[1] = x6
+    angles_[2] = np.where(np.logical_or.reduce((x10,x7)), 0, np.arctan2(q1*x11 + q2*x12, -x13 + x14 + x15))
     angles.reshape(len(angles), 3)[...] = angles_.T
 
 
 def _quat_to_euler_zxy_fixed(q, angles, angles_buf):
     q0, q1, q2, q3 = q.T
     angles_ = angles_buf[:, :len(angles)]
-    x0 = np.arctan2(q2 + q3, q0 - q1)
-    x1 = 2*x0
-    x2 = 2*q3
-    x3 = q2*x2
-    x4 = 2*q1
-    x5 = q0*x4
-    x6 = q0**2
-    x7 = q2**2
-    x8 = q3**2
-    x9 = q1**2
-    x10 = x6 + x7 + x8 + x9
-    x11 = 2*np.arctan2(np.sqrt(x10 - x3 + x5), np.sqrt(x10 + x3 - x5)) - 1.5707963267948966
-    x12 = np.less_equal(x11, -1.5707962267948967)
-    x13 = np.arctan2(-q2 + q3, q0 + q1)
-    x14 = 2*x13
-    x15 = np.greater_equal(x11, 1.5707962267948967)
-    x16 = x6 - x9
-    angles_[0] = np.select([x12,x15,True], [np.select([np.greater(x0, 1.5707963267948966),np.less(x0, -1.5707963267948966),True], [x1 - 6.283185307179586,x1 + 6.283185307179586,x1], default=np.nan),np.select([np.greater(x13, 1.5707963267948966),np.less(x13, -1.5707963267948966),True], [x14 - 6.283185307179586,x14 + 6.283185307179586,x14], default=np.nan),np.arctan2(q0*x2 + q2*x4, x16 + x7 - x8)], default=np.nan)
-    angles_[1] = x11
-    angles_[2] = np.where(np.logical_or.reduce((x12,x15)), 0, np.arctan2(2*q0*q2 + q1*x2, x16 - x7 + x8))
+    x0 = q2 + q3
+    x1 = q0 - q1
+    x2 = np.arctan2(x0, x1)
+    x3 = 2*x2
+    x4 = q0 + q1
+    x5 = q2 - q3
+    x6 = 2*np.arctan2(np.sqrt(x4**2 + x5**2), np.sqrt(x0**2 + x1**2)) - 1.5707963267948966
+    x7 = np.less_equal(x6, -1.5707962267948967)
+    x8 = np.arctan2(-x5, x4)
+    x9 = 2*x8
+    x10 = np.greater_equal(x6, 1.5707962267948967)
+    x11 = 2*q0
+    x12 = 2*q1
+    x13 = q2**2
+    x14 = q3**2
+    x15 = q0**2 - q1**2
+    angles_[0] = np.select([x7,x10,True], [np.select([np.greater(x2, 1.5707963267948966),np.less(x2, -1.5707963267948966),True], [x3 - 6.283185307179586,x3 + 6.283185307179586,x3], default=np.nan),np.select([np.greater(x8, 1.5707963267948966),np.less(x8, -1.5707963267948966),True], [x9 - 6.283185307179586,x9 + 6.283185307179586,x9], default=np.nan),np.arctan2(q2*x12 + q3*x11, x13 - x14 + x15)], default=np.nan)
+    angles_[1] = x6
+    angles_[2] = np.where(np.logical_or.reduce((x10,x7)), 0, np.arctan2(q2*x11 + q3*x12, -x13 + x14 + x15))
     angles.reshape(len(angles), 3)[...] = angles_.T
 
 
 def _quat_to_euler_zyx_fixed(q, angles, angles_buf):
     q0, q1, q2, q3 = q.T
     angles_ = angles_buf[:, :len(angles)]
-    x0 = np.arctan2(-q1 + q3, q0 - q2)
-    x1 = 2*x0
-    x2 = 2*q2
-    x3 = q0*x2
-    x4 = 2*q3
-    x5 = q1*x4
-    x6 = q0**2
-    x7 = q1**2
-    x8 = q3**2
-    x9 = q2**2
-    x10 = x6 + x7 + x8 + x9
-    x11 = 2*np.arctan2(np.sqrt(x10 + x3 + x5), np.sqrt(x10 - x3 - x5)) - 1.5707963267948966
-    x12 = np.less_equal(x11, -1.5707962267948967)
-    x13 = np.arctan2(q1 + q3, q0 + q2)
-    x14 = 2*x13
-    x15 = np.greater_equal(x11, 1.5707962267948967)
-    x16 = x6 - x9
-    angles_[0] = np.select([x12,x15,True], [np.select([np.greater(x0, 1.5707963267948966),np.less(x0, -1.5707963267948966),True], [x1 - 6.283185307179586,x1 + 6.283185307179586,x1], default=np.nan),np.select([np.greater(x13, 1.5707963267948966),np.less(x13, -1.5707963267948966),True], [x14 - 6.283185307179586,x14 + 6.283185307179586,x14], default=np.nan),np.arctan2(q0*x4 - q1*x2, x16 + x7 - x8)], default=np.nan)
-    angles_[1] = x11
-    angles_[2] = np.where(np.logical_or.reduce((x12,x15)), 0, np.arctan2(2*q0*q1 - q3*x2, x16 - x7 + x8))
+    x0 = -q1 + q3
+    x1 = q0 - q2
+    x2 = np.arctan2(x0, x1)
+    x3 = 2*x2
+    x4 = q0 + q2
+    x5 = q1 + q3
+    x6 = 2*np.arctan2(np.sqrt(x4**2 + x5**2), np.sqrt(x0**2 + x1**2)) - 1.5707963267948966
+    x7 = np.less_equal(x6, -1.5707962267948967)
+    x8 = np.arctan2(x5, x4)
+    x9 = 2*x8
+    x10 = np.greater_equal(x6, 1.5707962267948967)
+    x11 = 2*q0
+    x12 = 2*q2
+    x13 = q1**2
+    x14 = q3**2
+    x15 = q0**2 - q2**2
+    angles_[0] = np.select([x7,x10,True], [np.select([np.greater(x2, 1.5707963267948966),np.less(x2, -1.5707963267948966),True], [x3 - 6.283185307179586,x3 + 6.283185307179586,x3], default=np.nan),np.select([np.greater(x8, 1.5707963267948966),np.less(x8, -1.5707963267948966),True], [x9 - 6.283185307179586,x9 + 6.283185307179586,x9], default=np.nan),np.arctan2(-q1*x12 + q3*x11, x13 - x14 + x15)], default=np.nan)
+    angles_[1] = x6
+    angles_[2] = np.where(np.logical_or.reduce((x10,x7)), 0, np.arctan2(q1*x11 - q3*x12, -x13 + x14 + x15))
     angles.reshape(len(angles), 3)[...] = angles_.T
 
 
@@ -1812,24 +1800,24 @@ def quat_to_euler(q, seq, out=None):
     source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
     Total ops per sequence:
 
-    - ``XYZ``: 60
-    - ``XZY``: 60
-    - ``YXZ``: 60
-    - ``YZX``: 60
-    - ``ZXY``: 60
-    - ``ZYX``: 60
+    - ``XYZ``: 56
+    - ``XZY``: 56
+    - ``YXZ``: 56
+    - ``YZX``: 57
+    - ``ZXY``: 57
+    - ``ZYX``: 56
     - ``XYX``: 43
     - ``XZX``: 44
     - ``YXY``: 44
     - ``YZY``: 43
     - ``ZXZ``: 43
     - ``ZYZ``: 44
-    - ``xyz``: 60
-    - ``xzy``: 60
-    - ``yxz``: 60
-    - ``yzx``: 60
-    - ``zxy``: 60
-    - ``zyx``: 60
+    - ``xyz``: 56
+    - ``xzy``: 56
+    - ``yxz``: 56
+    - ``yzx``: 57
+    - ``zxy``: 57
+    - ``zyx``: 56
     - ``xyx``: 44
     - ``xzx``: 43
     - ``yxy``: 43

@@ -1274,7 +1274,7 @@ void symquat_euler_zyz_fixed_to_quat_n(size_t n, const double *restrict angles, 
 
 /* quat_to_euler_xyz: The angles of the X-Y-Z turns about the turned axes (intrinsic) that give the rotation of q.
  * Catalog: eq34, xyz-explicit (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 60.
+ * Total ops: 56.
  * Arrays: q[4] -> angles[3] per element.
  * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
@@ -1284,26 +1284,25 @@ static void quat_to_euler_xyz_kernel(const double *q, double *angles)
     const double q1 = q[1];
     const double q2 = q[2];
     const double q3 = q[3];
-    const double x0 = atan2(q1 - q3, q0 - q2);
-    const double x1 = 2.0*x0;
-    const double x2 = 2.0*q2;
-    const double x3 = q0*x2;
-    const double x4 = 2.0*q1;
-    const double x5 = q3*x4;
-    const double x6 = (q0*q0);
-    const double x7 = (q3*q3);
-    const double x8 = (q1*q1);
-    const double x9 = (q2*q2);
-    const double x10 = x6 + x7 + x8 + x9;
-    const double x11 = 2.0*atan2(sqrt(x10 + x3 + x5), sqrt(x10 - x3 - x5)) - 1.5707963267948966;
-    const double x12 = x11 <= -1.5707962267948967;
-    const double x13 = atan2(q1 + q3, q0 + q2);
-    const double x14 = 2.0*x13;
-    const double x15 = x11 >= 1.5707962267948967;
-    const double x16 = x6 - x9;
-    angles[0] = ((x12) ? (((x0 > 1.5707963267948966) ? (x1 - 6.283185307179586) : (((x0 < -1.5707963267948966) ? (x1 + 6.283185307179586) : (x1))))) : (((x15) ? (((x13 > 1.5707963267948966) ? (x14 - 6.283185307179586) : (((x13 < -1.5707963267948966) ? (x14 + 6.283185307179586) : (x14))))) : (atan2(q0*x4 - q3*x2, x16 + x7 - x8)))));
-    angles[1] = x11;
-    angles[2] = ((x12 || x15) ? (0.0) : (atan2(2.0*q0*q3 - q1*x2, x16 - x7 + x8)));
+    const double x0 = q1 - q3;
+    const double x1 = q0 - q2;
+    const double x2 = atan2(x0, x1);
+    const double x3 = 2.0*x2;
+    const double x4 = q0 + q2;
+    const double x5 = q1 + q3;
+    const double x6 = 2.0*atan2(sqrt((x4*x4) + (x5*x5)), sqrt((x0*x0) + (x1*x1))) - 1.5707963267948966;
+    const double x7 = x6 <= -1.5707962267948967;
+    const double x8 = atan2(x5, x4);
+    const double x9 = 2.0*x8;
+    const double x10 = x6 >= 1.5707962267948967;
+    const double x11 = 2.0*q0;
+    const double x12 = 2.0*q2;
+    const double x13 = (q3*q3);
+    const double x14 = (q1*q1);
+    const double x15 = (q0*q0) - (q2*q2);
+    angles[0] = ((x7) ? (((x2 > 1.5707963267948966) ? (x3 - 6.283185307179586) : (((x2 < -1.5707963267948966) ? (x3 + 6.283185307179586) : (x3))))) : (((x10) ? (((x8 > 1.5707963267948966) ? (x9 - 6.283185307179586) : (((x8 < -1.5707963267948966) ? (x9 + 6.283185307179586) : (x9))))) : (atan2(q1*x11 - q3*x12, x13 - x14 + x15)))));
+    angles[1] = x6;
+    angles[2] = ((x10 || x7) ? (0.0) : (atan2(-q1*x12 + q3*x11, -x13 + x14 + x15)));
 }
 
 void symquat_quat_to_euler_xyz(const double *q, double *angles)
@@ -1320,7 +1319,7 @@ void symquat_quat_to_euler_xyz_n(size_t n, const double *restrict q, double *res
 
 /* quat_to_euler_xzy: The angles of the X-Z-Y turns about the turned axes (intrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 60.
+ * Total ops: 56.
  * Arrays: q[4] -> angles[3] per element.
  * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
@@ -1330,26 +1329,25 @@ static void quat_to_euler_xzy_kernel(const double *q, double *angles)
     const double q1 = q[1];
     const double q2 = q[2];
     const double q3 = q[3];
-    const double x0 = atan2(q1 + q2, q0 - q3);
-    const double x1 = 2.0*x0;
-    const double x2 = 2.0*q1;
-    const double x3 = q2*x2;
-    const double x4 = 2.0*q3;
-    const double x5 = q0*x4;
-    const double x6 = (q0*q0);
-    const double x7 = (q2*q2);
-    const double x8 = (q1*q1);
-    const double x9 = (q3*q3);
-    const double x10 = x6 + x7 + x8 + x9;
-    const double x11 = 2.0*atan2(sqrt(x10 - x3 + x5), sqrt(x10 + x3 - x5)) - 1.5707963267948966;
-    const double x12 = x11 <= -1.5707962267948967;
-    const double x13 = atan2(q1 - q2, q0 + q3);
-    const double x14 = 2.0*x13;
-    const double x15 = x11 >= 1.5707962267948967;
-    const double x16 = x6 - x9;
-    angles[0] = ((x12) ? (((x0 > 1.5707963267948966) ? (x1 - 6.283185307179586) : (((x0 < -1.5707963267948966) ? (x1 + 6.283185307179586) : (x1))))) : (((x15) ? (((x13 > 1.5707963267948966) ? (x14 - 6.283185307179586) : (((x13 < -1.5707963267948966) ? (x14 + 6.283185307179586) : (x14))))) : (atan2(q0*x2 + q2*x4, x16 + x7 - x8)))));
-    angles[1] = x11;
-    angles[2] = ((x12 || x15) ? (0.0) : (atan2(2.0*q0*q2 + q3*x2, x16 - x7 + x8)));
+    const double x0 = q1 + q2;
+    const double x1 = q0 - q3;
+    const double x2 = atan2(x0, x1);
+    const double x3 = 2.0*x2;
+    const double x4 = q0 + q3;
+    const double x5 = q1 - q2;
+    const double x6 = 2.0*atan2(sqrt((x4*x4) + (x5*x5)), sqrt((x0*x0) + (x1*x1))) - 1.5707963267948966;
+    const double x7 = x6 <= -1.5707962267948967;
+    const double x8 = atan2(x5, x4);
+    const double x9 = 2.0*x8;
+    const double x10 = x6 >= 1.5707962267948967;
+    const double x11 = 2.0*q0;
+    const double x12 = 2.0*q3;
+    const double x13 = (q2*q2);
+    const double x14 = (q1*q1);
+    const double x15 = (q0*q0) - (q3*q3);
+    angles[0] = ((x7) ? (((x2 > 1.5707963267948966) ? (x3 - 6.283185307179586) : (((x2 < -1.5707963267948966) ? (x3 + 6.283185307179586) : (x3))))) : (((x10) ? (((x8 > 1.5707963267948966) ? (x9 - 6.283185307179586) : (((x8 < -1.5707963267948966) ? (x9 + 6.283185307179586) : (x9))))) : (atan2(q1*x11 + q2*x12, x13 - x14 + x15)))));
+    angles[1] = x6;
+    angles[2] = ((x10 || x7) ? (0.0) : (atan2(q1*x12 + q2*x11, -x13 + x14 + x15)));
 }
 
 void symquat_quat_to_euler_xzy(const double *q, double *angles)
@@ -1366,7 +1364,7 @@ void symquat_quat_to_euler_xzy_n(size_t n, const double *restrict q, double *res
 
 /* quat_to_euler_yxz: The angles of the Y-X-Z turns about the turned axes (intrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 60.
+ * Total ops: 56.
  * Arrays: q[4] -> angles[3] per element.
  * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
@@ -1376,26 +1374,25 @@ static void quat_to_euler_yxz_kernel(const double *q, double *angles)
     const double q1 = q[1];
     const double q2 = q[2];
     const double q3 = q[3];
-    const double x0 = atan2(q2 + q3, q0 - q1);
-    const double x1 = 2.0*x0;
-    const double x2 = 2.0*q2;
-    const double x3 = q3*x2;
-    const double x4 = 2.0*q1;
-    const double x5 = q0*x4;
-    const double x6 = (q0*q0);
-    const double x7 = (q3*q3);
-    const double x8 = (q2*q2);
-    const double x9 = (q1*q1);
-    const double x10 = x6 + x7 + x8 + x9;
-    const double x11 = 2.0*atan2(sqrt(x10 - x3 + x5), sqrt(x10 + x3 - x5)) - 1.5707963267948966;
-    const double x12 = x11 <= -1.5707962267948967;
-    const double x13 = atan2(q2 - q3, q0 + q1);
-    const double x14 = 2.0*x13;
-    const double x15 = x11 >= 1.5707962267948967;
-    const double x16 = x6 - x9;
-    angles[0] = ((x12) ? (((x0 > 1.5707963267948966) ? (x1 - 6.283185307179586) : (((x0 < -1.5707963267948966) ? (x1 + 6.283185307179586) : (x1))))) : (((x15) ? (((x13 > 1.5707963267948966) ? (x14 - 6.283185307179586) : (((x13 < -1.5707963267948966) ? (x14 + 6.283185307179586) : (x14))))) : (atan2(q0*x2 + q3*x4, x16 + x7 - x8)))));
-    angles[1] = x11;
-    angles[2] = ((x12 || x15) ? (0.0) : (atan2(2.0*q0*q3 + q1*x2, x16 - x7 + x8)));
+    const double x0 = q2 + q3;
+    const double x1 = q0 - q1;
+    const double x2 = atan2(x0, x1);
+    const double x3 = 2.0*x2;
+    const double x4 = q0 + q1;
+    const double x5 = q2 - q3;
+    const double x6 = 2.0*atan2(sqrt((x4*x4) + (x5*x5)), sqrt((x0*x0) + (x1*x1))) - 1.5707963267948966;
+    const double x7 = x6 <= -1.5707962267948967;
+    const double x8 = atan2(x5, x4);
+    const double x9 = 2.0*x8;
+    const double x10 = x6 >= 1.5707962267948967;
+    const double x11 = 2.0*q0;
+    const double x12 = 2.0*q1;
+    const double x13 = (q3*q3);
+    const double x14 = (q2*q2);
+    const double x15 = (q0*q0) - (q1*q1);
+    angles[0] = ((x7) ? (((x2 > 1.5707963267948966) ? (x3 - 6.283185307179586) : (((x2 < -1.5707963267948966) ? (x3 + 6.283185307179586) : (x3))))) : (((x10) ? (((x8 > 1.5707963267948966) ? (x9 - 6.283185307179586) : (((x8 < -1.5707963267948966) ? (x9 + 6.283185307179586) : (x9))))) : (atan2(q2*x11 + q3*x12, x13 - x14 + x15)))));
+    angles[1] = x6;
+    angles[2] = ((x10 || x7) ? (0.0) : (atan2(q2*x12 + q3*x11, -x13 + x14 + x15)));
 }
 
 void symquat_quat_to_euler_yxz(const double *q, double *angles)
@@ -1412,7 +1409,7 @@ void symquat_quat_to_euler_yxz_n(size_t n, const double *restrict q, double *res
 
 /* quat_to_euler_yzx: The angles of the Y-Z-X turns about the turned axes (intrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 60.
+ * Total ops: 57.
  * Arrays: q[4] -> angles[3] per element.
  * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
@@ -1422,26 +1419,25 @@ static void quat_to_euler_yzx_kernel(const double *q, double *angles)
     const double q1 = q[1];
     const double q2 = q[2];
     const double q3 = q[3];
-    const double x0 = atan2(-q1 + q2, q0 - q3);
-    const double x1 = 2.0*x0;
-    const double x2 = 2.0*q3;
-    const double x3 = q0*x2;
-    const double x4 = 2.0*q2;
-    const double x5 = q1*x4;
-    const double x6 = (q0*q0);
-    const double x7 = (q1*q1);
-    const double x8 = (q2*q2);
-    const double x9 = (q3*q3);
-    const double x10 = x6 + x7 + x8 + x9;
-    const double x11 = 2.0*atan2(sqrt(x10 + x3 + x5), sqrt(x10 - x3 - x5)) - 1.5707963267948966;
-    const double x12 = x11 <= -1.5707962267948967;
-    const double x13 = atan2(q1 + q2, q0 + q3);
-    const double x14 = 2.0*x13;
-    const double x15 = x11 >= 1.5707962267948967;
-    const double x16 = x6 - x9;
-    angles[0] = ((x12) ? (((x0 > 1.5707963267948966) ? (x1 - 6.283185307179586) : (((x0 < -1.5707963267948966) ? (x1 + 6.283185307179586) : (x1))))) : (((x15) ? (((x13 > 1.5707963267948966) ? (x14 - 6.283185307179586) : (((x13 < -1.5707963267948966) ? (x14 + 6.283185307179586) : (x14))))) : (atan2(q0*x4 - q1*x2, x16 + x7 - x8)))));
-    angles[1] = x11;
-    angles[2] = ((x12 || x15) ? (0.0) : (atan2(2.0*q0*q1 - q2*x2, x16 - x7 + x8)));
+    const double x0 = q1 - q2;
+    const double x1 = q0 - q3;
+    const double x2 = atan2(-x0, x1);
+    const double x3 = 2.0*x2;
+    const double x4 = q0 + q3;
+    const double x5 = q1 + q2;
+    const double x6 = 2.0*atan2(sqrt((x4*x4) + (x5*x5)), sqrt((x0*x0) + (x1*x1))) - 1.5707963267948966;
+    const double x7 = x6 <= -1.5707962267948967;
+    const double x8 = atan2(x5, x4);
+    const double x9 = 2.0*x8;
+    const double x10 = x6 >= 1.5707962267948967;
+    const double x11 = 2.0*q0;
+    const double x12 = 2.0*q3;
+    const double x13 = (q1*q1);
+    const double x14 = (q2*q2);
+    const double x15 = (q0*q0) - (q3*q3);
+    angles[0] = ((x7) ? (((x2 > 1.5707963267948966) ? (x3 - 6.283185307179586) : (((x2 < -1.5707963267948966) ? (x3 + 6.283185307179586) : (x3))))) : (((x10) ? (((x8 > 1.5707963267948966) ? (x9 - 6.283185307179586) : (((x8 < -1.5707963267948966) ? (x9 + 6.283185307179586) : (x9))))) : (atan2(-q1*x12 + q2*x11, x13 - x14 + x15)))));
+    angles[1] = x6;
+    angles[2] = ((x10 || x7) ? (0.0) : (atan2(q1*x11 - q2*x12, -x13 + x14 + x15)));
 }
 
 void symquat_quat_to_euler_yzx(const double *q, double *angles)
@@ -1458,7 +1454,7 @@ void symquat_quat_to_euler_yzx_n(size_t n, const double *restrict q, double *res
 
 /* quat_to_euler_zxy: The angles of the Z-X-Y turns about the turned axes (intrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 60.
+ * Total ops: 57.
  * Arrays: q[4] -> angles[3] per element.
  * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
@@ -1468,26 +1464,25 @@ static void quat_to_euler_zxy_kernel(const double *q, double *angles)
     const double q1 = q[1];
     const double q2 = q[2];
     const double q3 = q[3];
-    const double x0 = atan2(-q2 + q3, q0 - q1);
-    const double x1 = 2.0*x0;
-    const double x2 = 2.0*q1;
-    const double x3 = q0*x2;
-    const double x4 = 2.0*q3;
-    const double x5 = q2*x4;
-    const double x6 = (q0*q0);
-    const double x7 = (q2*q2);
-    const double x8 = (q3*q3);
-    const double x9 = (q1*q1);
-    const double x10 = x6 + x7 + x8 + x9;
-    const double x11 = 2.0*atan2(sqrt(x10 + x3 + x5), sqrt(x10 - x3 - x5)) - 1.5707963267948966;
-    const double x12 = x11 <= -1.5707962267948967;
-    const double x13 = atan2(q2 + q3, q0 + q1);
-    const double x14 = 2.0*x13;
-    const double x15 = x11 >= 1.5707962267948967;
-    const double x16 = x6 - x9;
-    angles[0] = ((x12) ? (((x0 > 1.5707963267948966) ? (x1 - 6.283185307179586) : (((x0 < -1.5707963267948966) ? (x1 + 6.283185307179586) : (x1))))) : (((x15) ? (((x13 > 1.5707963267948966) ? (x14 - 6.283185307179586) : (((x13 < -1.5707963267948966) ? (x14 + 6.283185307179586) : (x14))))) : (atan2(q0*x4 - q2*x2, x16 + x7 - x8)))));
-    angles[1] = x11;
-    angles[2] = ((x12 || x15) ? (0.0) : (atan2(2.0*q0*q2 - q3*x2, x16 - x7 + x8)));
+    const double x0 = q2 - q3;
+    const double x1 = q0 - q1;
+    const double x2 = atan2(-x0, x1);
+    const double x3 = 2.0*x2;
+    const double x4 = q0 + q1;
+    const double x5 = q2 + q3;
+    const double x6 = 2.0*atan2(sqrt((x4*x4) + (x5*x5)), sqrt((x0*x0) + (x1*x1))) - 1.5707963267948966;
+    const double x7 = x6 <= -1.5707962267948967;
+    const double x8 = atan2(x5, x4);
+    const double x9 = 2.0*x8;
+    const double x10 = x6 >= 1.5707962267948967;
+    const double x11 = 2.0*q0;
+    const double x12 = 2.0*q1;
+    const double x13 = (q2*q2);
+    const double x14 = (q3*q3);
+    const double x15 = (q0*q0) - (q1*q1);
+    angles[0] = ((x7) ? (((x2 > 1.5707963267948966) ? (x3 - 6.283185307179586) : (((x2 < -1.5707963267948966) ? (x3 + 6.283185307179586) : (x3))))) : (((x10) ? (((x8 > 1.5707963267948966) ? (x9 - 6.283185307179586) : (((x8 < -1.5707963267948966) ? (x9 + 6.283185307179586) : (x9))))) : (atan2(-q2*x12 + q3*x11, x13 - x14 + x15)))));
+    angles[1] = x6;
+    angles[2] = ((x10 || x7) ? (0.0) : (atan2(q2*x11 - q3*x12, -x13 + x14 + x15)));
 }
 
 void symquat_quat_to_euler_zxy(const double *q, double *angles)
@@ -1504,7 +1499,7 @@ void symquat_quat_to_euler_zxy_n(size_t n, const double *restrict q, double *res
 
 /* quat_to_euler_zyx: The angles of the Z-Y-X turns about the turned axes (intrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 60.
+ * Total ops: 56.
  * Arrays: q[4] -> angles[3] per element.
  * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
@@ -1514,26 +1509,25 @@ static void quat_to_euler_zyx_kernel(const double *q, double *angles)
     const double q1 = q[1];
     const double q2 = q[2];
     const double q3 = q[3];
-    const double x0 = atan2(q1 + q3, q0 - q2);
-    const double x1 = 2.0*x0;
-    const double x2 = 2.0*q3;
-    const double x3 = q1*x2;
-    const double x4 = 2.0*q2;
-    const double x5 = q0*x4;
-    const double x6 = (q0*q0);
-    const double x7 = (q1*q1);
-    const double x8 = (q3*q3);
-    const double x9 = (q2*q2);
-    const double x10 = x6 + x7 + x8 + x9;
-    const double x11 = 2.0*atan2(sqrt(x10 - x3 + x5), sqrt(x10 + x3 - x5)) - 1.5707963267948966;
-    const double x12 = x11 <= -1.5707962267948967;
-    const double x13 = atan2(-q1 + q3, q0 + q2);
-    const double x14 = 2.0*x13;
-    const double x15 = x11 >= 1.5707962267948967;
-    const double x16 = x6 - x9;
-    angles[0] = ((x12) ? (((x0 > 1.5707963267948966) ? (x1 - 6.283185307179586) : (((x0 < -1.5707963267948966) ? (x1 + 6.283185307179586) : (x1))))) : (((x15) ? (((x13 > 1.5707963267948966) ? (x14 - 6.283185307179586) : (((x13 < -1.5707963267948966) ? (x14 + 6.283185307179586) : (x14))))) : (atan2(q0*x2 + q1*x4, x16 + x7 - x8)))));
-    angles[1] = x11;
-    angles[2] = ((x12 || x15) ? (0.0) : (atan2(2.0*q0*q1 + q2*x2, x16 - x7 + x8)));
+    const double x0 = q1 + q3;
+    const double x1 = q0 - q2;
+    const double x2 = atan2(x0, x1);
+    const double x3 = 2.0*x2;
+    const double x4 = q0 + q2;
+    const double x5 = -q1 + q3;
+    const double x6 = 2.0*atan2(sqrt((x4*x4) + (x5*x5)), sqrt((x0*x0) + (x1*x1))) - 1.5707963267948966;
+    const double x7 = x6 <= -1.5707962267948967;
+    const double x8 = atan2(x5, x4);
+    const double x9 = 2.0*x8;
+    const double x10 = x6 >= 1.5707962267948967;
+    const double x11 = 2.0*q0;
+    const double x12 = 2.0*q2;
+    const double x13 = (q1*q1);
+    const double x14 = (q3*q3);
+    const double x15 = (q0*q0) - (q2*q2);
+    angles[0] = ((x7) ? (((x2 > 1.5707963267948966) ? (x3 - 6.283185307179586) : (((x2 < -1.5707963267948966) ? (x3 + 6.283185307179586) : (x3))))) : (((x10) ? (((x8 > 1.5707963267948966) ? (x9 - 6.283185307179586) : (((x8 < -1.5707963267948966) ? (x9 + 6.283185307179586) : (x9))))) : (atan2(q1*x12 + q3*x11, x13 - x14 + x15)))));
+    angles[1] = x6;
+    angles[2] = ((x10 || x7) ? (0.0) : (atan2(q1*x11 + q3*x12, -x13 + x14 + x15)));
 }
 
 void symquat_quat_to_euler_zyx(const double *q, double *angles)
@@ -1784,7 +1778,7 @@ void symquat_quat_to_euler_zyz_n(size_t n, const double *restrict q, double *res
 
 /* quat_to_euler_xyz_fixed: The angles of the X-Y-Z turns about the fixed axes (extrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 60.
+ * Total ops: 56.
  * Arrays: q[4] -> angles[3] per element.
  * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
@@ -1794,26 +1788,25 @@ static void quat_to_euler_xyz_fixed_kernel(const double *q, double *angles)
     const double q1 = q[1];
     const double q2 = q[2];
     const double q3 = q[3];
-    const double x0 = atan2(q1 + q3, q0 - q2);
-    const double x1 = 2.0*x0;
-    const double x2 = 2.0*q1;
-    const double x3 = q3*x2;
-    const double x4 = 2.0*q2;
-    const double x5 = q0*x4;
-    const double x6 = (q0*q0);
-    const double x7 = (q3*q3);
-    const double x8 = (q1*q1);
-    const double x9 = (q2*q2);
-    const double x10 = x6 + x7 + x8 + x9;
-    const double x11 = 2.0*atan2(sqrt(x10 - x3 + x5), sqrt(x10 + x3 - x5)) - 1.5707963267948966;
-    const double x12 = x11 <= -1.5707962267948967;
-    const double x13 = atan2(q1 - q3, q0 + q2);
-    const double x14 = 2.0*x13;
-    const double x15 = x11 >= 1.5707962267948967;
-    const double x16 = x6 - x9;
-    angles[0] = ((x12) ? (((x0 > 1.5707963267948966) ? (x1 - 6.283185307179586) : (((x0 < -1.5707963267948966) ? (x1 + 6.283185307179586) : (x1))))) : (((x15) ? (((x13 > 1.5707963267948966) ? (x14 - 6.283185307179586) : (((x13 < -1.5707963267948966) ? (x14 + 6.283185307179586) : (x14))))) : (atan2(q0*x2 + q3*x4, x16 + x7 - x8)))));
-    angles[1] = x11;
-    angles[2] = ((x12 || x15) ? (0.0) : (atan2(2.0*q0*q3 + q2*x2, x16 - x7 + x8)));
+    const double x0 = q1 + q3;
+    const double x1 = q0 - q2;
+    const double x2 = atan2(x0, x1);
+    const double x3 = 2.0*x2;
+    const double x4 = q0 + q2;
+    const double x5 = q1 - q3;
+    const double x6 = 2.0*atan2(sqrt((x4*x4) + (x5*x5)), sqrt((x0*x0) + (x1*x1))) - 1.5707963267948966;
+    const double x7 = x6 <= -1.5707962267948967;
+    const double x8 = atan2(x5, x4);
+    const double x9 = 2.0*x8;
+    const double x10 = x6 >= 1.5707962267948967;
+    const double x11 = 2.0*q0;
+    const double x12 = 2.0*q2;
+    const double x13 = (q3*q3);
+    const double x14 = (q1*q1);
+    const double x15 = (q0*q0) - (q2*q2);
+    angles[0] = ((x7) ? (((x2 > 1.5707963267948966) ? (x3 - 6.283185307179586) : (((x2 < -1.5707963267948966) ? (x3 + 6.283185307179586) : (x3))))) : (((x10) ? (((x8 > 1.5707963267948966) ? (x9 - 6.283185307179586) : (((x8 < -1.5707963267948966) ? (x9 + 6.283185307179586) : (x9))))) : (atan2(q1*x11 + q3*x12, x13 - x14 + x15)))));
+    angles[1] = x6;
+    angles[2] = ((x10 || x7) ? (0.0) : (atan2(q1*x12 + q3*x11, -x13 + x14 + x15)));
 }
 
 void symquat_quat_to_euler_xyz_fixed(const double *q, double *angles)
@@ -1830,7 +1823,7 @@ void symquat_quat_to_euler_xyz_fixed_n(size_t n, const double *restrict q, doubl
 
 /* quat_to_euler_xzy_fixed: The angles of the X-Z-Y turns about the fixed axes (extrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 60.
+ * Total ops: 56.
  * Arrays: q[4] -> angles[3] per element.
  * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
@@ -1840,26 +1833,25 @@ static void quat_to_euler_xzy_fixed_kernel(const double *q, double *angles)
     const double q1 = q[1];
     const double q2 = q[2];
     const double q3 = q[3];
-    const double x0 = atan2(q1 - q2, q0 - q3);
-    const double x1 = 2.0*x0;
-    const double x2 = 2.0*q3;
-    const double x3 = q0*x2;
-    const double x4 = 2.0*q1;
-    const double x5 = q2*x4;
-    const double x6 = (q0*q0);
-    const double x7 = (q2*q2);
-    const double x8 = (q1*q1);
-    const double x9 = (q3*q3);
-    const double x10 = x6 + x7 + x8 + x9;
-    const double x11 = 2.0*atan2(sqrt(x10 + x3 + x5), sqrt(x10 - x3 - x5)) - 1.5707963267948966;
-    const double x12 = x11 <= -1.5707962267948967;
-    const double x13 = atan2(q1 + q2, q0 + q3);
-    const double x14 = 2.0*x13;
-    const double x15 = x11 >= 1.5707962267948967;
-    const double x16 = x6 - x9;
-    angles[0] = ((x12) ? (((x0 > 1.5707963267948966) ? (x1 - 6.283185307179586) : (((x0 < -1.5707963267948966) ? (x1 + 6.283185307179586) : (x1))))) : (((x15) ? (((x13 > 1.5707963267948966) ? (x14 - 6.283185307179586) : (((x13 < -1.5707963267948966) ? (x14 + 6.283185307179586) : (x14))))) : (atan2(q0*x4 - q2*x2, x16 + x7 - x8)))));
-    angles[1] = x11;
-    angles[2] = ((x12 || x15) ? (0.0) : (atan2(2.0*q0*q2 - q1*x2, x16 - x7 + x8)));
+    const double x0 = q1 - q2;
+    const double x1 = q0 - q3;
+    const double x2 = atan2(x0, x1);
+    const double x3 = 2.0*x2;
+    const double x4 = q0 + q3;
+    const double x5 = q1 + q2;
+    const double x6 = 2.0*atan2(sqrt((x4*x4) + (x5*x5)), sqrt((x0*x0) + (x1*x1))) - 1.5707963267948966;
+    const double x7 = x6 <= -1.5707962267948967;
+    const double x8 = atan2(x5, x4);
+    const double x9 = 2.0*x8;
+    const double x10 = x6 >= 1.5707962267948967;
+    const double x11 = 2.0*q0;
+    const double x12 = 2.0*q3;
+    const double x13 = (q2*q2);
+    const double x14 = (q1*q1);
+    const double x15 = (q0*q0) - (q3*q3);
+    angles[0] = ((x7) ? (((x2 > 1.5707963267948966) ? (x3 - 6.283185307179586) : (((x2 < -1.5707963267948966) ? (x3 + 6.283185307179586) : (x3))))) : (((x10) ? (((x8 > 1.5707963267948966) ? (x9 - 6.283185307179586) : (((x8 < -1.5707963267948966) ? (x9 + 6.283185307179586) : (x9))))) : (atan2(q1*x11 - q2*x12, x13 - x14 + x15)))));
+    angles[1] = x6;
+    angles[2] = ((x10 || x7) ? (0.0) : (atan2(-q1*x12 + q2*x11, -x13 + x14 + x15)));
 }
 
 void symquat_quat_to_euler_xzy_fixed(const double *q, double *angles)
@@ -1876,7 +1868,7 @@ void symquat_quat_to_euler_xzy_fixed_n(size_t n, const double *restrict q, doubl
 
 /* quat_to_euler_yxz_fixed: The angles of the Y-X-Z turns about the fixed axes (extrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 60.
+ * Total ops: 56.
  * Arrays: q[4] -> angles[3] per element.
  * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
@@ -1886,26 +1878,25 @@ static void quat_to_euler_yxz_fixed_kernel(const double *q, double *angles)
     const double q1 = q[1];
     const double q2 = q[2];
     const double q3 = q[3];
-    const double x0 = atan2(q2 - q3, q0 - q1);
-    const double x1 = 2.0*x0;
-    const double x2 = 2.0*q1;
-    const double x3 = q0*x2;
-    const double x4 = 2.0*q2;
-    const double x5 = q3*x4;
-    const double x6 = (q0*q0);
-    const double x7 = (q3*q3);
-    const double x8 = (q2*q2);
-    const double x9 = (q1*q1);
-    const double x10 = x6 + x7 + x8 + x9;
-    const double x11 = 2.0*atan2(sqrt(x10 + x3 + x5), sqrt(x10 - x3 - x5)) - 1.5707963267948966;
-    const double x12 = x11 <= -1.5707962267948967;
-    const double x13 = atan2(q2 + q3, q0 + q1);
-    const double x14 = 2.0*x13;
-    const double x15 = x11 >= 1.5707962267948967;
-    const double x16 = x6 - x9;
-    angles[0] = ((x12) ? (((x0 > 1.5707963267948966) ? (x1 - 6.283185307179586) : (((x0 < -1.5707963267948966) ? (x1 + 6.283185307179586) : (x1))))) : (((x15) ? (((x13 > 1.5707963267948966) ? (x14 - 6.283185307179586) : (((x13 < -1.5707963267948966) ? (x14 + 6.283185307179586) : (x14))))) : (atan2(q0*x4 - q3*x2, x16 + x7 - x8)))));
-    angles[1] = x11;
-    angles[2] = ((x12 || x15) ? (0.0) : (atan2(2.0*q0*q3 - q2*x2, x16 - x7 + x8)));
+    const double x0 = q2 - q3;
+    const double x1 = q0 - q1;
+    const double x2 = atan2(x0, x1);
+    const double x3 = 2.0*x2;
+    const double x4 = q0 + q1;
+    const double x5 = q2 + q3;
+    const double x6 = 2.0*atan2(sqrt((x4*x4) + (x5*x5)), sqrt((x0*x0) + (x1*x1))) - 1.5707963267948966;
+    const double x7 = x6 <= -1.5707962267948967;
+    const double x8 = atan2(x5, x4);
+    const double x9 = 2.0*x8;
+    const double x10 = x6 >= 1.5707962267948967;
+    const double x11 = 2.0*q0;
+    const double x12 = 2.0*q1;
+    const double x13 = (q3*q3);
+    const double x14 = (q2*q2);
+    const double x15 = (q0*q0) - (q1*q1);
+    angles[0] = ((x7) ? (((x2 > 1.5707963267948966) ? (x3 - 6.283185307179586) : (((x2 < -1.5707963267948966) ? (x3 + 6.283185307179586) : (x3))))) : (((x10) ? (((x8 > 1.5707963267948966) ? (x9 - 6.283185307179586) : (((x8 < -1.5707963267948966) ? (x9 + 6.283185307179586) : (x9))))) : (atan2(q2*x11 - q3*x12, x13 - x14 + x15)))));
+    angles[1] = x6;
+    angles[2] = ((x10 || x7) ? (0.0) : (atan2(-q2*x12 + q3*x11, -x13 + x14 + x15)));
 }
 
 void symquat_quat_to_euler_yxz_fixed(const double *q, double *angles)
@@ -1922,7 +1913,7 @@ void symquat_quat_to_euler_yxz_fixed_n(size_t n, const double *restrict q, doubl
 
 /* quat_to_euler_yzx_fixed: The angles of the Y-Z-X turns about the fixed axes (extrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 60.
+ * Total ops: 57.
  * Arrays: q[4] -> angles[3] per element.
  * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
@@ -1932,26 +1923,25 @@ static void quat_to_euler_yzx_fixed_kernel(const double *q, double *angles)
     const double q1 = q[1];
     const double q2 = q[2];
     const double q3 = q[3];
-    const double x0 = atan2(q1 + q2, q0 - q3);
-    const double x1 = 2.0*x0;
-    const double x2 = 2.0*q2;
-    const double x3 = q1*x2;
-    const double x4 = 2.0*q3;
-    const double x5 = q0*x4;
-    const double x6 = (q0*q0);
-    const double x7 = (q1*q1);
-    const double x8 = (q2*q2);
-    const double x9 = (q3*q3);
-    const double x10 = x6 + x7 + x8 + x9;
-    const double x11 = 2.0*atan2(sqrt(x10 - x3 + x5), sqrt(x10 + x3 - x5)) - 1.5707963267948966;
-    const double x12 = x11 <= -1.5707962267948967;
-    const double x13 = atan2(-q1 + q2, q0 + q3);
-    const double x14 = 2.0*x13;
-    const double x15 = x11 >= 1.5707962267948967;
-    const double x16 = x6 - x9;
-    angles[0] = ((x12) ? (((x0 > 1.5707963267948966) ? (x1 - 6.283185307179586) : (((x0 < -1.5707963267948966) ? (x1 + 6.283185307179586) : (x1))))) : (((x15) ? (((x13 > 1.5707963267948966) ? (x14 - 6.283185307179586) : (((x13 < -1.5707963267948966) ? (x14 + 6.283185307179586) : (x14))))) : (atan2(q0*x2 + q1*x4, x16 + x7 - x8)))));
-    angles[1] = x11;
-    angles[2] = ((x12 || x15) ? (0.0) : (atan2(2.0*q0*q1 + q3*x2, x16 - x7 + x8)));
+    const double x0 = q1 + q2;
+    const double x1 = q0 - q3;
+    const double x2 = atan2(x0, x1);
+    const double x3 = 2.0*x2;
+    const double x4 = q0 + q3;
+    const double x5 = q1 - q2;
+    const double x6 = 2.0*atan2(sqrt((x4*x4) + (x5*x5)), sqrt((x0*x0) + (x1*x1))) - 1.5707963267948966;
+    const double x7 = x6 <= -1.5707962267948967;
+    const double x8 = atan2(-x5, x4);
+    const double x9 = 2.0*x8;
+    const double x10 = x6 >= 1.5707962267948967;
+    const double x11 = 2.0*q0;
+    const double x12 = 2.0*q3;
+    const double x13 = (q1*q1);
+    const double x14 = (q2*q2);
+    const double x15 = (q0*q0) - (q3*q3);
+    angles[0] = ((x7) ? (((x2 > 1.5707963267948966) ? (x3 - 6.283185307179586) : (((x2 < -1.5707963267948966) ? (x3 + 6.283185307179586) : (x3))))) : (((x10) ? (((x8 > 1.5707963267948966) ? (x9 - 6.283185307179586) : (((x8 < -1.5707963267948966) ? (x9 + 6.283185307179586) : (x9))))) : (atan2(q1*x12 + q2*x11, x13 - x14 + x15)))));
+    angles[1] = x6;
+    angles[2] = ((x10 || x7) ? (0.0) : (atan2(q1*x11 + q2*x12, -x13 + x14 + x15)));
 }
 
 void symquat_quat_to_euler_yzx_fixed(const double *q, double *angles)
@@ -1968,7 +1958,7 @@ void symquat_quat_to_euler_yzx_fixed_n(size_t n, const double *restrict q, doubl
 
 /* quat_to_euler_zxy_fixed: The angles of the Z-X-Y turns about the fixed axes (extrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 60.
+ * Total ops: 57.
  * Arrays: q[4] -> angles[3] per element.
  * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
@@ -1978,26 +1968,25 @@ static void quat_to_euler_zxy_fixed_kernel(const double *q, double *angles)
     const double q1 = q[1];
     const double q2 = q[2];
     const double q3 = q[3];
-    const double x0 = atan2(q2 + q3, q0 - q1);
-    const double x1 = 2.0*x0;
-    const double x2 = 2.0*q3;
-    const double x3 = q2*x2;
-    const double x4 = 2.0*q1;
-    const double x5 = q0*x4;
-    const double x6 = (q0*q0);
-    const double x7 = (q2*q2);
-    const double x8 = (q3*q3);
-    const double x9 = (q1*q1);
-    const double x10 = x6 + x7 + x8 + x9;
-    const double x11 = 2.0*atan2(sqrt(x10 - x3 + x5), sqrt(x10 + x3 - x5)) - 1.5707963267948966;
-    const double x12 = x11 <= -1.5707962267948967;
-    const double x13 = atan2(-q2 + q3, q0 + q1);
-    const double x14 = 2.0*x13;
-    const double x15 = x11 >= 1.5707962267948967;
-    const double x16 = x6 - x9;
-    angles[0] = ((x12) ? (((x0 > 1.5707963267948966) ? (x1 - 6.283185307179586) : (((x0 < -1.5707963267948966) ? (x1 + 6.283185307179586) : (x1))))) : (((x15) ? (((x13 > 1.5707963267948966) ? (x14 - 6.283185307179586) : (((x13 < -1.5707963267948966) ? (x14 + 6.283185307179586) : (x14))))) : (atan2(q0*x2 + q2*x4, x16 + x7 - x8)))));
-    angles[1] = x11;
-    angles[2] = ((x12 || x15) ? (0.0) : (atan2(2.0*q0*q2 + q1*x2, x16 - x7 + x8)));
+    const double x0 = q2 + q3;
+    const double x1 = q0 - q1;
+    const double x2 = atan2(x0, x1);
+    const double x3 = 2.0*x2;
+    const double x4 = q0 + q1;
+    const double x5 = q2 - q3;
+    const double x6 = 2.0*atan2(sqrt((x4*x4) + (x5*x5)), sqrt((x0*x0) + (x1*x1))) - 1.5707963267948966;
+    const double x7 = x6 <= -1.5707962267948967;
+    const double x8 = atan2(-x5, x4);
+    const double x9 = 2.0*x8;
+    const double x10 = x6 >= 1.5707962267948967;
+    const double x11 = 2.0*q0;
+    const double x12 = 2.0*q1;
+    const double x13 = (q2*q2);
+    const double x14 = (q3*q3);
+    const double x15 = (q0*q0) - (q1*q1);
+    angles[0] = ((x7) ? (((x2 > 1.5707963267948966) ? (x3 - 6.283185307179586) : (((x2 < -1.5707963267948966) ? (x3 + 6.283185307179586) : (x3))))) : (((x10) ? (((x8 > 1.5707963267948966) ? (x9 - 6.283185307179586) : (((x8 < -1.5707963267948966) ? (x9 + 6.283185307179586) : (x9))))) : (atan2(q2*x12 + q3*x11, x13 - x14 + x15)))));
+    angles[1] = x6;
+    angles[2] = ((x10 || x7) ? (0.0) : (atan2(q2*x11 + q3*x12, -x13 + x14 + x15)));
 }
 
 void symquat_quat_to_euler_zxy_fixed(const double *q, double *angles)
@@ -2014,7 +2003,7 @@ void symquat_quat_to_euler_zxy_fixed_n(size_t n, const double *restrict q, doubl
 
 /* quat_to_euler_zyx_fixed: The angles of the Z-Y-X turns about the fixed axes (extrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 60.
+ * Total ops: 56.
  * Arrays: q[4] -> angles[3] per element.
  * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
@@ -2024,26 +2013,25 @@ static void quat_to_euler_zyx_fixed_kernel(const double *q, double *angles)
     const double q1 = q[1];
     const double q2 = q[2];
     const double q3 = q[3];
-    const double x0 = atan2(-q1 + q3, q0 - q2);
-    const double x1 = 2.0*x0;
-    const double x2 = 2.0*q2;
-    const double x3 = q0*x2;
-    const double x4 = 2.0*q3;
-    const double x5 = q1*x4;
-    const double x6 = (q0*q0);
-    const double x7 = (q1*q1);
-    const double x8 = (q3*q3);
-    const double x9 = (q2*q2);
-    const double x10 = x6 + x7 + x8 + x9;
-    const double x11 = 2.0*atan2(sqrt(x10 + x3 + x5), sqrt(x10 - x3 - x5)) - 1.5707963267948966;
-    const double x12 = x11 <= -1.5707962267948967;
-    const double x13 = atan2(q1 + q3, q0 + q2);
-    const double x14 = 2.0*x13;
-    const double x15 = x11 >= 1.5707962267948967;
-    const double x16 = x6 - x9;
-    angles[0] = ((x12) ? (((x0 > 1.5707963267948966) ? (x1 - 6.283185307179586) : (((x0 < -1.5707963267948966) ? (x1 + 6.283185307179586) : (x1))))) : (((x15) ? (((x13 > 1.5707963267948966) ? (x14 - 6.283185307179586) : (((x13 < -1.5707963267948966) ? (x14 + 6.283185307179586) : (x14))))) : (atan2(q0*x4 - q1*x2, x16 + x7 - x8)))));
-    angles[1] = x11;
-    angles[2] = ((x12 || x15) ? (0.0) : (atan2(2.0*q0*q1 - q3*x2, x16 - x7 + x8)));
+    const double x0 = -q1 + q3;
+    const double x1 = q0 - q2;
+    const double x2 = atan2(x0, x1);
+    const double x3 = 2.0*x2;
+    const double x4 = q0 + q2;
+    const double x5 = q1 + q3;
+    const double x6 = 2.0*atan2(sqrt((x4*x4) + (x5*x5)), sqrt((x0*x0) + (x1*x1))) - 1.5707963267948966;
+    const double x7 = x6 <= -1.5707962267948967;
+    const double x8 = atan2(x5, x4);
+    const double x9 = 2.0*x8;
+    const double x10 = x6 >= 1.5707962267948967;
+    const double x11 = 2.0*q0;
+    const double x12 = 2.0*q2;
+    const double x13 = (q1*q1);
+    const double x14 = (q3*q3);
+    const double x15 = (q0*q0) - (q2*q2);
+    angles[0] = ((x7) ? (((x2 > 1.5707963267948966) ? (x3 - 6.283185307179586) : (((x2 < -1.5707963267948966) ? (x3 + 6.283185307179586) : (x3))))) : (((x10) ? (((x8 > 1.5707963267948966) ? (x9 - 6.283185307179586) : (((x8 < -1.5707963267948966) ? (x9 + 6.283185307179586) : (x9))))) : (atan2(-q1*x12 + q3*x11, x13 - x14 + x15)))));
+    angles[1] = x6;
+    angles[2] = ((x10 || x7) ? (0.0) : (atan2(q1*x11 - q3*x12, -x13 + x14 + x15)));
 }
 
 void symquat_quat_to_euler_zyx_fixed(const double *q, double *angles)

@@ -516,7 +516,7 @@ def _euler_inverse_functions():
     for case in ("upper", "lower"):
         for seq in SEQUENCES:
             s = seq if case == "upper" else seq.lower()
-            regular = [sympy.sympify(e) for e in to_euler(L, s)]
+            regular = [_radicands_as_squares(sympy.sympify(e), L) for e in to_euler(L, s)]
             beta = regular[1]
             locks = (0, pi) if seq[0] == seq[2] else (-pi / 2, pi / 2)
             firsts = []
@@ -562,6 +562,38 @@ def _euler_inverse_functions():
                 family="quat_to_euler", seq=s,
             ))
     return out
+
+
+def _radicands_as_squares(expr, L):
+    """Each ``sqrt(P)`` with P an expanded sum of two squares of linear forms → ``sqrt(u² + v²)``.
+
+    The library's asymmetric middle angle has radicands such as λ0² − 2λ0λ2 + λ1² + … , which
+    round to slightly negative values (a NaN) near gimbal lock; as (λ0 − λ2)² + (λ1 + λ3)² they
+    cannot.  The linear forms are the components of Λ, (1 ± i_j)∘Λ and Λ∘(1 ± i_j) (the constant
+    turn of the reduction to a symmetric sequence); each rewrite is proved by expansion.
+    """
+    from symquat.algebra import Quaternion
+
+    candidates = [tuple(L)]
+    for j in (1, 2, 3):
+        for sign in (1, -1):
+            turn = Quaternion(1) + sign * Quaternion.basis(j)
+            candidates += [tuple(sympy.expand(c) for c in turn * L), tuple(sympy.expand(c) for c in L * turn)]
+    replace = {}
+    for root in sorted(expr.atoms(sympy.Pow), key=sympy.default_sort_key):
+        if root.exp != Rational(1, 2):
+            continue
+        P = sympy.expand(root.base)
+        found = None
+        for w in candidates:
+            for i in range(4):
+                for k in range(i + 1, 4):
+                    if found is None and sympy.expand(w[i] ** 2 + w[k] ** 2 - P) == 0:
+                        found = sqrt(sympy.Add(sympy.Pow(w[i], 2), sympy.Pow(w[k], 2)))
+        if found is not None:
+            prove([sympy.expand(found.base)], [P], what="radicand as a sum of two squares")
+            replace[root] = found
+    return expr.xreplace(replace)
 
 
 def _euler_fallback(angles, s):
