@@ -1,0 +1,356 @@
+"""The generated numpy module against its symbolic sources and against SciPy (scalar-last!).
+
+References: the catalog's derived results (``derive(id).result``) and the library's symbolic
+functions, lambdified; SciPy's ``Rotation``; seeded random input and the named edge cases
+(0° and 180°, gimbal lock, q and −q, non-unit q).
+"""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+from functools import lru_cache
+
+import numpy as np
+import pytest
+import sympy
+from hypothesis import given, settings
+from hypothesis import strategies as st
+from hypothesis.extra.numpy import arrays
+from scipy.spatial.transform import Rotation
+
+import symquat.numeric as N
+from symquat.codegen.spec import SEQUENCES
+
+ALL_SEQUENCES = SEQUENCES + tuple(s.lower() for s in SEQUENCES)
+EPS = np.finfo(float).eps
+
+
+def rng():
+    return np.random.default_rng(20251213)
+
+
+def unit_quats(n, r=None):
+    r = r or rng()
+    q = r.standard_normal((n, 4))
+    return q / np.linalg.norm(q, axis=-1, keepdims=True)
+
+
+def scalar_last(q):
+    return np.asarray(q)[..., [1, 2, 3, 0]]
+
+
+def scalar_first(q):
+    return np.asarray(q)[..., [3, 0, 1, 2]]
+
+
+def same_rotation(a, b, tol=1e-13):
+    """Quaternions equal up to the sign (q and −q are the same rotation)."""
+    err = np.minimum(np.abs(a - b).max(-1), np.abs(a + b).max(-1))
+    assert err.max() <= tol, err.max()
+
+
+def close(a, b, ulps=8, scale=None):
+    a, b = np.asarray(a), np.asarray(b)
+    s = np.maximum(np.abs(b), 1.0) if scale is None else scale
+    assert np.all(np.abs(a - b) <= ulps * EPS * s), np.max(np.abs(a - b) / s) / EPS
+
+
+# -- references: the symbolic sources, lambdified --------------------------------------------
+@lru_cache(maxsize=None)
+def symbolic(id_):
+    from symquat.derivations import derive
+
+    return derive(id_).result
+
+
+def lam(args, exprs):
+    return sympy.lambdify(args, exprs, modules="numpy")
+
+
+def evaluate(fn, *columns):
+    """Evaluate a lambdified function row by row → (n, k) array."""
+    out = fn(*columns)
+    return np.stack([np.broadcast_to(np.asarray(o, dtype=float), columns[0].shape) for o in out], -1)
+
+
+def test_quat_mul_matches_eq9():
+    from symquat.symbols import B, L
+
+    f = lam(list(L) + list(B), list(symbolic("eq9")))
+    r = rng()
+    p, q = r.standard_normal((500, 4)), r.standard_normal((500, 4))
+    close(N.quat_mul(p, q), evaluate(f, *p.T, *q.T), scale=10)
+
+
+def test_quat_conj_norm_inv_match_eq11_eq12_eq13():
+    from symquat.symbols import L
+
+    q = rng().standard_normal((500, 4))
+    close(N.quat_conj(q), evaluate(lam(list(L), list(symbolic("eq11"))), *q.T), ulps=0)
+    close(N.quat_norm(q), lam(list(L), symbolic("eq12"))(*q.T), scale=10)
+    close(N.quat_inv(q), evaluate(lam(list(L), list(symbolic("eq13"))), *q.T), scale=10)
+
+
+def test_quat_rotate_matches_eq18_for_unit_q():
+    from symquat.symbols import L, r0, x, y, z
+
+    rp = symbolic("eq18")
+    f = lam(list(L) + [x, y, z], [c.subs(r0, 0) for c in list(rp)[1:]])
+    r = rng()
+    q, v = unit_quats(500, r), r.standard_normal((500, 3))
+    close(N.quat_rotate(q, v), evaluate(f, *q.T, *v.T), ulps=16, scale=4)
+
+
+def test_quat_to_matrix_matches_quat_to_matrix_entry():
+    from symquat.symbols import L
+
+    f = lam(list(L), list(symbolic("quat-to-matrix")))
+    q = unit_quats(500)
+    close(N.quat_to_matrix(q).reshape(-1, 9), evaluate(f, *q.T), ulps=8)
+
+
+def test_axis_angle_to_quat_matches_trig_form():
+    from symquat.symbols import e, phi
+
+    f = lam(list(e) + [phi], list(symbolic("trig-form")))
+    r = rng()
+    axis = r.standard_normal((300, 3))
+    axis /= np.linalg.norm(axis, axis=-1, keepdims=True)
+    angle = r.uniform(-7, 7, 300)
+    close(N.axis_angle_to_quat(axis, angle), evaluate(f, *axis.T, angle), ulps=4)
+
+
+@pytest.mark.parametrize("seq", ALL_SEQUENCES)
+def test_euler_to_quat_matches_symbolic_from_euler(seq):
+    from symquat.euler import from_euler
+
+    a = sympy.symbols("a0:3", real=True)
+    f = lam(a, list(from_euler(list(a), seq)))
+    angles = rng().uniform(-4, 4, (200, 3))
+    close(N.euler_to_quat(angles, seq), evaluate(f, *angles.T), ulps=8)
+
+
+def test_quat_to_complex_matrix_matches_matrix_form():
+    from symquat.matrix_form import to_complex_matrix
+    from symquat.symbols import L
+
+    f = sympy.lambdify(list(L), list(to_complex_matrix(L)), modules="numpy")
+    q = rng().standard_normal((100, 4))
+    ref = np.stack([np.broadcast_to(np.asarray(c, dtype=complex), (100,)) for c in f(*q.T)], -1)
+    got = N.quat_to_complex_matrix(q)
+    assert got.dtype == np.complex128 and got.shape == (100, 2, 2)
+    assert np.array_equal(got.reshape(-1, 4), ref)
+
+
+@pytest.mark.parametrize("seq", ["ZXZ", "XYZ", "zyx", "YXY"])
+def test_quat_to_euler_matches_symbolic_to_euler(seq):
+    from symquat.algebra import Quaternion
+    from symquat.euler import to_euler
+
+    q = rng().standard_normal((6, 4))
+    got = N.quat_to_euler(q, seq)
+    for row, angles in zip(q, got):
+        ref = [float(v) for v in to_euler(Quaternion(*map(sympy.Float, row)), seq)]
+        close(angles, ref, ulps=64, scale=4)
+
+
+# -- against SciPy (scalar-last) ------------------------------------------------------------
+def test_product_matches_scipy_composition():
+    r = rng()
+    p, q = unit_quats(1000, r), unit_quats(1000, r)
+    ref = scalar_first((Rotation.from_quat(scalar_last(p)) * Rotation.from_quat(scalar_last(q))).as_quat())
+    same_rotation(N.quat_mul(p, q), ref)
+
+
+def test_matrix_rotate_match_scipy():
+    r = rng()
+    q, v = unit_quats(1000, r), r.standard_normal((1000, 3))
+    rot = Rotation.from_quat(scalar_last(q))
+    np.testing.assert_allclose(N.quat_to_matrix(q), rot.as_matrix(), atol=4 * EPS)
+    np.testing.assert_allclose(N.quat_rotate(q, v), rot.apply(v), atol=32 * EPS)
+
+
+def test_matrix_to_quat_matches_scipy_with_q0_nonnegative():
+    q = unit_quats(2000)
+    m = Rotation.from_quat(scalar_last(q)).as_matrix()
+    got = N.matrix_to_quat(m)
+    assert np.all(got[:, 0] >= 0)
+    same_rotation(got, scalar_first(Rotation.from_matrix(m).as_quat()), tol=4 * EPS)
+    same_rotation(got, q, tol=8 * EPS)
+
+
+def test_axis_angle_match_scipy_rotvec():
+    r = rng()
+    q = unit_quats(1000, r)
+    axis, angle = N.quat_to_axis_angle(q)
+    rotvec = Rotation.from_quat(scalar_last(q)).as_rotvec()
+    np.testing.assert_allclose(axis * angle[:, None], rotvec, atol=16 * EPS)
+    assert np.all((angle >= 0) & (angle <= np.pi))
+    same_rotation(N.axis_angle_to_quat(axis, angle), q, tol=8 * EPS)
+
+
+@pytest.mark.parametrize("seq", ALL_SEQUENCES)
+def test_euler_both_ways_match_scipy(seq):
+    """Upper case = SciPy's intrinsic, lower case = extrinsic; the same ranges off gimbal lock."""
+    r = rng()
+    angles = r.uniform(-3, 3, (300, 3))
+    angles[:, 1] = r.uniform(0.1, 3.0, 300) if seq[0].lower() == seq[2].lower() else r.uniform(-1.4, 1.4, 300)
+    ref = scalar_first(Rotation.from_euler(seq, angles).as_quat())
+    q = N.euler_to_quat(angles, seq)
+    same_rotation(q, ref)
+    back = N.quat_to_euler(q, seq)
+    np.testing.assert_allclose(back, Rotation.from_quat(scalar_last(q)).as_euler(seq), atol=1e-12)
+    np.testing.assert_allclose(back, angles, atol=1e-12)
+
+
+# -- edge cases -----------------------------------------------------------------------------
+def test_matrix_to_quat_is_exact_at_180_degrees():
+    cases = np.array([[0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1], [0, 1, 1, 0] / np.sqrt(2),
+                      [0, 1, 1, 1] / np.sqrt(3), [1, 0, 0, 0]])
+    got = N.matrix_to_quat(N.quat_to_matrix(cases))
+    same_rotation(got, cases, tol=2 * EPS)
+    assert np.array_equal(N.matrix_to_quat(np.diag([1.0, -1, -1])), [0, 1, 0, 0])
+    assert np.array_equal(N.matrix_to_quat(np.eye(3)), [1, 0, 0, 0])
+
+
+def test_axis_angle_at_zero_and_tiny_angles():
+    axis, angle = N.quat_to_axis_angle([1, 0, 0, 0])
+    assert np.array_equal(axis, [1, 0, 0]) and angle == 0
+    tiny = 1e-9
+    q = N.axis_angle_to_quat([0, 0, 1], tiny)
+    axis, angle = N.quat_to_axis_angle(q)
+    assert abs(angle - tiny) <= 2 * EPS * tiny  # an arccos(q0) formula would give 0
+    np.testing.assert_allclose(axis, [0, 0, 1], atol=2 * EPS)
+    axis, angle = N.quat_to_axis_angle([-1, 0, 0, 0])  # −1 is no turn either
+    assert angle == 0
+
+
+def test_q_and_minus_q_give_the_same_results():
+    r = rng()
+    q, v = unit_quats(200, r), r.standard_normal((200, 3))
+    np.testing.assert_array_equal(N.quat_to_matrix(q), N.quat_to_matrix(-q))
+    np.testing.assert_allclose(N.quat_rotate(q, v), N.quat_rotate(-q, v), atol=0)
+    for a, b in zip(N.quat_to_axis_angle(q), N.quat_to_axis_angle(-q)):
+        np.testing.assert_allclose(a, b, atol=4 * EPS)
+    for seq in ("ZXZ", "xyz"):
+        np.testing.assert_allclose(N.quat_to_euler(q, seq), N.quat_to_euler(-q, seq), atol=1e-13)
+
+
+def test_non_unit_quaternions():
+    r = rng()
+    q = r.standard_normal((200, 4)) * r.uniform(0.1, 10, (200, 1))
+    close(N.quat_mul(q, N.quat_inv(q)), np.broadcast_to([1.0, 0, 0, 0], q.shape), ulps=16)
+    u = q / np.linalg.norm(q, axis=-1, keepdims=True)
+    for seq in ("ZXZ", "XYZ"):
+        np.testing.assert_allclose(N.quat_to_euler(q, seq), N.quat_to_euler(u, seq), atol=1e-13)
+    for a, b in zip(N.quat_to_axis_angle(q), N.quat_to_axis_angle(u)):
+        np.testing.assert_allclose(a, b, atol=1e-14)
+
+
+@pytest.mark.parametrize("seq", ["ZXZ", "XYZ", "zyx", "yzy"])
+def test_quat_to_euler_at_gimbal_lock_sets_the_third_angle_to_zero(seq):
+    symmetric = seq[0].lower() == seq[2].lower()
+    for middle in ((0.0, np.pi) if symmetric else (-np.pi / 2, np.pi / 2)):
+        q = N.euler_to_quat([0.5, middle, 0.25], seq)
+        angles = N.quat_to_euler(q, seq)
+        assert angles[2] == 0 and np.all(np.isfinite(angles))
+        same_rotation(N.euler_to_quat(angles, seq), q, tol=1e-7)
+
+
+# -- shapes, broadcasting, out=, errors -----------------------------------------------------
+def test_broadcasting_and_shapes():
+    r = rng()
+    p = r.standard_normal((5, 1, 4))
+    q = r.standard_normal((3, 4))
+    out = N.quat_mul(p, q)
+    assert out.shape == (5, 3, 4)
+    np.testing.assert_array_equal(out[2, 1], N.quat_mul(p[2, 0], q[1]))
+    assert N.quat_norm(p).shape == (5, 1)
+    assert isinstance(N.quat_norm([1, 2, 3, 4]), np.floating)
+    axis, angle = N.quat_to_axis_angle(p)
+    assert axis.shape == (5, 1, 3) and angle.shape == (5, 1)
+    assert N.quat_rotate([1, 0, 0, 0], np.zeros((7, 3))).shape == (7, 3)
+    assert N.quat_mul(np.zeros((0, 4)), np.zeros((0, 4))).shape == (0, 4)
+
+
+def test_large_input_spans_several_blocks():
+    q = unit_quats(10_007)
+    ref = np.stack([N.quat_to_matrix(x) for x in q[::997]])
+    np.testing.assert_array_equal(N.quat_to_matrix(q)[::997], ref)
+    m = N.quat_to_matrix(q)
+    same_rotation(N.matrix_to_quat(m), q, tol=8 * EPS)
+
+
+def test_out_argument():
+    r = rng()
+    p, q = r.standard_normal((10, 4)), r.standard_normal((10, 4))
+    out = np.empty((10, 4))
+    assert N.quat_mul(p, q, out=out) is out
+    np.testing.assert_array_equal(out, N.quat_mul(p, q))
+    # in place, and into a non-contiguous view
+    expected = N.quat_mul(p, q)
+    N.quat_mul(p, q, out=p)
+    np.testing.assert_array_equal(p, expected)
+    big = np.zeros((10, 8))
+    N.quat_mul(expected, q, out=big[:, ::2])
+    np.testing.assert_array_equal(big[:, ::2], N.quat_mul(expected, q))
+    axis, angle = np.empty((10, 3)), np.empty(10)
+    res = N.quat_to_axis_angle(q, out=(axis, angle))
+    assert res[0] is axis and res[1] is angle
+
+
+def test_bad_input_raises_clear_errors():
+    with pytest.raises(ValueError, match=r"quat_mul: q must have shape \(\.\.\., 4\)"):
+        N.quat_mul([1, 0, 0, 0], [1, 0, 0])
+    with pytest.raises(ValueError, match=r"matrix_to_quat: m must have shape \(\.\.\., 3, 3\)"):
+        N.matrix_to_quat(np.eye(4))
+    with pytest.raises(ValueError, match="do not broadcast"):
+        N.quat_mul(np.zeros((2, 4)), np.zeros((3, 4)))
+    with pytest.raises(TypeError, match="must hold real numbers"):
+        N.quat_conj(["a", "b", "c", "d"])
+    with pytest.raises(TypeError, match="must hold real numbers"):
+        N.quat_conj(np.array([1j, 0, 0, 0]))
+    with pytest.raises(TypeError, match="not str"):
+        N.quat_norm("1, 2, 3, 4")
+    with pytest.raises(ValueError, match="seq must be one of the twelve sequences"):
+        N.euler_to_quat([0, 0, 0], "XYX'")
+    with pytest.raises(ValueError, match="seq must be one of the twelve sequences"):
+        N.quat_to_euler([1, 0, 0, 0], "XyZ")
+    with pytest.raises(TypeError, match="seq must be a string"):
+        N.euler_to_quat([0, 0, 0], 3)
+    with pytest.raises(ValueError, match="out must have shape"):
+        N.quat_mul([1, 0, 0, 0], [1, 0, 0, 0], out=np.empty(3))
+    with pytest.raises(TypeError, match="out must have dtype"):
+        N.quat_mul([1, 0, 0, 0], [1, 0, 0, 0], out=np.empty(4, dtype=np.float32))
+    with pytest.raises(TypeError, match="out must be a tuple of 2 arrays"):
+        N.quat_to_axis_angle([1, 0, 0, 0], out=np.empty(3))
+
+
+# -- laws (hypothesis) ------------------------------------------------------------------------
+finite = st.floats(-10, 10, allow_nan=False)
+
+
+@settings(max_examples=50, deadline=None)
+@given(arrays(float, (3, 4), elements=finite))
+def test_product_is_associative_and_norm_is_multiplicative(x):
+    a, b, c = x
+    lhs, rhs = N.quat_mul(N.quat_mul(a, b), c), N.quat_mul(a, N.quat_mul(b, c))
+    scale = 1 + np.prod(np.abs(x).sum(-1))
+    assert np.abs(lhs - rhs).max() <= 64 * EPS * scale
+    na, nb = N.quat_norm(a), N.quat_norm(b)
+    assert abs(N.quat_norm(N.quat_mul(a, b)) - na * nb) <= 64 * EPS * (1 + na * nb)
+
+
+@settings(max_examples=50, deadline=None)
+@given(arrays(float, (4,), elements=finite).filter(lambda q: np.linalg.norm(q) > 1e-3))
+def test_matrix_round_trip(q):
+    u = q / np.linalg.norm(q)
+    same_rotation(N.matrix_to_quat(N.quat_to_matrix(u)), u, tol=16 * EPS)
+
+
+# -- imports ---------------------------------------------------------------------------------
+def test_importing_numeric_does_not_import_sympy():
+    code = "import sys, symquat.numeric; print('sympy' in sys.modules, 'symquat.algebra' in sys.modules)"
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert out.stdout.split() == ["False", "False"]

@@ -1,0 +1,80 @@
+"""The operation counter: the stated rule on small expressions, and the counts of the generated code."""
+
+import pytest
+import sympy
+from sympy import Piecewise, Rational, atan2, cos, sin, sqrt, symbols
+
+from symquat.codegen.opcount import count, count_assignments
+
+a, b, c, d = symbols("a b c d", real=True)
+
+
+@pytest.mark.parametrize(
+    "expr, ops",
+    [
+        (a, 0),
+        (sympy.Integer(3), 0),
+        (sympy.pi, 0),
+        (a + b, 1),
+        (a - b, 1),
+        (-a, 1),
+        (-a - b, 2),  # one negation, one subtraction
+        (a + b + c + d, 3),
+        (a * b, 1),
+        (a * b * c, 2),
+        (2 * a, 1),
+        (-2 * a, 2),  # negation and multiplication
+        (a / 2, 1),  # 0.5*a
+        (a / b, 1),
+        (2 * a / b, 2),
+        (1 / a, 1),
+        (2 / a, 1),  # 2.0/a
+        (a * b / (c * d), 3),
+        (a**2, 1),
+        (a**3, 2),
+        (a**-2, 2),
+        (sqrt(a), 1),
+        (1 / sqrt(a), 2),
+        (sin(a), 1),
+        (sin(a / 2), 2),
+        (atan2(a, b), 1),
+        (a * b - c * d, 3),
+        (a * b + c * d - a * c, 5),
+        (cos(a) * sin(b) + 1, 4),
+        (sympy.Abs(a), 1),
+        (Piecewise((a, b > 0), (c, True)), 2),  # the comparison and the selection
+    ],
+)
+def test_count_small_expressions(expr, ops):
+    assert count(expr) == ops
+
+
+def test_count_is_not_sympy_count_ops():
+    """SymPy's count_ops counts a**3 as one POW (two products here) and sqrt(a) as two."""
+    assert (count(a**3), sympy.count_ops(a**3)) == (2, 1)
+    assert (count(sqrt(a)), sympy.count_ops(sqrt(a))) == (1, 2)
+
+
+def test_count_assignments_adds_the_body_and_the_outputs():
+    x0 = sympy.Symbol("x0")
+    assert count_assignments([(x0, a * b + c)], [x0 * 2, x0]) == 3
+
+
+def test_count_refuses_unknown_objects():
+    with pytest.raises(TypeError):
+        count(sympy.Matrix([a]))
+
+
+def test_generated_counts_at_or_below_symforce():
+    """The issue's bound: SymForce's generated code for the same work (docs/codegen.md)."""
+    from symquat.codegen.lower import lower
+    from symquat.codegen.spec import functions
+
+    ops = {f.name: lower(f).ops for f in functions()}
+    symforce = {"quat_mul": 28, "quat_to_matrix": 28, "matrix_to_quat": 107, "quat_rotate": 43,
+                "axis_angle_to_quat": 6}
+    for name, bound in symforce.items():
+        assert ops[name] <= bound, (name, ops[name], bound)
+    for name, n in ops.items():
+        if name.startswith("euler_") and name.endswith("_to_quat"):
+            assert n <= 25, (name, n)
