@@ -1,0 +1,170 @@
+"""The generated C library: compiled with the strict flags (and once with ASan/UBSan), called
+through ctypes, agreeing with the generated numpy functions to a few ulp."""
+
+from __future__ import annotations
+
+import shutil
+import subprocess
+import sys
+import textwrap
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import symquat.numeric as N
+from symquat.codegen import build
+
+pytestmark = pytest.mark.skipif(shutil.which("cc") is None and shutil.which("gcc") is None,
+                                reason="no C compiler")
+
+ROOT = Path(__file__).resolve().parent.parent
+EPS = np.finfo(float).eps
+
+
+@pytest.fixture(scope="module")
+def lib(tmp_path_factory):
+    return build.build(tmp_path_factory.mktemp("c"))
+
+
+def numpy_twin(name):
+    """The numpy function (and its seq argument) that a C function corresponds to."""
+    if name.startswith("euler_") and name.endswith("_to_quat"):
+        tag = name[len("euler_"):-len("_to_quat")]
+        seq = tag[:3].lower() if tag.endswith("_fixed") else tag[:3].upper()
+        return lambda a: N.euler_to_quat(a, seq)
+    if name.startswith("quat_to_euler_"):
+        tag = name[len("quat_to_euler_"):]
+        seq = tag[:3].lower() if tag.endswith("_fixed") else tag[:3].upper()
+        return lambda q: N.quat_to_euler(q, seq)
+    if name == "matrix_to_quat":
+        return lambda m: N.matrix_to_quat(m.reshape(-1, 3, 3))
+    return getattr(N, name)
+
+
+def inputs(name, sig, n=400, seed=7):
+    """Seeded random arguments plus edge cases, in the C layouts."""
+    r = np.random.default_rng(seed)
+    q = r.standard_normal((n, 4))
+    q[: n // 2] /= np.linalg.norm(q[: n // 2], axis=-1, keepdims=True)
+    edge_q = np.array([[1, 0, 0, 0], [-1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1],
+                       [0, 1, 1, 0] / np.sqrt(2), [0.5, 0.5, 0.5, 0.5], [1e-9, 1, 0, 0]])
+    q = np.vstack([q, edge_q])
+    m = len(q)
+    out = []
+    for arg, size in sig:
+        if size == 4:
+            out.append(q)
+        elif size == 9:
+            out.append(N.quat_to_matrix(q / np.linalg.norm(q, axis=-1, keepdims=True)).reshape(m, 9))
+        elif size == 3 and arg == "angles":
+            a = r.uniform(-3, 3, (m, 3))
+            a[:8, 1] = [0, np.pi, np.pi / 2, -np.pi / 2, 1e-9, 0, np.pi, np.pi / 2]
+            out.append(a)
+        elif size == 3:
+            v = r.standard_normal((m, 3))
+            if arg == "axis":
+                v /= np.linalg.norm(v, axis=-1, keepdims=True)
+            out.append(v)
+        else:
+            out.append(r.uniform(-7, 7, m))
+    return out
+
+
+def agree(c, ref, ulps=4):
+    c, ref = np.asarray(c).reshape(ref.shape[0], -1), np.asarray(ref).reshape(ref.shape[0], -1)
+    scale = np.maximum(np.abs(ref).max(-1, keepdims=True), 1.0)
+    worst = (np.abs(c - ref) / scale).max() / EPS
+    assert worst <= ulps, f"{worst:.1f} ulp"
+
+
+def test_library_has_every_numpy_function(lib):
+    names = set(lib.signatures)
+    for f in ("quat_mul", "quat_conj", "quat_norm", "quat_inv", "quat_rotate", "quat_to_matrix",
+              "matrix_to_quat", "axis_angle_to_quat", "quat_to_axis_angle"):
+        assert f in names
+    assert sum(n.startswith("euler_") for n in names) == 24
+    assert sum(n.startswith("quat_to_euler_") for n in names) == 24
+    assert "quat_to_complex_matrix" not in names  # numpy only
+
+
+def test_every_c_function_agrees_with_numpy(lib):
+    for name, (ins, outs) in lib.signatures.items():
+        args = inputs(name, ins)
+        got = lib.call(name, *args)
+        ref = numpy_twin(name)(*args)
+        if len(outs) == 1:
+            got, ref = (got,), (ref,)
+        for g, r in zip(got, ref):
+            try:
+                agree(g, np.asarray(r))
+            except AssertionError as exc:
+                raise AssertionError(f"{name}: {exc}") from None
+
+
+def test_one_element_functions_and_in_place(lib):
+    import ctypes  # noqa: F401  (the ndpointer argtypes do the conversion)
+
+    p = np.array([1.0, 2.0, 3.0, 4.0])
+    q = np.array([5.0, 6.0, 7.0, 8.0])
+    out = np.empty(4)
+    lib.raw.symquat_quat_mul(p, q, out)
+    np.testing.assert_array_equal(out, N.quat_mul(p, q))
+    lib.raw.symquat_quat_mul(p, q, p)  # out may be an input
+    np.testing.assert_array_equal(p, out)
+    m = np.diag([1.0, -1.0, -1.0]).ravel()
+    lib.raw.symquat_matrix_to_quat(m, out)
+    np.testing.assert_array_equal(out, [0, 1, 0, 0])
+
+
+def test_zero_elements(lib):
+    out = lib.call("quat_mul", np.zeros((0, 4)), np.zeros((0, 4)))
+    assert out.shape == (0, 4)
+
+
+def test_call_checks_its_arguments(lib):
+    with pytest.raises(ValueError, match="no C function"):
+        lib.call("quat_frobnicate", np.zeros((1, 4)))
+    with pytest.raises(TypeError, match="takes 2 arrays"):
+        lib.call("quat_mul", np.zeros((1, 4)))
+    with pytest.raises(ValueError, match="4 doubles per element"):
+        lib.call("quat_mul", np.zeros(5), np.zeros(5))
+
+
+def test_compile_error_is_reported(tmp_path):
+    bad = tmp_path / "bad.c"
+    bad.write_text("int f(void) { return; }\n")
+    with pytest.raises(RuntimeError, match="compilation failed"):
+        build.compile_library(tmp_path, source=bad)
+
+
+SANITIZED = textwrap.dedent("""
+    import sys
+    import numpy as np
+    sys.path[:0] = [{root!r}, {tests!r}]
+    from symquat.codegen import build
+    import test_c as T
+    path = build.compile_library({out!r}, extra_flags=build.SANITIZE)
+    lib = build.load(path)
+    for name, (ins, outs) in lib.signatures.items():
+        for n in (0, 1, 37):
+            args = [a[:n] for a in T.inputs(name, ins, n=40)]
+            got = lib.call(name, *args)
+            ref = T.numpy_twin(name)(*args)
+            if len(outs) == 1:
+                got, ref = (got,), (ref,)
+            for g, r in zip(got, ref):
+                if n:
+                    T.agree(g, np.asarray(r))
+    print("ok", len(lib.signatures))
+""")
+
+
+def test_sanitized_build_runs_clean(tmp_path):
+    """-fsanitize=address,undefined: every function on n = 0, 1, 37 elements, no report."""
+    env = build.sanitizer_env()
+    if not env["LD_PRELOAD"]:
+        pytest.skip("no sanitizer runtime")
+    code = SANITIZED.format(root=str(ROOT), tests=str(ROOT / "tests"), out=str(tmp_path))
+    proc = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True, timeout=300)
+    assert proc.returncode == 0 and proc.stdout.startswith("ok"), proc.stderr[-3000:]
