@@ -279,3 +279,25 @@ def test_round_trip_property(components, seq):
     back = as_array(from_euler(list(angles), seq))
     ref = np.array(components) / np.linalg.norm(components)
     assert same_rotation(back, ref, tol=1e-9)
+
+
+def test_to_euler_nan_gives_nan_without_a_warning():
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        result = to_euler(Quaternion(float("nan"), 0.0, 0.0, 1.0), "ZXZ")
+    assert all(math.isnan(a) for a in result)
+
+
+@pytest.mark.parametrize(
+    "q, seq, expected",
+    [
+        (Quaternion(0.0, 1.0, 0.0, 0.0), "ZYX", (0.0, 0.0, math.pi)),  # half turn about x
+        # half turn about y: the middle angle stays in [−π/2, π/2], so x and z turn by π
+        (Quaternion(0.0, 0.0, 1.0, 0.0), "xyz", (math.pi, 0.0, math.pi)),
+        (Quaternion(math.cos(0.5), 0.0, math.sin(0.5), 0.0), "ZYZ", (0.0, 1.0, 0.0)),
+    ],
+)
+def test_to_euler_named_cases(q, seq, expected):
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        assert to_euler(q, seq) == pytest.approx(expected, abs=1e-12)
