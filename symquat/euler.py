@@ -373,10 +373,8 @@ def to_euler(q, seq: str, *, gimbal_tol: float = 1e-7):
 
     numeric = all(c.is_number for c in q) and any(c.has(Float) for c in q)
     if numeric:
-        angles = _angles_float(
-            *(complex(v).real for v in (l0, li, lj, lm)), gimbal_tol, third_is_gamma=not intrinsic, locks=locks
-        )
-        alpha, beta, gamma = angles
+        values = (complex(v).real for v in (l0, li, lj, lm))
+        alpha, beta, gamma = _angles_float(*values, gimbal_tol, third_is_gamma=not intrinsic, locks=locks)
         if not symmetric:
             beta -= math.pi / 2
             gamma *= eps
@@ -384,7 +382,8 @@ def to_euler(q, seq: str, *, gimbal_tol: float = 1e-7):
     else:
         exact = all(c.is_number for c in q)
         alpha, beta, gamma = _angles_sympy(
-            l0, li, lj, lm, exact, third_is_gamma=not intrinsic, locks=locks, gamma_sign=1 if symmetric else eps
+            l0, li, lj, lm, exact,
+            third_is_gamma=not intrinsic, locks=locks, gamma_sign=1 if symmetric else eps,
         )
         if not symmetric:
             beta = beta - pi / 2
@@ -434,13 +433,15 @@ def _angles_sympy(l0, li, lj, lm, exact: bool, *, third_is_gamma, locks, gamma_s
     beta = 2 * sympy.atan2(n2, n1)
     if exact and _is_exact_zero(n2):
         _warn_lock(locks[0], "sum")
-        total = 2 * sympy.atan2(li, l0)
-        return (total, sympy.S.Zero, sympy.S.Zero) if third_is_gamma else (sympy.S.Zero, sympy.S.Zero, gamma_sign * total)
+        total, zero = 2 * sympy.atan2(li, l0), sympy.S.Zero
+        return (total, zero, zero) if third_is_gamma else (zero, zero, gamma_sign * total)
     if exact and _is_exact_zero(n1):
         _warn_lock(locks[1], "difference")
-        diff = 2 * sympy.atan2(lm, lj)
-        return (-diff, pi, sympy.S.Zero) if third_is_gamma else (sympy.S.Zero, pi, gamma_sign * diff)
-    gamma = sympy.atan2(gamma_sign * sympy.expand(li * lj + l0 * lm), sympy.expand(l0 * lj - li * lm))
+        diff, zero = 2 * sympy.atan2(lm, lj), sympy.S.Zero
+        return (-diff, pi, zero) if third_is_gamma else (zero, pi, gamma_sign * diff)
+    gamma = sympy.atan2(
+        gamma_sign * sympy.expand(li * lj + l0 * lm), sympy.expand(l0 * lj - li * lm)
+    )
     alpha = sympy.atan2(sympy.expand(li * lj - l0 * lm), sympy.expand(l0 * lj + li * lm))
     return alpha, beta, gamma
 
