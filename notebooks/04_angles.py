@@ -181,6 +181,21 @@ for seq in ("ZXZ", "XYZ", "zxz", "xyz"):
     print(seq, np.round(ours, 6), "same rotation:", bool(min(abs(ours - theirs).max(), abs(ours + theirs).max()) < 1e-12))
 
 # %% [markdown]
+# And all 24 sequences at once, on seeded random angles:
+
+# %%
+rng = np.random.default_rng(2025)
+agree = []
+for seq in forms:
+    for a in rng.uniform(-np.pi, np.pi, size=(3, 3)):
+        ours = np.array([float(c) for c in from_euler(list(a), seq)])
+        x, y, z, w = Rotation.from_euler(seq, a).as_quat()
+        theirs = np.array([w, x, y, z])
+        agree.append(min(abs(ours - theirs).max(), abs(ours + theirs).max()) < 1e-12)
+print(len(agree), "cases, all the same rotation as SciPy:", all(agree))
+assert all(agree)
+
+# %% [markdown]
 # ## Back: quaternion → angles
 #
 # `to_euler(q, seq)` reads the angles off the closed forms (method in the docstring of
