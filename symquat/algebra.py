@@ -102,7 +102,9 @@ class Quaternion:
     r"""A quaternion Λ = λ0 i0 + λ1 i1 + λ2 i2 + λ3 i3 (eq3), components scalar-first.
 
     Components are SymPy expressions (Python numbers are converted); strings are refused.
-    ``*`` is the lecture's product ∘, computed from :data:`BASIS_PRODUCTS` by bilinearity.
+    ``Quaternion(s)`` with a single argument is the real quaternion s·i0; any other number of
+    components than one or four is a TypeError.  ``*`` is the lecture's product ∘, computed
+    from :data:`BASIS_PRODUCTS` by bilinearity; a scalar multiplies on either side.
 
     Examples
     --------

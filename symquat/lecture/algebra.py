@@ -60,6 +60,14 @@ def eq6():
     )
 
 
+#: the slide «Правила умножения» as it is printed
+SLIDE_TABLE = (
+    r"\left\{\begin{aligned}i_0 \circ i_k &= i_k, & k &= 0, 1, 2, 3, \\i_k \circ i_0 &= i_k, & k &= 0, 1, 2, 3, "
+    r"\\i_k \circ i_k &= -i_0, & k &= 1, 2, 3, \\i_1 \circ i_2 &= +i_3, \\i_2 \circ i_3 &= +i_1, "
+    r"\\i_3 \circ i_1 &= +i_2, \\i_2 \circ i_1 &= -i_3, \\i_3 \circ i_2 &= -i_1, \\i_1 \circ i_3 &= -i_2\end{aligned}\right."
+)
+
+
 @printed("rules")
 def rules():
     # i_0 \circ i_k = i_k, k = 0..3;  i_k \circ i_0 = i_k, k = 0..3;  i_k \circ i_k = -i_0, k = 1..3;
@@ -85,14 +93,6 @@ def rules():
         # … and the right-hand sides as printed on the slide
         Written(tuple(table[p] for p in pairs), SLIDE_TABLE),
     )
-
-
-#: the slide «Правила умножения» as it is printed
-SLIDE_TABLE = (
-    r"\left\{\begin{aligned}i_0 \circ i_k &= i_k, & k &= 0, 1, 2, 3, \\i_k \circ i_0 &= i_k, & k &= 0, 1, 2, 3, "
-    r"\\i_k \circ i_k &= -i_0, & k &= 1, 2, 3, \\i_1 \circ i_2 &= +i_3, \\i_2 \circ i_3 &= +i_1, "
-    r"\\i_3 \circ i_1 &= +i_2, \\i_2 \circ i_1 &= -i_3, \\i_3 \circ i_2 &= -i_1, \\i_1 \circ i_3 &= -i_2\end{aligned}\right."
-)
 
 
 @printed("eq7")
