@@ -364,6 +364,17 @@ display(Math(r"(0 + P\mathbf{i}_1) \circ (0 + P\mathbf{i}_2) = " + latex(left)
 assert left == -right
 
 # %% [markdown]
+# For generic $\Lambda$ and $B$ the two sides of (17) with the mirror $P$ differ by
+# $-2P(\boldsymbol{\lambda} \times \mathbf{b})$: the scalar parts agree, the cross product has flipped.
+
+# %%
+mirrored = (L.scalar + pure(P * L.vector)) * (B.scalar + pure(P * B.vector))
+product = L * B
+gap = (mirrored - (product.scalar + pure(P * product.vector))).expand()
+display(Math(r"(\Lambda_0 + P\boldsymbol{\Lambda}) \circ (B_0 + P\mathbf{B}) - (C_0 + P\mathbf{C}) = " + latex(gap)))
+assert (gap + 2 * pure(P * L.vector.cross(B.vector))).expand().is_zero()
+
+# %% [markdown]
 # and for generic $\Lambda$, $B$ and the generic rotation followed by the mirror, $M = AP$
 # ($\det M = -1$): the two sides of (17) differ by twice the turned cross product (reduced by
 # $c_k^2 + s_k^2 = 1$, the same decision procedure as the catalog's).
@@ -371,7 +382,6 @@ assert left == -right
 # %%
 M = Rot * P
 turned = (L.scalar + pure(M * L.vector)) * (B.scalar + pure(M * B.vector))
-product = L * B
 difference = (turned - (product.scalar + pure(M * product.vector))).expand()
 expected = -2 * pure(M * L.vector.cross(B.vector))
 display(Math(r"\text{(17) with } M = AP:\ \text{left} - \text{right} = -2\,M(\boldsymbol{\lambda} \times \mathbf{b})"))
