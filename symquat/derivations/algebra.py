@@ -31,12 +31,19 @@ def _unit_table(products) -> Matrix:
     return Matrix(4, 4, [label(p) for p in products])
 
 
+def _combine(weighted) -> Quaternion:
+    """Σ wⱼ Qⱼ over (weight, quaternion) pairs, expanded, gathering each component's terms once."""
+    terms = [[], [], [], []]
+    for weight, q in weighted:
+        for n in range(4):
+            if q[n] != 0:
+                terms[n].append(weight * q[n])
+    return Quaternion(*(sympy.expand(sympy.Add(*t)) for t in terms))
+
+
 def _sum_over_units(coefficient) -> Quaternion:
     """Σₖₘ coefficient(k, m) · (iₖ∘iₘ): the bilinear extension of the table (eq5, eq6)."""
-    total = Quaternion(0)
-    for k, m in PAIRS:
-        total = total + coefficient(k, m) * (UNITS[k] * UNITS[m])
-    return total.expand()
+    return _combine((coefficient(k, m), UNITS[k] * UNITS[m]) for k, m in PAIRS)
 
 
 def _by_eq9(P: Quaternion, Q: Quaternion) -> Quaternion:
@@ -65,15 +72,11 @@ def eq4(d):
         if not ((UNITS[k] * UNITS[m]) * UNITS[n] - UNITS[k] * (UNITS[m] * UNITS[n])).is_zero()
     ]
     d.step("the number of basis triples with (iₖ∘iₘ)∘iₙ ≠ iₖ∘(iₘ∘iₙ), out of 64", Integer(len(differ)))
-    total = Quaternion(0)
-    for k in range(4):
-        for m in range(4):
-            for n in range(4):
-                total = total + (A[k] * B[m] * C[n]) * ((UNITS[k] * UNITS[m]) * UNITS[n])
     d.step(
         "by distributivity (5) and (6) both bracketings are the trilinear sum "
         "Σ aₖ bₘ cₙ (iₖ∘iₘ)∘iₙ over the basis triples, on which they agree",
-        total.expand(),
+        _combine((A[k] * B[m] * C[n], (UNITS[k] * UNITS[m]) * UNITS[n])
+                 for k in range(4) for m in range(4) for n in range(4)),
     )
 
 
