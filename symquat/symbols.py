@@ -48,3 +48,10 @@ def _turn(axis: int, c, s) -> sympy.Matrix:
 
 Rot = _turn(2, rot_c[0], rot_s[0]) * _turn(0, rot_c[1], rot_s[1]) * _turn(2, rot_c[2], rot_s[2])
 __all__ += ["rot_c", "rot_s", "Rot"]
+
+# -- part «rotation» / «matrices» (issue 3) ---------------------------------------------------
+#: the coordinates x', y', z' of a vector in the turned basis (passive view, eq27)
+xp, yp, zp = sympy.symbols("x' y' z'", real=True)
+#: a generic 3×3 matrix with entries a_ij (eq2, eq29, eq30: "tr A", "a_ii")
+Amat = sympy.Matrix(3, 3, lambda i, j: sympy.Symbol(f"a_{{{i + 1}{j + 1}}}", real=True))
+__all__ += ["xp", "yp", "zp", "Amat"]
