@@ -30,8 +30,9 @@ def build(source: Path) -> Path:
     client = NotebookClient(nb, timeout=600, kernel_name="python3", resources={"metadata": {"path": str(NOTEBOOKS)}})
     client.execute()
     # keep the file byte-identical from run to run: no timings in cell metadata
-    for cell in nb.cells:
+    for index, cell in enumerate(nb.cells):
         cell.metadata.pop("execution", None)
+        cell.id = f"cell-{index}"  # jupytext draws random ids: number the cells instead
     nb.metadata.pop("widgets", None)
     target = source.with_suffix(".ipynb")
     nbformat.write(nb, target)
