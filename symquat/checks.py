@@ -203,7 +203,7 @@ def probe_nonzero(exprs, assumptions=(), key: str = "", trials: int = 3) -> bool
         if point is None:
             continue
         for e in exprs:
-            value = sympy.N(e.subs(point), 30)
+            value = sympy.N(e.xreplace(point), 30)  # xreplace: a plain substitution, far faster than subs
             if value.is_number and abs(value) > 1e-20:
                 return True
     return False

@@ -222,7 +222,7 @@ def to_rotation_matrix(q, *, form: str = "unit") -> Matrix:
 def matrix_to_quat_branches(A=None):
     """The four branches of matrix → quaternion (see :func:`symquat.derivations.matrices.matrix_to_quat_branches`).
 
-    >>> [b[b_index] for b_index, b in enumerate(matrix_to_quat_branches())][0]
+    >>> matrix_to_quat_branches()[0][0]
     sqrt(a_{11} + a_{22} + a_{33} + 1)/2
     """
     from symquat.derivations.matrices import matrix_to_quat_branches as branches

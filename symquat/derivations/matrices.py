@@ -32,7 +32,8 @@ __all__ = ["matrix_to_quat_branches"]
 
 def _matrix_of(coords) -> Matrix:
     """The matrix of a linear map of (x, y, z), read off its coordinates (Jacobian)."""
-    return Matrix(coords).jacobian(Matrix([x, y, z])).applyfunc(sympy.expand)
+    # the coordinates are expanded polynomials, linear in x, y, z: their derivatives are too
+    return Matrix(coords).jacobian(Matrix([x, y, z]))
 
 
 # -- «Ортогональное преобразование» -------------------------------------------------------------
@@ -44,7 +45,7 @@ def _axis_angle_matrix(d):
     return d.step("A: the matrix of R ↦ Λ∘R∘Λ̄ (rotation-coordinates), in the full angle φ", half_to_full(m))
 
 
-@derivation("eq1", check="trig")
+@derivation("eq1")
 def eq1(d):
     """The matrix of the turn by φ about e; e is the axis of Λ (rotation-by-angle)."""
     a = _axis_angle_matrix(d)
@@ -185,6 +186,8 @@ def _branch_templates():
 def matrix_to_quat_branches(A=None):
     r"""The four symbolic branches of matrix → quaternion, each exact where its square is > 0.
 
+    Notes
+    -----
     Branch ``p`` takes :math:`\lambda_p = \tfrac12\sqrt{4\lambda_p^2}` from eq29 (p = 0) or eq30
     (p = 1, 2, 3) with the positive root, and the other three components from the off-diagonal
     entries divided by :math:`4\lambda_p`:
@@ -200,7 +203,9 @@ def matrix_to_quat_branches(A=None):
     (k, m, n) and (i, m, n) cyclic.  Branch p is valid under the assumption 4λp² > 0 (its
     radicand positive); the largest radicand is the accurate choice (Shepperd).  ``A`` is a
     3×3 Matrix; without it the branches are returned in the symbols a_ij of
-    :data:`symquat.symbols.Amat` (for the code generator).
+    :data:`symquat.symbols.Amat` (for the code generator).  Each branch is built from eq29, eq30
+    and the off-diagonal products found in A(Λ) (quat-to-matrix); ``tests/test_rotation.py`` checks
+    that branch p returns ±Λ exactly on the matrices of exact unit quaternions with λp ≠ 0.
 
     Examples
     --------

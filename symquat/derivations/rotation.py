@@ -42,14 +42,16 @@ def half_to_full(expr, angle=phi):
     if isinstance(expr, Quaternion):
         return expr.applyfunc(lambda a: half_to_full(a, angle))
     s, c = sympy.Dummy("s"), sympy.Dummy("c")
-    expr = sympy.expand(expr).xreplace({sin(angle / 2): s, cos(angle / 2): c})
+    expr = poly_expand(sympy.sympify(expr).xreplace({sin(angle / 2): s, cos(angle / 2): c}))
     full = {(2, 0): (1 - cos(angle)) / 2, (0, 2): (1 + cos(angle)) / 2, (1, 1): sin(angle) / 2, (0, 0): 1}
-    out = 0
+    if expr.has(angle):
+        raise ValueError("half_to_full: the angle occurs other than in sin(φ/2), cos(φ/2)")
+    out = []
     for (a, b), coeff in Poly(expr, s, c).terms():
         if (a, b) not in full:
             raise ValueError(f"half_to_full: a monomial s^{a} c^{b} is not quadratic in the half angle")
-        out += coeff * full[(a, b)]
-    return sympy.expand(out)
+        out.append(coeff * full[(a, b)])
+    return sympy.expand(sympy.Add(*out))
 
 
 def poly_expand(obj):
@@ -77,7 +79,11 @@ def poly_expand(obj):
 
 
 def reduce_unit(obj, q=L):
-    """Reduce polynomials modulo |q| = 1 (exact division in q's scalar component)."""
+    """Reduce polynomials modulo |q| = 1 (exact division in q's scalar component).
+
+    >>> reduce_unit(L.norm() * x)
+    x
+    """
     relation = sympy.expand(q.norm() - 1)
 
     def red(a):
@@ -94,6 +100,12 @@ def reduce_unit(obj, q=L):
 def vector_product(p0, p, q0, q):
     r"""(p0 + p)∘(q0 + q) in scalar and vector parts by eq9 (dot and cross products):
     :math:`p_0 q_0 - \mathbf p\cdot\mathbf q` and :math:`p_0\mathbf q + q_0\mathbf p + \mathbf p\times\mathbf q`.
+
+    >>> vector_product(0, Matrix([1, 0, 0]), 0, Matrix([0, 1, 0]))
+    (0, Matrix([
+    [0],
+    [0],
+    [1]]))
     """
     return p0 * q0 - p.dot(q), p0 * q + q0 * p + p.cross(q)
 
@@ -102,6 +114,9 @@ def adjoint_vector(l0, lv, r):
     r"""The vector part of (λ0 + λ)∘r∘(λ0 − λ) for a pure r, by eq9 twice, grouped as
     :math:`(\lambda_0^2 - \boldsymbol\lambda\cdot\boldsymbol\lambda)\mathbf r
     + 2(\boldsymbol\lambda\cdot\mathbf r)\boldsymbol\lambda + 2\lambda_0\,\boldsymbol\lambda\times\mathbf r`.
+
+    >>> adjoint_vector(1, Matrix([0, 0, 1]), Matrix([1, 0, 0])).T  # (1 + k) turns i into 2 j
+    Matrix([[0, 2, 0]])
     """
     s1, v1 = vector_product(l0, lv, 0, r)
     _, v2 = vector_product(s1, v1, l0, -lv)
@@ -110,7 +125,11 @@ def adjoint_vector(l0, lv, r):
 
 
 def trig_quaternion(axis=e, angle=phi) -> Quaternion:
-    """cos(φ/2) + e sin(φ/2) (the trigonometric form), for a 3-vector axis."""
+    """cos(φ/2) + e sin(φ/2) (the trigonometric form), for a 3-vector axis.
+
+    >>> trig_quaternion(Matrix([0, 0, 1]), pi)
+    Quaternion(0, 0, 0, 1)
+    """
     return Quaternion.from_scalar_vector(cos(angle / 2), Matrix(axis) * sin(angle / 2))
 
 
