@@ -56,6 +56,10 @@ import _native  # noqa: E402
 mp.dps = 50
 EPS = np.spacing(1.0)       # 2**-52, one ulp of 1.0
 TARGET = 4.0
+#: the gimbal-lock band of symquat (spec.GIMBAL_TOL) and SciPy: a middle angle this close to
+#: its lock value is treated as locked (third angle 0), so the first and third angles are a
+#: convention there and only the backward error (the rotation) is measured
+GIMBAL_TOL = 1e-7
 ROUNDING = "rounding only (unit-norm form at the given q)"
 
 # ---------------------------------------------------------------------------------------------
@@ -341,9 +345,14 @@ def cases_quat_to_euler(rng, n, seq):
                         rng.uniform(-np.pi, np.pi, len(mid))], -1)
         return np.array([[float(t) for t in euler_to_quat(M(a), seq)] for a in ang])
     out = [Case("random", (unit_rows(rng.standard_normal((n, 4))),))]
-    for d in (1e-4, 1e-8, 1e-12):
-        out.append(Case(f"middle = {'0' if proper else '−π/2'}+{d:g}", (quats(np.full(k, lo + d)),)))
-        out.append(Case(f"middle = {'π' if proper else 'π/2'}−{d:g}", (quats(np.full(k, hi - d)),)))
+    for d in (1e-2, 1e-4, 1e-6, 1e-8, 1e-12):
+        # inside the gimbal-lock band the first/third angles are a convention (third = 0)
+        inside = d <= GIMBAL_TOL
+        tag = " (lock band)" if inside else ""
+        out.append(Case(f"middle = {'0' if proper else '−π/2'}+{d:g}{tag}", (quats(np.full(k, lo + d)),),
+                        defined=not inside))
+        out.append(Case(f"middle = {'π' if proper else 'π/2'}−{d:g}{tag}", (quats(np.full(k, hi - d)),),
+                        defined=not inside))
     out.append(Case("gimbal lock (exact in float)", (quats(np.array([lo, hi] * (k // 2))),), defined=False))
     return out
 
@@ -631,12 +640,13 @@ def main(argv=None) -> int:
                 mx, p99 = stats(per_out[o])
                 summary[label or "out"] = {"max": mx, "p99": p99, "worst_case": worst[o][1]}
             if sp.measure == "angles":
-                back = []
+                back, band = [], []
                 for case in cases:
                     with np.errstate(all="ignore"):
-                        back += backward_euler(sp, fn, case)
-                mx, p99 = stats(back)
-                summary["rotation (backward)"] = {"max": mx, "p99": p99, "worst_case": ""}
+                        (back if case.defined else band).extend(backward_euler(sp, fn, case))
+                for key, errs in (("rotation (backward)", back), ("rotation (backward), lock band", band)):
+                    mx, p99 = stats(errs)
+                    summary[key] = {"max": mx, "p99": p99, "worst_case": ""}
                 summary["first, third / κ"] = {"max": stats(scaled)[0], "p99": stats(scaled)[1], "worst_case": ""}
             row["candidates"][cname] = {"summary": summary, "cases": case_rows}
         results.append(row)
