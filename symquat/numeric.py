@@ -145,10 +145,10 @@ def _quat_mul(p, q, out, out_buf):
     p0, p1, p2, p3 = p.T
     q0, q1, q2, q3 = q.T
     out_ = out_buf[:, :len(out)]
-    out_[0] = p0*q0 - p1*q1 - p2*q2 - p3*q3
-    out_[1] = p0*q1 + p1*q0 + p2*q3 - p3*q2
-    out_[2] = p0*q2 - p1*q3 + p2*q0 + p3*q1
-    out_[3] = p0*q3 + p1*q2 - p2*q1 + p3*q0
+    np.subtract(p0*q0 - p1*q1 - p2*q2, p3*q3, out=out_[0])
+    np.subtract(p0*q1 + p1*q0 + p2*q3, p3*q2, out=out_[1])
+    np.add(p0*q2 - p1*q3 + p2*q0, p3*q1, out=out_[2])
+    np.add(p0*q3 + p1*q2 - p2*q1, p3*q0, out=out_[3])
     out.reshape(len(out), 4)[...] = out_.T
 
 
@@ -266,7 +266,7 @@ def _quat_inv(q, out, out_buf):
     q0, q1, q2, q3 = q.T
     out_ = out_buf[:, :len(out)]
     x0 = (q0**2 + q1**2 + q2**2 + q3**2)**(-1.0)
-    out_[0] = q0*x0
+    np.multiply(q0, x0, out=out_[0])
     out_[1] = -q1*x0
     out_[2] = -q2*x0
     out_[3] = -q3*x0
@@ -314,9 +314,9 @@ def _quat_rotate(q, v, out, out_buf):
     x0 = t1*v2 - t2*v1
     x1 = t0*v1 - t1*v0
     x2 = -t0*v2 + t2*v0
-    out_[0] = q0*x0 + q2*x1 - q3*x2 + v0
-    out_[1] = q0*x2 - q1*x1 + q3*x0 + v1
-    out_[2] = q0*x1 + q1*x2 - q2*x0 + v2
+    np.add(q0*x0 + q2*x1 - q3*x2, v0, out=out_[0])
+    np.add(q0*x2 - q1*x1 + q3*x0, v1, out=out_[1])
+    np.add(q0*x1 + q1*x2 - q2*x0, v2, out=out_[2])
     out.reshape(len(out), 3)[...] = out_.T
 
 
@@ -369,15 +369,15 @@ def _quat_to_matrix(q, out, out_buf):
     y7 = q2*t2
     y8 = q3*t2
     x0 = y8 - 1
-    out_[0] = -x0 - y6
-    out_[1] = -y2 + y4
-    out_[2] = y1 + y5
-    out_[3] = y2 + y4
-    out_[4] = -x0 - y3
-    out_[5] = -y0 + y7
-    out_[6] = -y1 + y5
-    out_[7] = y0 + y7
-    out_[8] = -y3 - y6 + 1
+    np.subtract(-x0, y6, out=out_[0])
+    np.add(-y2, y4, out=out_[1])
+    np.add(y1, y5, out=out_[2])
+    np.add(y2, y4, out=out_[3])
+    np.subtract(-x0, y3, out=out_[4])
+    np.add(-y0, y7, out=out_[5])
+    np.add(-y1, y5, out=out_[6])
+    np.add(y0, y7, out=out_[7])
+    np.add(-y3 - y6, 1, out=out_[8])
     out.reshape(len(out), 9)[...] = out_.T
 
 
@@ -520,9 +520,9 @@ def _axis_angle_to_quat(axis, angle, out, out_buf):
     x0 = 0.5*angle0
     x1 = np.sin(x0)
     out_[0] = np.cos(x0)
-    out_[1] = axis0*x1
-    out_[2] = axis1*x1
-    out_[3] = axis2*x1
+    np.multiply(axis0, x1, out=out_[1])
+    np.multiply(axis1, x1, out=out_[2])
+    np.multiply(axis2, x1, out=out_[3])
     out.reshape(len(out), 4)[...] = out_.T
 
 
@@ -624,10 +624,10 @@ def _euler_xyz_to_quat(angles, out, out_buf):
     y1 = x1*x4
     y2 = x3*x5
     y3 = x4*x5
-    out_[0] = -x7*y0 + x8*y3
-    out_[1] = x7*y2 + x8*y1
-    out_[2] = -x7*y1 + x8*y2
-    out_[3] = x7*y3 + x8*y0
+    np.add(-x7*y0, x8*y3, out=out_[0])
+    np.add(x7*y2, x8*y1, out=out_[1])
+    np.add(-x7*y1, x8*y2, out=out_[2])
+    np.add(x7*y3, x8*y0, out=out_[3])
     out.reshape(len(out), 4)[...] = out_.T
 
 
@@ -647,10 +647,10 @@ def _euler_xzy_to_quat(angles, out, out_buf):
     y1 = x1*x4
     y2 = x3*x5
     y3 = x4*x5
-    out_[0] = x7*y0 + x8*y3
-    out_[1] = -x7*y2 + x8*y1
-    out_[2] = x7*y3 - x8*y0
-    out_[3] = x7*y1 + x8*y2
+    np.add(x7*y0, x8*y3, out=out_[0])
+    np.add(-x7*y2, x8*y1, out=out_[1])
+    np.subtract(x7*y3, x8*y0, out=out_[2])
+    np.add(x7*y1, x8*y2, out=out_[3])
     out.reshape(len(out), 4)[...] = out_.T
 
 
@@ -670,10 +670,10 @@ def _euler_yxz_to_quat(angles, out, out_buf):
     y1 = x1*x4
     y2 = x3*x5
     y3 = x4*x5
-    out_[0] = x7*y0 + x8*y3
-    out_[1] = x7*y1 + x8*y2
-    out_[2] = -x7*y2 + x8*y1
-    out_[3] = x7*y3 - x8*y0
+    np.add(x7*y0, x8*y3, out=out_[0])
+    np.add(x7*y1, x8*y2, out=out_[1])
+    np.add(-x7*y2, x8*y1, out=out_[2])
+    np.subtract(x7*y3, x8*y0, out=out_[3])
     out.reshape(len(out), 4)[...] = out_.T
 
 
@@ -693,10 +693,10 @@ def _euler_yzx_to_quat(angles, out, out_buf):
     y1 = x1*x4
     y2 = x3*x5
     y3 = x4*x5
-    out_[0] = -x7*y0 + x8*y3
-    out_[1] = x7*y3 + x8*y0
-    out_[2] = x7*y2 + x8*y1
-    out_[3] = -x7*y1 + x8*y2
+    np.add(-x7*y0, x8*y3, out=out_[0])
+    np.add(x7*y3, x8*y0, out=out_[1])
+    np.add(x7*y2, x8*y1, out=out_[2])
+    np.add(-x7*y1, x8*y2, out=out_[3])
     out.reshape(len(out), 4)[...] = out_.T
 
 
@@ -716,10 +716,10 @@ def _euler_zxy_to_quat(angles, out, out_buf):
     y1 = x1*x4
     y2 = x3*x5
     y3 = x4*x5
-    out_[0] = -x7*y0 + x8*y3
-    out_[1] = -x7*y1 + x8*y2
-    out_[2] = x7*y3 + x8*y0
-    out_[3] = x7*y2 + x8*y1
+    np.add(-x7*y0, x8*y3, out=out_[0])
+    np.add(-x7*y1, x8*y2, out=out_[1])
+    np.add(x7*y3, x8*y0, out=out_[2])
+    np.add(x7*y2, x8*y1, out=out_[3])
     out.reshape(len(out), 4)[...] = out_.T
 
 
@@ -739,10 +739,10 @@ def _euler_zyx_to_quat(angles, out, out_buf):
     y1 = x1*x4
     y2 = x3*x5
     y3 = x4*x5
-    out_[0] = x7*y0 + x8*y3
-    out_[1] = x7*y3 - x8*y0
-    out_[2] = x7*y1 + x8*y2
-    out_[3] = -x7*y2 + x8*y1
+    np.add(x7*y0, x8*y3, out=out_[0])
+    np.subtract(x7*y3, x8*y0, out=out_[1])
+    np.add(x7*y1, x8*y2, out=out_[2])
+    np.add(-x7*y2, x8*y1, out=out_[3])
     out.reshape(len(out), 4)[...] = out_.T
 
 
@@ -756,10 +756,10 @@ def _euler_xyx_to_quat(angles, out, out_buf):
     x4 = x2 + x3
     x5 = np.sin(x0)
     x6 = x2 - x3
-    out_[0] = x1*np.cos(x4)
-    out_[1] = x1*np.sin(x4)
-    out_[2] = x5*np.cos(x6)
-    out_[3] = x5*np.sin(x6)
+    np.multiply(x1, np.cos(x4), out=out_[0])
+    np.multiply(x1, np.sin(x4), out=out_[1])
+    np.multiply(x5, np.cos(x6), out=out_[2])
+    np.multiply(x5, np.sin(x6), out=out_[3])
     out.reshape(len(out), 4)[...] = out_.T
 
 
@@ -773,10 +773,10 @@ def _euler_xzx_to_quat(angles, out, out_buf):
     x4 = x2 + x3
     x5 = np.sin(x0)
     x6 = x2 - x3
-    out_[0] = x1*np.cos(x4)
-    out_[1] = x1*np.sin(x4)
+    np.multiply(x1, np.cos(x4), out=out_[0])
+    np.multiply(x1, np.sin(x4), out=out_[1])
     out_[2] = -x5*np.sin(x6)
-    out_[3] = x5*np.cos(x6)
+    np.multiply(x5, np.cos(x6), out=out_[3])
     out.reshape(len(out), 4)[...] = out_.T
 
 
@@ -790,9 +790,9 @@ def _euler_yxy_to_quat(angles, out, out_buf):
     x4 = x2 + x3
     x5 = np.sin(x0)
     x6 = x2 - x3
-    out_[0] = x1*np.cos(x4)
-    out_[1] = x5*np.cos(x6)
-    out_[2] = x1*np.sin(x4)
+    np.multiply(x1, np.cos(x4), out=out_[0])
+    np.multiply(x5, np.cos(x6), out=out_[1])
+    np.multiply(x1, np.sin(x4), out=out_[2])
     out_[3] = -x5*np.sin(x6)
     out.reshape(len(out), 4)[...] = out_.T
 
@@ -807,10 +807,10 @@ def _euler_yzy_to_quat(angles, out, out_buf):
     x4 = x2 + x3
     x5 = np.sin(x0)
     x6 = x2 - x3
-    out_[0] = x1*np.cos(x4)
-    out_[1] = x5*np.sin(x6)
-    out_[2] = x1*np.sin(x4)
-    out_[3] = x5*np.cos(x6)
+    np.multiply(x1, np.cos(x4), out=out_[0])
+    np.multiply(x5, np.sin(x6), out=out_[1])
+    np.multiply(x1, np.sin(x4), out=out_[2])
+    np.multiply(x5, np.cos(x6), out=out_[3])
     out.reshape(len(out), 4)[...] = out_.T
 
 
@@ -824,10 +824,10 @@ def _euler_zxz_to_quat(angles, out, out_buf):
     x4 = x2 + x3
     x5 = np.sin(x0)
     x6 = x2 - x3
-    out_[0] = x1*np.cos(x4)
-    out_[1] = x5*np.cos(x6)
-    out_[2] = x5*np.sin(x6)
-    out_[3] = x1*np.sin(x4)
+    np.multiply(x1, np.cos(x4), out=out_[0])
+    np.multiply(x5, np.cos(x6), out=out_[1])
+    np.multiply(x5, np.sin(x6), out=out_[2])
+    np.multiply(x1, np.sin(x4), out=out_[3])
     out.reshape(len(out), 4)[...] = out_.T
 
 
@@ -841,10 +841,10 @@ def _euler_zyz_to_quat(angles, out, out_buf):
     x4 = x2 + x3
     x5 = np.sin(x0)
     x6 = x2 - x3
-    out_[0] = x1*np.cos(x4)
+    np.multiply(x1, np.cos(x4), out=out_[0])
     out_[1] = -x5*np.sin(x6)
-    out_[2] = x5*np.cos(x6)
-    out_[3] = x1*np.sin(x4)
+    np.multiply(x5, np.cos(x6), out=out_[2])
+    np.multiply(x1, np.sin(x4), out=out_[3])
     out.reshape(len(out), 4)[...] = out_.T
 
 
@@ -864,10 +864,10 @@ def _euler_xyz_fixed_to_quat(angles, out, out_buf):
     y1 = x1*x4
     y2 = x3*x5
     y3 = x4*x5
-    out_[0] = x7*y0 + x8*y3
-    out_[1] = -x7*y2 + x8*y1
-    out_[2] = x7*y1 + x8*y2
-    out_[3] = x7*y3 - x8*y0
+    np.add(x7*y0, x8*y3, out=out_[0])
+    np.add(-x7*y2, x8*y1, out=out_[1])
+    np.add(x7*y1, x8*y2, out=out_[2])
+    np.subtract(x7*y3, x8*y0, out=out_[3])
     out.reshape(len(out), 4)[...] = out_.T
 
 
@@ -887,10 +887,10 @@ def _euler_xzy_fixed_to_quat(angles, out, out_buf):
     y1 = x1*x4
     y2 = x3*x5
     y3 = x4*x5
-    out_[0] = -x7*y0 + x8*y3
-    out_[1] = x7*y2 + x8*y1
-    out_[2] = x7*y3 + x8*y0
-    out_[3] = -x7*y1 + x8*y2
+    np.add(-x7*y0, x8*y3, out=out_[0])
+    np.add(x7*y2, x8*y1, out=out_[1])
+    np.add(x7*y3, x8*y0, out=out_[2])
+    np.add(-x7*y1, x8*y2, out=out_[3])
     out.reshape(len(out), 4)[...] = out_.T
 
 
@@ -910,10 +910,10 @@ def _euler_yxz_fixed_to_quat(angles, out, out_buf):
     y1 = x1*x4
     y2 = x3*x5
     y3 = x4*x5
-    out_[0] = -x7*y0 + x8*y3
-    out_[1] = -x7*y1 + x8*y2
-    out_[2] = x7*y2 + x8*y1
-    out_[3] = x7*y3 + x8*y0
+    np.add(-x7*y0, x8*y3, out=out_[0])
+    np.add(-x7*y1, x8*y2, out=out_[1])
+    np.add(x7*y2, x8*y1, out=out_[2])
+    np.add(x7*y3, x8*y0, out=out_[3])
     out.reshape(len(out), 4)[...] = out_.T
 
 
@@ -933,10 +933,10 @@ def _euler_yzx_fixed_to_quat(angles, out, out_buf):
     y1 = x1*x4
     y2 = x3*x5
     y3 = x4*x5
-    out_[0] = x7*y0 + x8*y3
-    out_[1] = x7*y3 - x8*y0
-    out_[2] = -x7*y2 + x8*y1
-    out_[3] = x7*y1 + x8*y2
+    np.add(x7*y0, x8*y3, out=out_[0])
+    np.subtract(x7*y3, x8*y0, out=out_[1])
+    np.add(-x7*y2, x8*y1, out=out_[2])
+    np.add(x7*y1, x8*y2, out=out_[3])
     out.reshape(len(out), 4)[...] = out_.T
 
 
@@ -956,10 +956,10 @@ def _euler_zxy_fixed_to_quat(angles, out, out_buf):
     y1 = x1*x4
     y2 = x3*x5
     y3 = x4*x5
-    out_[0] = x7*y0 + x8*y3
-    out_[1] = x7*y1 + x8*y2
-    out_[2] = x7*y3 - x8*y0
-    out_[3] = -x7*y2 + x8*y1
+    np.add(x7*y0, x8*y3, out=out_[0])
+    np.add(x7*y1, x8*y2, out=out_[1])
+    np.subtract(x7*y3, x8*y0, out=out_[2])
+    np.add(-x7*y2, x8*y1, out=out_[3])
     out.reshape(len(out), 4)[...] = out_.T
 
 
@@ -979,10 +979,10 @@ def _euler_zyx_fixed_to_quat(angles, out, out_buf):
     y1 = x1*x4
     y2 = x3*x5
     y3 = x4*x5
-    out_[0] = -x7*y0 + x8*y3
-    out_[1] = x7*y3 + x8*y0
-    out_[2] = -x7*y1 + x8*y2
-    out_[3] = x7*y2 + x8*y1
+    np.add(-x7*y0, x8*y3, out=out_[0])
+    np.add(x7*y3, x8*y0, out=out_[1])
+    np.add(-x7*y1, x8*y2, out=out_[2])
+    np.add(x7*y2, x8*y1, out=out_[3])
     out.reshape(len(out), 4)[...] = out_.T
 
 
@@ -996,9 +996,9 @@ def _euler_xyx_fixed_to_quat(angles, out, out_buf):
     x4 = x2 + x3
     x5 = np.sin(x0)
     x6 = x2 - x3
-    out_[0] = x1*np.cos(x4)
-    out_[1] = x1*np.sin(x4)
-    out_[2] = x5*np.cos(x6)
+    np.multiply(x1, np.cos(x4), out=out_[0])
+    np.multiply(x1, np.sin(x4), out=out_[1])
+    np.multiply(x5, np.cos(x6), out=out_[2])
     out_[3] = -x5*np.sin(x6)
     out.reshape(len(out), 4)[...] = out_.T
 
@@ -1013,10 +1013,10 @@ def _euler_xzx_fixed_to_quat(angles, out, out_buf):
     x4 = x2 + x3
     x5 = np.sin(x0)
     x6 = x2 - x3
-    out_[0] = x1*np.cos(x4)
-    out_[1] = x1*np.sin(x4)
-    out_[2] = x5*np.sin(x6)
-    out_[3] = x5*np.cos(x6)
+    np.multiply(x1, np.cos(x4), out=out_[0])
+    np.multiply(x1, np.sin(x4), out=out_[1])
+    np.multiply(x5, np.sin(x6), out=out_[2])
+    np.multiply(x5, np.cos(x6), out=out_[3])
     out.reshape(len(out), 4)[...] = out_.T
 
 
@@ -1030,10 +1030,10 @@ def _euler_yxy_fixed_to_quat(angles, out, out_buf):
     x4 = x2 + x3
     x5 = np.sin(x0)
     x6 = x2 - x3
-    out_[0] = x1*np.cos(x4)
-    out_[1] = x5*np.cos(x6)
-    out_[2] = x1*np.sin(x4)
-    out_[3] = x5*np.sin(x6)
+    np.multiply(x1, np.cos(x4), out=out_[0])
+    np.multiply(x5, np.cos(x6), out=out_[1])
+    np.multiply(x1, np.sin(x4), out=out_[2])
+    np.multiply(x5, np.sin(x6), out=out_[3])
     out.reshape(len(out), 4)[...] = out_.T
 
 
@@ -1047,10 +1047,10 @@ def _euler_yzy_fixed_to_quat(angles, out, out_buf):
     x4 = x2 + x3
     x5 = np.sin(x0)
     x6 = x2 - x3
-    out_[0] = x1*np.cos(x4)
+    np.multiply(x1, np.cos(x4), out=out_[0])
     out_[1] = -x5*np.sin(x6)
-    out_[2] = x1*np.sin(x4)
-    out_[3] = x5*np.cos(x6)
+    np.multiply(x1, np.sin(x4), out=out_[2])
+    np.multiply(x5, np.cos(x6), out=out_[3])
     out.reshape(len(out), 4)[...] = out_.T
 
 
@@ -1064,10 +1064,10 @@ def _euler_zxz_fixed_to_quat(angles, out, out_buf):
     x4 = x2 + x3
     x5 = np.sin(x0)
     x6 = x2 - x3
-    out_[0] = x1*np.cos(x4)
-    out_[1] = x5*np.cos(x6)
+    np.multiply(x1, np.cos(x4), out=out_[0])
+    np.multiply(x5, np.cos(x6), out=out_[1])
     out_[2] = -x5*np.sin(x6)
-    out_[3] = x1*np.sin(x4)
+    np.multiply(x1, np.sin(x4), out=out_[3])
     out.reshape(len(out), 4)[...] = out_.T
 
 
@@ -1081,10 +1081,10 @@ def _euler_zyz_fixed_to_quat(angles, out, out_buf):
     x4 = x2 + x3
     x5 = np.sin(x0)
     x6 = x2 - x3
-    out_[0] = x1*np.cos(x4)
-    out_[1] = x5*np.sin(x6)
-    out_[2] = x5*np.cos(x6)
-    out_[3] = x1*np.sin(x4)
+    np.multiply(x1, np.cos(x4), out=out_[0])
+    np.multiply(x5, np.sin(x6), out=out_[1])
+    np.multiply(x5, np.cos(x6), out=out_[2])
+    np.multiply(x1, np.sin(x4), out=out_[3])
     out.reshape(len(out), 4)[...] = out_.T
 
 
@@ -1621,10 +1621,10 @@ def _quat_to_complex_matrix(q, out, out_buf):
     out_ = out_buf[:, :len(out)]
     y0 = 1j*q1
     y1 = 1j*q3
-    out_[0] = q0 + y1
-    out_[1] = -q2 + y0
-    out_[2] = q2 + y0
-    out_[3] = q0 - y1
+    np.add(q0, y1, out=out_[0])
+    np.add(-q2, y0, out=out_[1])
+    np.add(q2, y0, out=out_[2])
+    np.subtract(q0, y1, out=out_[3])
     out.reshape(len(out), 4)[...] = out_.T
 
 

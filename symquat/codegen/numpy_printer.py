@@ -178,6 +178,28 @@ def _value(expr) -> str:
     return _p(expr) if not expr.is_Number else repr(complex(expr) if not expr.is_real else float(expr))
 
 
+def _store(target: str, expr) -> str:
+    """``target = expr`` with the last operation writing into the target (``out=``): no temporary.
+
+    The operands keep the printed order, so the rounding is that of the C code.
+    """
+    expr = sympy.sympify(expr)
+    if target.endswith("[:]") or expr.is_Atom or expr.is_Number:
+        return f"{target} = {_value(expr)}"
+    if expr.is_Add:
+        terms = expr.as_ordered_terms()
+        rest, last = sympy.Add(*terms[:-1]), terms[-1]
+        if last.could_extract_minus_sign():
+            return f"np.subtract({_p(rest)}, {_p(-last)}, out={target})"
+        return f"np.add({_p(rest)}, {_p(last)}, out={target})"
+    if expr.is_Mul:
+        coeff, rest = expr.as_coeff_Mul()
+        if coeff == 1 and len(rest.args) == 2:
+            a, b = _P._as_ordered_factors(rest) if hasattr(_P, "_as_ordered_factors") else rest.as_ordered_factors()
+            return f"np.multiply({_p(a)}, {_p(b)}, out={target})"
+    return f"{target} = {_value(expr)}"
+
+
 def _kernel(fn, prog) -> list[str]:
     params = [a.name for a in fn.args] + [o.name for o in fn.outputs]
     name = f"_{fn.name}"
@@ -191,7 +213,7 @@ def _kernel(fn, prog) -> list[str]:
         lines += [f"    {o.name}_ = {o.name}_buf[:, :len({first})]" for o in buffered]
         lines += [f"    {s.name} = {_p(e)}" for s, e in prog.body.assignments]
         targets = [t for o in fn.outputs for t in _targets(o)]
-        lines += [f"    {t} = {_value(e)}" for t, e in zip(targets, prog.body.outputs)]
+        lines += [f"    {_store(t, e)}" for t, e in zip(targets, prog.body.outputs)]
         lines += [f"    {o.name}.reshape(len({first}), {int(np.prod(o.shape))})[...] = {o.name}_.T"
                   for o in buffered]
         return lines
