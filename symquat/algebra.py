@@ -521,27 +521,29 @@ class Quaternion:
         '1 - 2 \\mathbf{i}_{1} + \\left(x + 1\\right) \\mathbf{i}_{2}'
         """
         latex = printer._print if printer is not None else sympy.latex
+
+        def term(k, c):
+            unit = "" if k == 0 else rf"\mathbf{{i}}_{{{k}}}"
+            if k == 0:
+                return latex(c)
+            if c == 1:
+                return unit
+            if c == -1:
+                return "-" + unit
+            if isinstance(c, Add):
+                return rf"\left({latex(c)}\right) {unit}"
+            return rf"{latex(c)} {unit}"
+
         text = ""
         for k, c in enumerate(self._c):
             if c == 0:
                 continue
-            # the sign goes between the terms: print −c when c has a leading minus
-            negative = not isinstance(c, Add) and c.could_extract_minus_sign()
-            if negative:
-                c = -c
-            unit = "" if k == 0 else rf"\mathbf{{i}}_{{{k}}}"
-            if k == 0:
-                term = latex(c)
-            elif c == 1:
-                term = unit
-            elif isinstance(c, Add):
-                term = rf"\left({latex(c)}\right) {unit}"
+            if not text:  # the leading term keeps SymPy's own sign
+                text = term(k, c)
+            elif not isinstance(c, Add) and c.could_extract_minus_sign():
+                text += " - " + term(k, -c)  # the sign goes between the terms
             else:
-                term = rf"{latex(c)} {unit}"
-            if not text:
-                text = ("-" if negative else "") + term
-            else:
-                text += (" - " if negative else " + ") + term
+                text += " + " + term(k, c)
         return text or "0"
 
     def _repr_latex_(self) -> str:

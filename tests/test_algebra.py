@@ -189,9 +189,10 @@ def test_real_quaternion_equals_and_hashes_like_its_scalar():
 
 def test_latex_signs_between_terms():
     x = sympy.Symbol("x")
-    assert sympy.latex(Quaternion(-x, -2, x + 1, 0)) == (
-        r"-x - 2 \mathbf{i}_{1} + \left(x + 1\right) \mathbf{i}_{2}"
+    assert sympy.latex(Quaternion(-x, -2, x + 1, -1)) == (
+        r"- x - 2 \mathbf{i}_{1} + \left(x + 1\right) \mathbf{i}_{2} - \mathbf{i}_{3}"
     )
+    assert sympy.latex(Quaternion(0, -2, 0, 0)) == r"-2 \mathbf{i}_{1}"
     assert sympy.latex(Quaternion(0)) == "0"
     assert sympy.latex(-i3) == r"-\mathbf{i}_{3}"
 
