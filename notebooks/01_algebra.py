@@ -110,8 +110,9 @@ assert r.status == "verified"
 #    with the cross product of the orts taken from SymPy's `Matrix.cross` — neither from the
 #    algebra's table nor from its product.
 #
-# The derivation builds the table from (3) and multiplies with it by its own bilinear product;
-# the catalog proves that (1) and (2) agree with it. A table can look right and still not
+# The derivation builds the table from the third source and multiplies with it by its own
+# bilinear sum (scalar multiples and sums of units, never the algebra's product); the catalog
+# proves that the first two sources agree with it. A table can look right and still not
 # define an algebra with the properties (4)–(6) the slide «Кватернион» demands: the derivation
 # also checks associativity on all 64 triples of units for the eq8 table (with the trilinear
 # argument of eq4, that is associativity for all quaternions).
