@@ -110,8 +110,9 @@ assert r.status == "verified"
 #    with the cross product of the orts taken from SymPy's `Matrix.cross` — neither from the
 #    algebra's table nor from its product.
 #
-# The derivation builds the table from (3) and multiplies with it by its own bilinear product;
-# the catalog proves that (1) and (2) agree with it. A table can look right and still not
+# The derivation builds the table from the third source and multiplies with it by its own
+# bilinear sum (scalar multiples and sums of units, never the algebra's product); the catalog
+# proves that the first two sources agree with it. A table can look right and still not
 # define an algebra with the properties (4)–(6) the slide «Кватернион» demands: the derivation
 # also checks associativity on all 64 triples of units for the eq8 table (with the trilinear
 # argument of eq4, that is associativity for all quaternions).
@@ -364,6 +365,17 @@ display(Math(r"(0 + P\mathbf{i}_1) \circ (0 + P\mathbf{i}_2) = " + latex(left)
 assert left == -right
 
 # %% [markdown]
+# For generic $\Lambda$ and $B$ the two sides of (17) with the mirror $P$ differ by
+# $-2P(\boldsymbol{\lambda} \times \mathbf{b})$: the scalar parts agree, the cross product has flipped.
+
+# %%
+mirrored = (L.scalar + pure(P * L.vector)) * (B.scalar + pure(P * B.vector))
+product = L * B
+gap = (mirrored - (product.scalar + pure(P * product.vector))).expand()
+display(Math(r"(\Lambda_0 + P\boldsymbol{\Lambda}) \circ (B_0 + P\mathbf{B}) - (C_0 + P\mathbf{C}) = " + latex(gap)))
+assert (gap + 2 * pure(P * L.vector.cross(B.vector))).expand().is_zero()
+
+# %% [markdown]
 # and for generic $\Lambda$, $B$ and the generic rotation followed by the mirror, $M = AP$
 # ($\det M = -1$): the two sides of (17) differ by twice the turned cross product (reduced by
 # $c_k^2 + s_k^2 = 1$, the same decision procedure as the catalog's).
@@ -371,7 +383,6 @@ assert left == -right
 # %%
 M = Rot * P
 turned = (L.scalar + pure(M * L.vector)) * (B.scalar + pure(M * B.vector))
-product = L * B
 difference = (turned - (product.scalar + pure(M * product.vector))).expand()
 expected = -2 * pure(M * L.vector.cross(B.vector))
 display(Math(r"\text{(17) with } M = AP:\ \text{left} - \text{right} = -2\,M(\boldsymbol{\lambda} \times \mathbf{b})"))
