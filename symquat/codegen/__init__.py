@@ -12,8 +12,12 @@ catalog ID), :mod:`~symquat.codegen.opcount` (the operation counter),
 :mod:`~symquat.codegen.printers` (SymPy's printers, adjusted), :mod:`~symquat.codegen.numpy_printer`,
 :mod:`~symquat.codegen.c_printer`, :mod:`~symquat.codegen.build` (compile and load the C library).
 
->>> sorted(files("numpy")), sorted(files("c"))
-(['numeric.py'], ['c/symquat.c', 'c/symquat.h'])
+>>> REGENERATE["c"]
+'symquat codegen --lang c --out symquat'
+>>> files("fortran")
+Traceback (most recent call last):
+...
+ValueError: lang must be one of ('numpy', 'c'), not 'fortran'
 """
 
 from __future__ import annotations

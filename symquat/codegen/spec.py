@@ -512,11 +512,13 @@ def _euler_inverse_functions():
     on_q = dict(zip(L, qa.symbols))
     a = Symbol("alpha", real=True)
     tol = sympy.Float(GIMBAL_TOL)
+    PI = sympy.Float(pi, 20)  # π as a double in the code: a constant, not an operation
     out = []
     for case in ("upper", "lower"):
         for seq in SEQUENCES:
             s = seq if case == "upper" else seq.lower()
-            regular = [_radicands_as_squares(sympy.sympify(e), L) for e in to_euler(L, s)]
+            regular = [_radicands_as_squares(sympy.sympify(e), L).xreplace({pi: PI})
+                       for e in to_euler(L, s)]
             beta = regular[1]
             locks = (0, pi) if seq[0] == seq[2] else (-pi / 2, pi / 2)
             firsts = []
@@ -536,17 +538,15 @@ def _euler_inverse_functions():
                 x = sum((c / k) * l for c, l in zip(C, L))
                 total = 2 * atan2(y, x)
                 # into [−π, π], as the library does
-                firsts.append(sympy.Piecewise((total - 2 * pi, total > pi), (total + 2 * pi, total < -pi),
+                firsts.append(sympy.Piecewise((total - 2 * PI, total > PI), (total + 2 * PI, total < -PI),
                                               (total, True)))
-            low = beta <= locks[0] + tol
-            high = beta >= locks[1] - tol
+            low = beta <= sympy.N(locks[0], 20) + tol
+            high = beta >= sympy.N(locks[1], 20) - tol
             angles = (
                 sympy.Piecewise((firsts[0], low), (firsts[1], high), (regular[0], True)),
                 beta,
                 sympy.Piecewise((0, low), (0, high), (regular[2], True)),
             )
-            # π and its multiples as doubles: constants, not operations of the code
-            angles = tuple(sympy.sympify(e).xreplace({pi: sympy.Float(pi, 20)}) for e in angles)
             tag = seq.lower() + ("" if case == "upper" else "_fixed")
             what = ("turns about the turned axes (intrinsic)" if case == "upper"
                     else "turns about the fixed axes (extrinsic)")
