@@ -204,6 +204,15 @@ class Op:
     calls: dict[str, Callable[[], object]] = field(default_factory=dict)
     notes: list[str] = field(default_factory=list)
     ms: dict[str, float] = field(default_factory=dict)
+    moved: int | None = None              # bytes read + written per element (float64)
+
+
+#: bytes each operation must read and write per element: its memory floor is moved / bandwidth
+MOVED = {"product": 96, "quat → matrix": 104, "rotate vector": 80, "conjugate": 64,
+         "norm (sum of squares)": 40, "inverse": 64, "matrix → quat": 104,
+         "axis-angle → quat": 64, "quat → axis-angle": 64, "Euler ZXZ → quat": 56,
+         "Euler XYZ → quat": 56, "quat → Euler ZXZ": 56, "quat → Euler XYZ": 56,
+         "quat → 2×2 complex": 96}
 
 
 def build_inputs(n: int, seed: int):
@@ -474,6 +483,7 @@ def main(argv=None) -> int:
         notes.append(f"symquat C library did not build ({type(exc).__name__}: {exc})")
 
     n, k = args.n, args.repeat
+    load0 = " ".join(f"{x:.2f}" for x in os.getloadavg())
     print(f"symquat benchmark — {info['date']} — {info['cpu']}, {info['cores']} cores, one thread "
           f"({pinned}); N = {n:,}, median of {k}")
     print("versions: " + ", ".join(f"{key} {info[key]}" for key in
@@ -494,6 +504,8 @@ def main(argv=None) -> int:
 
     d = build_inputs(n, args.seed)
     ops = build_ops(d, mods, sq, csym)
+    for op in ops:
+        op.moved = MOVED.get(op.name)
     scale = 1e6 / n
     t_start = time.perf_counter()
     for op in ops:
@@ -507,7 +519,9 @@ def main(argv=None) -> int:
 
     # --- table --------------------------------------------------------------------------------
     cols = [c for c in COLUMNS if any(c in op.ms for op in ops)]
-    head = (["op (ms per 10⁶)"] + cols + ["symquat vs scipy", "symquat vs textbook", "C / copy loop"])
+    head = (["op (ms per 10⁶)", "B/elem", "floor"] + cols
+            + ["symquat vs scipy", "symquat vs textbook", "C / copy loop"])
+    print("\nfloor = bytes moved per element / triad bandwidth (ms per 10⁶): no code can beat it")
     print("\n| " + " | ".join(head) + " |")
     print("|" + "---|" + "---:|" * (len(head) - 1))
     rows = []
@@ -518,11 +532,13 @@ def main(argv=None) -> int:
         r_sc = ms["scipy"] / plain if plain and "scipy" in ms else None
         r_tb = ms["textbook"] / plain if plain and "textbook" in ms else None
         r_cp = 100 * ms["copy loop"] / ms["symquat C"] if "symquat C" in ms and "copy loop" in ms else None
-        cells = [op.name] + [fmt(ms.get(c)) for c in cols]
+        floor = op.moved * 1e6 / (triad_gbs * 1e9) * 1e3 if op.moved else None
+        cells = [op.name, str(op.moved or "—"), fmt(floor)] + [fmt(ms.get(c)) for c in cols]
         cells += [f"{r_sc:.1f}×" if r_sc else "—", f"{r_tb:.1f}×" if r_tb else "—",
                   f"{r_cp:.0f} %" if r_cp else "—"]
         print("| " + " | ".join(cells) + " |")
-        rows.append({"op": op.name, "bytes_per_elem": op.bytes_per_elem, "ms_per_1e6": ms,
+        rows.append({"op": op.name, "bytes_per_elem": op.bytes_per_elem, "moved": op.moved,
+                     "floor_ms": floor, "ms_per_1e6": ms,
                      "speedup_vs_scipy": r_sc, "speedup_vs_textbook": r_tb,
                      "c_percent_of_copy": r_cp, "best_symquat_numpy": best, "notes": op.notes})
     extra = [(op.name, c, op.ms[c]) for op in ops for c in op.ms if c not in COLUMNS]
@@ -543,12 +559,26 @@ def main(argv=None) -> int:
     for op in ops:
         for note in op.notes:
             print(f"  {op.name}: {note}")
-    print(f"\ntimed in {elapsed:.0f} s")
+    print("\ntargets (symquat numpy allocating its output; C kernel against the copy loop):")
+    for r in rows:
+        checks = []
+        if r["speedup_vs_scipy"] is not None:
+            checks.append(("faster than scipy", r["speedup_vs_scipy"] > 1, f"{r['speedup_vs_scipy']:.2f}×"))
+        if r["speedup_vs_textbook"] is not None:
+            checks.append(("≥ 3× textbook", r["speedup_vs_textbook"] >= 3, f"{r['speedup_vs_textbook']:.2f}×"))
+        if r["c_percent_of_copy"] is not None:
+            checks.append(("C ≥ 80 % of copy", r["c_percent_of_copy"] >= 80, f"{r['c_percent_of_copy']:.0f} %"))
+        if checks:
+            print(f"  {r['op']:<24} " + "; ".join(f"{name}: {'met' if ok else 'MISSED'} ({val})"
+                                                  for name, ok, val in checks))
+    print(f"\ntimed in {elapsed:.0f} s; load average before/after: {load0} / "
+          f"{' '.join(f'{x:.2f}' for x in os.getloadavg())}")
 
     if args.json:
         args.json.write_text(json.dumps({"machine": info, "pinned": pinned, "n": n, "repeat": k,
                                          "triad_ms": t_triad, "triad_gbs": triad_gbs,
-                                         "triad_mb": args.triad_mb, "notes": notes,
+                                         "triad_mb": args.triad_mb, "notes": notes, "load_before": load0,
+                                         "load_after": " ".join(f"{x:.2f}" for x in os.getloadavg()),
                                          "ops": rows}, indent=1, ensure_ascii=False))
     return 0
 
