@@ -521,7 +521,7 @@ def main(argv=None) -> int:
     cols = [c for c in COLUMNS if any(c in op.ms for op in ops)]
     head = (["op (ms per 10⁶)", "B/elem", "floor"] + cols
             + ["symquat vs scipy", "symquat vs textbook", "C / copy loop"])
-    print("\nfloor = bytes moved per element / triad bandwidth (ms per 10⁶): no code can beat it")
+    print("\nfloor = bytes moved per element / triad bandwidth (ms per 10⁶): the memory limit for arrays larger than the caches")
     print("\n| " + " | ".join(head) + " |")
     print("|" + "---|" + "---:|" * (len(head) - 1))
     rows = []
