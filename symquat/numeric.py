@@ -26,7 +26,6 @@ array([0., 0., 0., 1.])
 """
 
 
-
 __all__ = ['quat_mul',
            'quat_conj',
            'quat_norm',
@@ -39,7 +38,6 @@ __all__ = ['quat_mul',
            'euler_to_quat',
            'quat_to_euler',
            'quat_to_complex_matrix']
-
 
 
 import math
@@ -1708,7 +1706,7 @@ def euler_to_quat(angles, seq, out=None):
 
     Notes
     -----
-    Generated from the catalog: eq31, eq32, eq33, eq34, zxz-explicit (notebook 04_angles);
+    Generated from the catalog: eq31, eq32, eq33, eq34, xyz-explicit, zxz-explicit (notebook 04_angles);
     source: symquat.euler.from_euler(angles, seq).
     Total ops per sequence:
 
@@ -1796,7 +1794,7 @@ def quat_to_euler(q, seq, out=None):
 
     Notes
     -----
-    Generated from the catalog: eq34, zxz-explicit (notebook 04_angles);
+    Generated from the catalog: eq34, xyz-explicit, zxz-explicit (notebook 04_angles);
     source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
     Total ops per sequence:
 

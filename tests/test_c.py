@@ -103,7 +103,6 @@ def test_every_c_function_agrees_with_numpy(lib):
 
 
 def test_one_element_functions_and_in_place(lib):
-    import ctypes  # noqa: F401  (the ndpointer argtypes do the conversion)
 
     p = np.array([1.0, 2.0, 3.0, 4.0])
     q = np.array([5.0, 6.0, 7.0, 8.0])

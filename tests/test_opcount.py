@@ -2,7 +2,7 @@
 
 import pytest
 import sympy
-from sympy import Piecewise, Rational, atan2, cos, sin, sqrt, symbols
+from sympy import Piecewise, atan2, cos, sin, sqrt, symbols
 
 from symquat.codegen.opcount import count, count_assignments
 

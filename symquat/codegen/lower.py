@@ -15,7 +15,7 @@ from dataclasses import dataclass
 
 import sympy
 
-from symquat.codegen.opcount import count, count_assignments
+from symquat.codegen.opcount import count_assignments
 
 __all__ = ["Program", "Block", "lower"]
 

@@ -60,8 +60,7 @@ array([0., 0., 0., 1.])
 """
 '''
 
-_RUNTIME = '''
-import math
+_RUNTIME = '''import math
 from contextlib import nullcontext
 
 import numpy as np
@@ -349,7 +348,8 @@ def _docstring(fn, prog, family=None) -> list[str]:
                   f"source: {fn.source}.", f"{_ops_note(fn, prog)}."]
         lines += [f"{n}." for n in fn.notes]
     else:
-        lines += [f"Generated from the catalog: {', '.join(fn.ids)} (notebook {fn.notebook});",
+        ids = list(dict.fromkeys(i for f, _ in family for i in f.ids))
+        lines += [f"Generated from the catalog: {', '.join(ids)} (notebook {fn.notebook});",
                   f"source: {fn.source}.", "Total ops per sequence:", ""]
         for f, p in family:
             lines.append(f"- ``{f.seq}``: {p.ops}")
@@ -389,7 +389,7 @@ def module_text() -> str:
         if f.numpy_name not in public:
             public.append(f.numpy_name)
     what = {k: v[1] for k, v in SHAPES.items()}
-    parts = [_HEADER + _DOC.format(block=BLOCK), f"__all__ = {public!r}".replace("', '", "',\n           '"),
+    parts = [(_HEADER + _DOC.format(block=BLOCK)).rstrip(), f"__all__ = {public!r}".replace("', '", "',\n           '"),
              _RUNTIME.format(block=BLOCK, what=what),
              f"_SHAPES = {dict((k, v[0]) for k, v in SHAPES.items())!r}",
              f"_SEQUENCES = {SEQUENCES!r}"]

@@ -23,7 +23,7 @@ notebook that derives them.
 from __future__ import annotations
 
 import functools
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 import sympy
 from sympy import Matrix, Rational, Symbol, atan2, sqrt
@@ -186,7 +186,6 @@ def prove(candidate, reference, assumptions=(), strategy: str = "expand", what: 
 
 # -- the functions --------------------------------------------------------------------------------
 def _algebra_functions():
-    from symquat.algebra import Quaternion
 
     S = _lecture_symbols()
     L, B = S.L, S.B
@@ -416,7 +415,6 @@ def _matrix_to_quat(A, L, unit):
 
 
 def _axis_angle_functions():
-    from symquat.algebra import Quaternion
 
     S = _lecture_symbols()
     ea, ang = _vec_arg("axis"), Arg("angle", "scalar", (Symbol("angle0", real=True),))
@@ -462,7 +460,6 @@ def _axis_angle_functions():
 
 
 def _euler_functions():
-    from symquat.algebra import Quaternion
 
     angles = _syms("a", 3)
     aa = Arg("angles", "angles", angles)
