@@ -67,14 +67,19 @@ def test_count_refuses_unknown_objects():
 
 def test_generated_counts_at_or_below_symforce():
     """The issue's bound: SymForce's generated code for the same work (docs/codegen.md)."""
-    from symquat.codegen.lower import lower
-    from symquat.codegen.spec import functions
+    from symquat.codegen import op_counts
+    from symquat.codegen.opcount import SYMFORCE
 
-    ops = {f.name: lower(f).ops for f in functions()}
-    symforce = {"quat_mul": 28, "quat_to_matrix": 28, "matrix_to_quat": 107, "quat_rotate": 43,
-                "axis_angle_to_quat": 6}
-    for name, bound in symforce.items():
+    ops = {name: n for name, (n, _) in op_counts().items()}
+    for name, bound in SYMFORCE.items():
+        if name == "euler_to_quat":
+            continue
         assert ops[name] <= bound, (name, ops[name], bound)
-    for name, n in ops.items():
-        if name.startswith("euler_") and name.endswith("_to_quat"):
-            assert n <= 25, (name, n)
+    euler = [n for name, n in ops.items() if name.startswith("euler_") and name.endswith("_to_quat")]
+    assert len(euler) == 24 and max(euler) <= SYMFORCE["euler_to_quat"]
+    # the generated files carry the same numbers
+    from pathlib import Path
+
+    source = (Path(__file__).resolve().parent.parent / "symquat" / "c" / "symquat.c").read_text()
+    assert "quat_mul: The product p∘q (Hamilton: i1∘i2 = i3).\n * Catalog: eq9" in source
+    assert f"Total ops: {ops['quat_mul']}." in source

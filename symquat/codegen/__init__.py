@@ -25,7 +25,7 @@ from __future__ import annotations
 import os
 from pathlib import Path
 
-__all__ = ["write", "files", "LANGS", "REGENERATE"]
+__all__ = ["write", "files", "op_counts", "LANGS", "REGENERATE"]
 
 LANGS = ("numpy", "c")
 
@@ -65,3 +65,19 @@ def write(lang: str, out_dir) -> list[Path]:
         path.write_bytes(text.encode("utf-8"))
         paths.append(path)
     return paths
+
+
+def op_counts() -> dict[str, tuple[int, int]]:
+    """Operation counts of the generated functions: C name → (per element, in all branches).
+
+    The numbers written beside each generated function; for the tables of ``docs/codegen.md``
+    and the benchmarks.  Takes a few seconds (it runs the generator's front end).
+    """
+    from symquat.codegen.lower import lower
+    from symquat.codegen.spec import functions
+
+    result = {}
+    for f in functions():
+        prog = lower(f)
+        result[f.name] = (prog.ops, prog.total_ops)
+    return result

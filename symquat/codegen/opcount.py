@@ -29,7 +29,19 @@ import sympy
 from sympy import Add, Mul, Pow, Rational
 from sympy.core.relational import Relational
 
-__all__ = ["count", "count_assignments"]
+__all__ = ["count", "count_assignments", "SYMFORCE"]
+
+#: "Total ops" of SymForce's generated code for the same work, by symquat function name
+#: (measured for the project: shared notes, peers.md).  The generated code must stay at or
+#: below these (tests/test_opcount.py); ``euler_to_quat`` stands for every sequence.
+SYMFORCE = {
+    "quat_mul": 28,
+    "quat_to_matrix": 28,
+    "matrix_to_quat": 107,
+    "quat_rotate": 43,
+    "euler_to_quat": 25,
+    "axis_angle_to_quat": 6,
+}
 
 
 def count(expr) -> int:
