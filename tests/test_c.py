@@ -167,3 +167,32 @@ def test_sanitized_build_runs_clean(tmp_path):
     code = SANITIZED.format(root=str(ROOT), tests=str(ROOT / "tests"), out=str(tmp_path))
     proc = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True, timeout=300)
     assert proc.returncode == 0 and proc.stdout.startswith("ok"), proc.stderr[-3000:]
+
+
+def test_plain_c_program_with_the_exact_flags(tmp_path):
+    """cc -std=c99 -O2 -Wall -Wextra -Werror -pedantic: the library and a program using its header."""
+    header, source = build.package_sources()
+    main = tmp_path / "main.c"
+    main.write_text(textwrap.dedent("""
+        #include <stdio.h>
+        #include "symquat.h"
+        int main(void)
+        {
+            const double i1[4] = {0.0, 1.0, 0.0, 0.0}, i2[4] = {0.0, 0.0, 1.0, 0.0};
+            const double angles[3] = {0.1, 0.2, 0.3};
+            double out[4], back[3];
+            symquat_quat_mul(i1, i2, out);
+            printf("%g %g %g %g\\n", out[0], out[1], out[2], out[3]);
+            symquat_euler_zxz_to_quat(angles, out);
+            symquat_quat_to_euler_zxz(out, back);
+            printf("%.12f %.12f %.12f\\n", back[0], back[1], back[2]);
+            return 0;
+        }
+    """))
+    cc = shutil.which("cc") or shutil.which("gcc")
+    exe = tmp_path / "main"
+    cmd = [cc, *build.FLAGS, "-I", str(header.parent), str(main), str(source), "-o", str(exe), "-lm"]
+    subprocess.run(cmd, check=True, capture_output=True, text=True)
+    out = subprocess.run([str(exe)], check=True, capture_output=True, text=True).stdout.split("\n")
+    assert out[0] == "0 0 0 1"  # i1∘i2 = i3
+    assert out[1] == "0.100000000000 0.200000000000 0.300000000000"
