@@ -31,7 +31,7 @@ import symquat
 import symquat.numeric as numeric
 from symquat.codegen import files
 from symquat.codegen.lower import lower
-from symquat.codegen.opcount import count_assignments
+from symquat.codegen.opcount import SYMFORCE, count_assignments
 from symquat.codegen.spec import functions
 from symquat.derivations import derive
 from symquat.display import latex
@@ -241,15 +241,20 @@ assert ok
 # %% [markdown]
 # ## Operation counts of every generated function
 #
-# Per call (for `matrix_to_quat`: the selection of the branch plus the longest branch). The
-# Euler rows are the twelve sequences about the turned axes; SymForce's counts are those of
-# its generated code where it has the function (`docs/performance.md` compares them).
+# Per call (for `matrix_to_quat`: the selection of the branch plus the longest branch; the next
+# column counts every branch). SymForce's counts are those of its generated code for the same
+# work, where it has the function (its yaw-pitch-roll count stands for every Euler sequence);
+# `docs/codegen.md` says how each count is reached.
 
 # %%
-rows = ["| function | Total ops |", "|---|---:|"]
+rows = ["| function | symquat: per call | all branches | SymForce |", "|---|---:|---:|---:|"]
 for f in functions():
-    rows.append(f"| `{f.name}` | {lower(f).ops} |")
+    prog = lower(f)
+    rows.append(f"| `{f.name}` | {prog.ops} | {prog.total_ops} | {SYMFORCE.get(f.numpy_name, '—')} |")
 display(Markdown("\n".join(rows)))
+over = [f.name for f in functions() if lower(f).ops > SYMFORCE.get(f.numpy_name, 10**9)]
+say("functions above SymForce's count:", over)
+assert not over
 
 # %% [markdown]
 # ## Checks
