@@ -194,7 +194,21 @@ def median_ms(fn: Callable[[], object], repeat: int) -> float:
 
 
 COLUMNS = ["scipy", "quaternion", "quaternionic", "textbook", "symquat", "symquat out=",
-           "symquat C", "copy loop"]
+           "symquat C", "copy loop", "libm floor"]
+
+
+def libm_floor(calls):
+    """Only the numpy transcendental calls a function cannot avoid, into preallocated outputs.
+
+    ``calls`` is a list of (ufunc, inputs); each runs once on N values.  The time is a floor
+    for any numpy code doing that work (the elementwise arithmetic around the calls is free
+    here), the counterpart of the copy loop for functions bound by sin/cos/atan2, not memory.
+    """
+    outs = [np.empty_like(ins[0]) for _, ins in calls]
+    def run():
+        for (f, ins), o in zip(calls, outs):
+            f(*ins, out=o)
+    return run
 
 
 @dataclass
@@ -377,6 +391,7 @@ def build_ops(d, mods, sq, csym):
              textbook=lambda: tb_axis_angle_to_quat(ax, an))
     op.notes.append("peers take a rotation vector axis·angle (computed before timing)")
     cols(op, "axis_angle_to_quat", (ax, an), (n, 4), ["symquat_axis_angle_to_quat_n"], [e((n, 4))])
+    op.calls["libm floor"] = libm_floor([(np.sin, (an,)), (np.cos, (an,))])
 
     op = add("quat → axis-angle",
              scipy=(lambda: rq.as_rotvec()) if Rot else None,
@@ -385,6 +400,7 @@ def build_ops(d, mods, sq, csym):
              textbook=lambda: tb_quat_to_axis_angle(q))
     op.notes.append("peers return a rotation vector axis·angle")
     cols(op, "quat_to_axis_angle", (q,), None, ["symquat_quat_to_axis_angle_n"], [e((n, 3)), e((n,))])
+    op.calls["libm floor"] = libm_floor([(np.sqrt, (an,)), (np.arctan2, (an, an))])
 
     ang = d["angles"]
     for seq in ("ZXZ", "XYZ"):
@@ -394,6 +410,8 @@ def build_ops(d, mods, sq, csym):
         op.notes.append("quaternion/quaternionic: only Z-Y-Z Euler angles")
         cols(op, "euler_to_quat", (ang,), (n, 4), [f"symquat_euler_{seq.lower()}_to_quat_n"],
              [e((n, 4))], kw={"seq": seq})
+        # the sine and cosine of three (half-)angles
+        op.calls["libm floor"] = libm_floor([(f, (an,)) for f in (np.sin, np.cos) * 3])
     for seq in ("ZXZ", "XYZ"):
         op = add(f"quat → Euler {seq}",
                  scipy=(lambda seq=seq: rq.as_euler(seq, suppress_warnings=True)) if Rot else None,
@@ -401,6 +419,8 @@ def build_ops(d, mods, sq, csym):
         op.notes.append("quaternion/quaternionic: only Z-Y-Z Euler angles")
         cols(op, "quat_to_euler", (q,), (n, 3), [f"symquat_quat_to_euler_{seq.lower()}_n"],
              [e((n, 3))], kw={"seq": seq})
+        # three arctan2 (two half-angle sums/differences and the middle angle), two hypot
+        op.calls["libm floor"] = libm_floor([(np.arctan2, (an, an))] * 3 + [(np.hypot, (an, an))] * 2)
 
     op = add("quat → 2×2 complex", textbook=lambda: tb_to_complex_matrix(q))
     op.notes.append("no peer has this form")
@@ -519,7 +539,7 @@ def main(argv=None) -> int:
 
     # --- table --------------------------------------------------------------------------------
     cols = [c for c in COLUMNS if any(c in op.ms for op in ops)]
-    head = (["op (ms per 10⁶)", "B/elem", "floor"] + cols
+    head = (["op (ms per 10⁶)", "B/elem", "memory floor"] + cols
             + ["symquat vs scipy", "symquat vs textbook", "C / copy loop"])
     print("\nfloor = bytes moved per element / triad bandwidth (ms per 10⁶): the memory limit for arrays larger than the caches")
     print("\n| " + " | ".join(head) + " |")

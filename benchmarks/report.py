@@ -4,32 +4,44 @@
     python benchmarks/peers.py --json peers.json
     python benchmarks/accuracy.py --seqs all --json accuracy.json
     python benchmarks/report.py peers.json accuracy.json
+    python benchmarks/report.py peers.json accuracy.json --into docs/performance.md
+
+With ``--into`` the tables replace what stands between the markers ``<!-- machine -->``,
+``<!-- timing -->``, ``<!-- accuracy -->`` and their closing ``<!-- /… -->`` in that file;
+the prose around them is left alone (it must be re-read against the new numbers).
 """
 
 from __future__ import annotations
 
 import json
+import re
 import sys
 from pathlib import Path
 
 TIME_COLS = ["scipy", "quaternion", "quaternionic", "textbook", "symquat", "symquat out=",
-             "symquat C", "copy loop"]
+             "symquat C", "copy loop", "libm floor"]
 
 
 def fmt(x):
     return "—" if x is None else (f"{x:.0f}" if x >= 100 else f"{x:.1f}" if x >= 10 else f"{x:.2f}")
 
 
-def timing(peers: dict) -> str:
+def machine(peers: dict) -> str:
     m = peers["machine"]
-    lines = [f"Run of {m['date']}: {m['cpu']}, {m['cores']} cores, one thread ({peers['pinned']}), "
-             f"N = {peers['n']:,}, median of {peers['repeat']}; load average before/after "
-             f"{peers['load_before']} / {peers['load_after']}.  Python {m['python']}, numpy {m['numpy']}, "
-             f"scipy {m.get('scipy', '—')}, numpy-quaternion {m.get('quaternion', '—')}, "
-             f"quaternionic {m.get('quaternionic', '—')}; C: {m['cc']}, `{m['cflags']}`.  "
-             f"Triad ({peers['triad_mb']} MB per array): {peers['triad_gbs']:.1f} GB/s.", ""]
+    return (f"**Run of {m['date']}** on {m['cpu']}, {m['cores']} cores (a KVM guest), one thread "
+            f"({peers['pinned']}); load average before/after the timing run: {peers['load_before']} / "
+            f"{peers['load_after']} (the other cores were not idle). Python {m['python']}, "
+            f"numpy {m['numpy']}, scipy {m.get('scipy', '—')}, numpy-quaternion "
+            f"{m.get('quaternion', '—')}, quaternionic {m.get('quaternionic', '—')}, mpmath; "
+            f"C: {m['cc']}, `{m['cflags']}`. N = {peers['n']:,} elements per call, median of "
+            f"{peers['repeat']} calls after one warm-up. STREAM-like triad, {peers['triad_mb']} MB "
+            f"per array: **{peers['triad_gbs']:.1f} GB/s**.")
+
+
+def timing(peers: dict) -> str:
+    lines = []
     cols = [c for c in TIME_COLS if any(c in r["ms_per_1e6"] for r in peers["ops"])]
-    head = ["ms per 10⁶", "B/elem", "floor"] + cols + ["vs scipy", "vs textbook", "C / copy"]
+    head = ["ms per 10⁶", "B/elem", "memory floor"] + cols + ["vs scipy", "vs textbook", "C / copy"]
     lines.append("| " + " | ".join(head) + " |")
     lines.append("|---|" + "---:|" * (len(head) - 1))
     for r in peers["ops"]:
@@ -97,13 +109,27 @@ def accuracy(acc: dict) -> str:
 
 
 def main(argv) -> int:
+    into = None
+    if "--into" in argv:
+        k = argv.index("--into")
+        into = Path(argv[k + 1])
+        argv = argv[:k] + argv[k + 2:]
     if len(argv) != 2:
         print(__doc__, file=sys.stderr)
         return 2
     peers, acc = (json.loads(Path(a).read_text()) for a in argv)
-    print(timing(peers))
-    print()
-    print(accuracy(acc))
+    blocks = {"machine": machine(peers), "timing": timing(peers), "accuracy": accuracy(acc)}
+    if into is None:
+        print("\n\n".join(blocks.values()))
+        return 0
+    text = into.read_text(encoding="utf-8")
+    for name, block in blocks.items():
+        pattern = re.compile(rf"(<!-- {name} -->\n).*?(<!-- /{name} -->)", re.S)
+        if not pattern.search(text):
+            print(f"report: no <!-- {name} --> markers in {into}", file=sys.stderr)
+            return 1
+        text = pattern.sub(lambda m: m.group(1) + block + "\n" + m.group(2), text)
+    into.write_text(text, encoding="utf-8")
     return 0
 
 
