@@ -400,7 +400,7 @@ def build_ops(d, mods, sq, csym):
              textbook=lambda: tb_quat_to_axis_angle(q))
     op.notes.append("peers return a rotation vector axis·angle")
     cols(op, "quat_to_axis_angle", (q,), None, ["symquat_quat_to_axis_angle_n"], [e((n, 3)), e((n,))])
-    op.calls["libm floor"] = libm_floor([(np.sqrt, (an,)), (np.arctan2, (an, an))])
+    op.calls["libm floor"] = libm_floor([(np.sqrt, (np.abs(an),)), (np.arctan2, (an, an))])
 
     ang = d["angles"]
     for seq in ("ZXZ", "XYZ"):
