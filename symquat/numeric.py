@@ -1089,528 +1089,720 @@ def _euler_zyz_fixed_to_quat(angles, out, out_buf):
 def _quat_to_euler_xyz(q, angles, angles_buf):
     q0, q1, q2, q3 = q.T
     angles_ = angles_buf[:, :len(angles)]
-    x0 = q1 - q3
-    x1 = q0 - q2
-    x2 = np.arctan2(x0, x1)
-    x3 = 2*x2
-    x4 = q0 + q2
-    x5 = q1 + q3
-    x6 = 2*np.arctan2(np.sqrt(x4**2 + x5**2), np.sqrt(x0**2 + x1**2)) - 1.5707963267948966
-    x7 = np.less_equal(x6, -1.5707962267948967)
-    x8 = np.arctan2(x5, x4)
-    x9 = 2*x8
-    x10 = np.greater_equal(x6, 1.5707962267948967)
-    x11 = 2*q0
-    x12 = 2*q2
-    x13 = q3**2
-    x14 = q1**2
-    x15 = q0**2 - q2**2
-    angles_[0] = np.select([x7,x10,True], [np.select([np.greater(x2, 1.5707963267948966),np.less(x2, -1.5707963267948966),True], [x3 - 6.283185307179586,x3 + 6.283185307179586,x3], default=np.nan),np.select([np.greater(x8, 1.5707963267948966),np.less(x8, -1.5707963267948966),True], [x9 - 6.283185307179586,x9 + 6.283185307179586,x9], default=np.nan),np.arctan2(q1*x11 - q3*x12, x13 - x14 + x15)], default=np.nan)
-    angles_[1] = x6
-    angles_[2] = np.where(np.logical_or.reduce((x10,x7)), 0, np.arctan2(-q1*x12 + q3*x11, -x13 + x14 + x15))
+    x0 = 2*q0
+    x1 = 2*q2
+    x2 = q3**2
+    x3 = q1**2
+    x4 = q0**2 - q2**2
+    x5 = 2*np.arctan2(np.sqrt((q0 + q2)**2 + (q1 + q3)**2), np.sqrt((q0 - q2)**2 + (-q1 + q3)**2)) - 1.5707963267948966
+    c0 = np.less_equal(x5, -1.5707962267948967)
+    c1 = np.greater_equal(x5, 1.5707962267948967)
+    angles_[0] = np.arctan2(q1*x0 - q3*x1, x2 - x3 + x4)
+    angles_[1] = x5
+    angles_[2] = np.arctan2(-q1*x1 + q3*x0, -x2 + x3 + x4)
+    g = np.flatnonzero(c1)
+    if g.size:
+        q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
+        g1_0 = np.arctan2(q1_ + q3_, q0_ + q2_)
+        g1_1 = 2*g1_0
+        angles_[0][g] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
+        angles_[2][g] = 0.0
+    g = np.flatnonzero(c0)
+    if g.size:
+        q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
+        g0_0 = np.arctan2(q1_ - q3_, q0_ - q2_)
+        g0_1 = 2*g0_0
+        angles_[0][g] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
+        angles_[2][g] = 0.0
     angles.reshape(len(angles), 3)[...] = angles_.T
 
 
 def _quat_to_euler_xzy(q, angles, angles_buf):
     q0, q1, q2, q3 = q.T
     angles_ = angles_buf[:, :len(angles)]
-    x0 = q1 + q2
-    x1 = q0 - q3
-    x2 = np.arctan2(x0, x1)
-    x3 = 2*x2
-    x4 = q0 + q3
-    x5 = q1 - q2
-    x6 = 2*np.arctan2(np.sqrt(x4**2 + x5**2), np.sqrt(x0**2 + x1**2)) - 1.5707963267948966
-    x7 = np.less_equal(x6, -1.5707962267948967)
-    x8 = np.arctan2(x5, x4)
-    x9 = 2*x8
-    x10 = np.greater_equal(x6, 1.5707962267948967)
-    x11 = 2*q0
-    x12 = 2*q3
-    x13 = q2**2
-    x14 = q1**2
-    x15 = q0**2 - q3**2
-    angles_[0] = np.select([x7,x10,True], [np.select([np.greater(x2, 1.5707963267948966),np.less(x2, -1.5707963267948966),True], [x3 - 6.283185307179586,x3 + 6.283185307179586,x3], default=np.nan),np.select([np.greater(x8, 1.5707963267948966),np.less(x8, -1.5707963267948966),True], [x9 - 6.283185307179586,x9 + 6.283185307179586,x9], default=np.nan),np.arctan2(q1*x11 + q2*x12, x13 - x14 + x15)], default=np.nan)
-    angles_[1] = x6
-    angles_[2] = np.where(np.logical_or.reduce((x10,x7)), 0, np.arctan2(q1*x12 + q2*x11, -x13 + x14 + x15))
+    x0 = 2*q0
+    x1 = 2*q3
+    x2 = q2**2
+    x3 = q1**2
+    x4 = q0**2 - q3**2
+    x5 = 2*np.arctan2(np.sqrt((q0 + q3)**2 + (q1 - q2)**2), np.sqrt((q0 - q3)**2 + (q1 + q2)**2)) - 1.5707963267948966
+    c0 = np.less_equal(x5, -1.5707962267948967)
+    c1 = np.greater_equal(x5, 1.5707962267948967)
+    angles_[0] = np.arctan2(q1*x0 + q2*x1, x2 - x3 + x4)
+    angles_[1] = x5
+    angles_[2] = np.arctan2(q1*x1 + q2*x0, -x2 + x3 + x4)
+    g = np.flatnonzero(c1)
+    if g.size:
+        q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
+        g1_0 = np.arctan2(q1_ - q2_, q0_ + q3_)
+        g1_1 = 2*g1_0
+        angles_[0][g] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
+        angles_[2][g] = 0.0
+    g = np.flatnonzero(c0)
+    if g.size:
+        q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
+        g0_0 = np.arctan2(q1_ + q2_, q0_ - q3_)
+        g0_1 = 2*g0_0
+        angles_[0][g] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
+        angles_[2][g] = 0.0
     angles.reshape(len(angles), 3)[...] = angles_.T
 
 
 def _quat_to_euler_yxz(q, angles, angles_buf):
     q0, q1, q2, q3 = q.T
     angles_ = angles_buf[:, :len(angles)]
-    x0 = q2 + q3
-    x1 = q0 - q1
-    x2 = np.arctan2(x0, x1)
-    x3 = 2*x2
-    x4 = q0 + q1
-    x5 = q2 - q3
-    x6 = 2*np.arctan2(np.sqrt(x4**2 + x5**2), np.sqrt(x0**2 + x1**2)) - 1.5707963267948966
-    x7 = np.less_equal(x6, -1.5707962267948967)
-    x8 = np.arctan2(x5, x4)
-    x9 = 2*x8
-    x10 = np.greater_equal(x6, 1.5707962267948967)
-    x11 = 2*q0
-    x12 = 2*q1
-    x13 = q3**2
-    x14 = q2**2
-    x15 = q0**2 - q1**2
-    angles_[0] = np.select([x7,x10,True], [np.select([np.greater(x2, 1.5707963267948966),np.less(x2, -1.5707963267948966),True], [x3 - 6.283185307179586,x3 + 6.283185307179586,x3], default=np.nan),np.select([np.greater(x8, 1.5707963267948966),np.less(x8, -1.5707963267948966),True], [x9 - 6.283185307179586,x9 + 6.283185307179586,x9], default=np.nan),np.arctan2(q2*x11 + q3*x12, x13 - x14 + x15)], default=np.nan)
-    angles_[1] = x6
-    angles_[2] = np.where(np.logical_or.reduce((x10,x7)), 0, np.arctan2(q2*x12 + q3*x11, -x13 + x14 + x15))
+    x0 = 2*q0
+    x1 = 2*q1
+    x2 = q3**2
+    x3 = q2**2
+    x4 = q0**2 - q1**2
+    x5 = 2*np.arctan2(np.sqrt((q0 + q1)**2 + (q2 - q3)**2), np.sqrt((q0 - q1)**2 + (q2 + q3)**2)) - 1.5707963267948966
+    c0 = np.less_equal(x5, -1.5707962267948967)
+    c1 = np.greater_equal(x5, 1.5707962267948967)
+    angles_[0] = np.arctan2(q2*x0 + q3*x1, x2 - x3 + x4)
+    angles_[1] = x5
+    angles_[2] = np.arctan2(q2*x1 + q3*x0, -x2 + x3 + x4)
+    g = np.flatnonzero(c1)
+    if g.size:
+        q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
+        g1_0 = np.arctan2(q2_ - q3_, q0_ + q1_)
+        g1_1 = 2*g1_0
+        angles_[0][g] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
+        angles_[2][g] = 0.0
+    g = np.flatnonzero(c0)
+    if g.size:
+        q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
+        g0_0 = np.arctan2(q2_ + q3_, q0_ - q1_)
+        g0_1 = 2*g0_0
+        angles_[0][g] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
+        angles_[2][g] = 0.0
     angles.reshape(len(angles), 3)[...] = angles_.T
 
 
 def _quat_to_euler_yzx(q, angles, angles_buf):
     q0, q1, q2, q3 = q.T
     angles_ = angles_buf[:, :len(angles)]
-    x0 = q1 - q2
-    x1 = q0 - q3
-    x2 = np.arctan2(-x0, x1)
-    x3 = 2*x2
-    x4 = q0 + q3
-    x5 = q1 + q2
-    x6 = 2*np.arctan2(np.sqrt(x4**2 + x5**2), np.sqrt(x0**2 + x1**2)) - 1.5707963267948966
-    x7 = np.less_equal(x6, -1.5707962267948967)
-    x8 = np.arctan2(x5, x4)
-    x9 = 2*x8
-    x10 = np.greater_equal(x6, 1.5707962267948967)
-    x11 = 2*q0
-    x12 = 2*q3
-    x13 = q1**2
-    x14 = q2**2
-    x15 = q0**2 - q3**2
-    angles_[0] = np.select([x7,x10,True], [np.select([np.greater(x2, 1.5707963267948966),np.less(x2, -1.5707963267948966),True], [x3 - 6.283185307179586,x3 + 6.283185307179586,x3], default=np.nan),np.select([np.greater(x8, 1.5707963267948966),np.less(x8, -1.5707963267948966),True], [x9 - 6.283185307179586,x9 + 6.283185307179586,x9], default=np.nan),np.arctan2(-q1*x12 + q2*x11, x13 - x14 + x15)], default=np.nan)
-    angles_[1] = x6
-    angles_[2] = np.where(np.logical_or.reduce((x10,x7)), 0, np.arctan2(q1*x11 - q2*x12, -x13 + x14 + x15))
+    x0 = 2*q0
+    x1 = 2*q3
+    x2 = q1**2
+    x3 = q2**2
+    x4 = q0**2 - q3**2
+    x5 = 2*np.arctan2(np.sqrt((q0 + q3)**2 + (q1 + q2)**2), np.sqrt((q0 - q3)**2 + (q1 - q2)**2)) - 1.5707963267948966
+    c0 = np.less_equal(x5, -1.5707962267948967)
+    c1 = np.greater_equal(x5, 1.5707962267948967)
+    angles_[0] = np.arctan2(-q1*x1 + q2*x0, x2 - x3 + x4)
+    angles_[1] = x5
+    angles_[2] = np.arctan2(q1*x0 - q2*x1, -x2 + x3 + x4)
+    g = np.flatnonzero(c1)
+    if g.size:
+        q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
+        g1_0 = np.arctan2(q1_ + q2_, q0_ + q3_)
+        g1_1 = 2*g1_0
+        angles_[0][g] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
+        angles_[2][g] = 0.0
+    g = np.flatnonzero(c0)
+    if g.size:
+        q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
+        g0_0 = np.arctan2(-q1_ + q2_, q0_ - q3_)
+        g0_1 = 2*g0_0
+        angles_[0][g] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
+        angles_[2][g] = 0.0
     angles.reshape(len(angles), 3)[...] = angles_.T
 
 
 def _quat_to_euler_zxy(q, angles, angles_buf):
     q0, q1, q2, q3 = q.T
     angles_ = angles_buf[:, :len(angles)]
-    x0 = q2 - q3
-    x1 = q0 - q1
-    x2 = np.arctan2(-x0, x1)
-    x3 = 2*x2
-    x4 = q0 + q1
-    x5 = q2 + q3
-    x6 = 2*np.arctan2(np.sqrt(x4**2 + x5**2), np.sqrt(x0**2 + x1**2)) - 1.5707963267948966
-    x7 = np.less_equal(x6, -1.5707962267948967)
-    x8 = np.arctan2(x5, x4)
-    x9 = 2*x8
-    x10 = np.greater_equal(x6, 1.5707962267948967)
-    x11 = 2*q0
-    x12 = 2*q1
-    x13 = q2**2
-    x14 = q3**2
-    x15 = q0**2 - q1**2
-    angles_[0] = np.select([x7,x10,True], [np.select([np.greater(x2, 1.5707963267948966),np.less(x2, -1.5707963267948966),True], [x3 - 6.283185307179586,x3 + 6.283185307179586,x3], default=np.nan),np.select([np.greater(x8, 1.5707963267948966),np.less(x8, -1.5707963267948966),True], [x9 - 6.283185307179586,x9 + 6.283185307179586,x9], default=np.nan),np.arctan2(-q2*x12 + q3*x11, x13 - x14 + x15)], default=np.nan)
-    angles_[1] = x6
-    angles_[2] = np.where(np.logical_or.reduce((x10,x7)), 0, np.arctan2(q2*x11 - q3*x12, -x13 + x14 + x15))
+    x0 = 2*q0
+    x1 = 2*q1
+    x2 = q2**2
+    x3 = q3**2
+    x4 = q0**2 - q1**2
+    x5 = 2*np.arctan2(np.sqrt((q0 + q1)**2 + (q2 + q3)**2), np.sqrt((q0 - q1)**2 + (q2 - q3)**2)) - 1.5707963267948966
+    c0 = np.less_equal(x5, -1.5707962267948967)
+    c1 = np.greater_equal(x5, 1.5707962267948967)
+    angles_[0] = np.arctan2(-q2*x1 + q3*x0, x2 - x3 + x4)
+    angles_[1] = x5
+    angles_[2] = np.arctan2(q2*x0 - q3*x1, -x2 + x3 + x4)
+    g = np.flatnonzero(c1)
+    if g.size:
+        q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
+        g1_0 = np.arctan2(q2_ + q3_, q0_ + q1_)
+        g1_1 = 2*g1_0
+        angles_[0][g] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
+        angles_[2][g] = 0.0
+    g = np.flatnonzero(c0)
+    if g.size:
+        q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
+        g0_0 = np.arctan2(-q2_ + q3_, q0_ - q1_)
+        g0_1 = 2*g0_0
+        angles_[0][g] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
+        angles_[2][g] = 0.0
     angles.reshape(len(angles), 3)[...] = angles_.T
 
 
 def _quat_to_euler_zyx(q, angles, angles_buf):
     q0, q1, q2, q3 = q.T
     angles_ = angles_buf[:, :len(angles)]
-    x0 = q1 + q3
-    x1 = q0 - q2
-    x2 = np.arctan2(x0, x1)
-    x3 = 2*x2
-    x4 = q0 + q2
-    x5 = -q1 + q3
-    x6 = 2*np.arctan2(np.sqrt(x4**2 + x5**2), np.sqrt(x0**2 + x1**2)) - 1.5707963267948966
-    x7 = np.less_equal(x6, -1.5707962267948967)
-    x8 = np.arctan2(x5, x4)
-    x9 = 2*x8
-    x10 = np.greater_equal(x6, 1.5707962267948967)
-    x11 = 2*q0
-    x12 = 2*q2
-    x13 = q1**2
-    x14 = q3**2
-    x15 = q0**2 - q2**2
-    angles_[0] = np.select([x7,x10,True], [np.select([np.greater(x2, 1.5707963267948966),np.less(x2, -1.5707963267948966),True], [x3 - 6.283185307179586,x3 + 6.283185307179586,x3], default=np.nan),np.select([np.greater(x8, 1.5707963267948966),np.less(x8, -1.5707963267948966),True], [x9 - 6.283185307179586,x9 + 6.283185307179586,x9], default=np.nan),np.arctan2(q1*x12 + q3*x11, x13 - x14 + x15)], default=np.nan)
-    angles_[1] = x6
-    angles_[2] = np.where(np.logical_or.reduce((x10,x7)), 0, np.arctan2(q1*x11 + q3*x12, -x13 + x14 + x15))
+    x0 = 2*q0
+    x1 = 2*q2
+    x2 = q1**2
+    x3 = q3**2
+    x4 = q0**2 - q2**2
+    x5 = 2*np.arctan2(np.sqrt((q0 + q2)**2 + (-q1 + q3)**2), np.sqrt((q0 - q2)**2 + (q1 + q3)**2)) - 1.5707963267948966
+    c0 = np.less_equal(x5, -1.5707962267948967)
+    c1 = np.greater_equal(x5, 1.5707962267948967)
+    angles_[0] = np.arctan2(q1*x1 + q3*x0, x2 - x3 + x4)
+    angles_[1] = x5
+    angles_[2] = np.arctan2(q1*x0 + q3*x1, -x2 + x3 + x4)
+    g = np.flatnonzero(c1)
+    if g.size:
+        q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
+        g1_0 = np.arctan2(-q1_ + q3_, q0_ + q2_)
+        g1_1 = 2*g1_0
+        angles_[0][g] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
+        angles_[2][g] = 0.0
+    g = np.flatnonzero(c0)
+    if g.size:
+        q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
+        g0_0 = np.arctan2(q1_ + q3_, q0_ - q2_)
+        g0_1 = 2*g0_0
+        angles_[0][g] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
+        angles_[2][g] = 0.0
     angles.reshape(len(angles), 3)[...] = angles_.T
 
 
 def _quat_to_euler_xyx(q, angles, angles_buf):
     q0, q1, q2, q3 = q.T
     angles_ = angles_buf[:, :len(angles)]
-    x0 = np.arctan2(q1, q0)
-    x1 = 2*x0
-    x2 = np.arctan2(np.sqrt(q2**2 + q3**2), np.sqrt(q0**2 + q1**2))
-    x3 = np.less_equal(x2, 5e-08)
-    x4 = np.arctan2(q3, q2)
-    x5 = 2*x4
-    x6 = np.greater_equal(x2, 1.5707962767948966)
-    x7 = q0*q3
-    x8 = q0*q2
-    x9 = q1*q3
-    angles_[0] = np.select([x3,x6,True], [np.select([np.greater(x0, 1.5707963267948966),np.less(x0, -1.5707963267948966),True], [x1 - 6.283185307179586,x1 + 6.283185307179586,x1], default=np.nan),np.select([np.greater(x4, 1.5707963267948966),np.less(x4, -1.5707963267948966),True], [x5 - 6.283185307179586,x5 + 6.283185307179586,x5], default=np.nan),np.arctan2(q1*q2 + x7, x8 - x9)], default=np.nan)
-    angles_[1] = 2*x2
-    angles_[2] = np.where(np.logical_or.reduce((x3,x6)), 0, np.arctan2(q1*q2 - x7, x8 + x9))
+    x0 = q0*q3
+    x1 = q0*q2
+    x2 = q1*q3
+    x3 = np.arctan2(np.sqrt(q2**2 + q3**2), np.sqrt(q0**2 + q1**2))
+    c0 = np.less_equal(x3, 5e-08)
+    c1 = np.greater_equal(x3, 1.5707962767948966)
+    angles_[0] = np.arctan2(q1*q2 + x0, x1 - x2)
+    angles_[1] = 2*x3
+    angles_[2] = np.arctan2(q1*q2 - x0, x1 + x2)
+    g = np.flatnonzero(c1)
+    if g.size:
+        q2_, q3_ = q2[g], q3[g]
+        g1_0 = np.arctan2(q3_, q2_)
+        g1_1 = 2*g1_0
+        angles_[0][g] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
+        angles_[2][g] = 0.0
+    g = np.flatnonzero(c0)
+    if g.size:
+        q0_, q1_ = q0[g], q1[g]
+        g0_0 = np.arctan2(q1_, q0_)
+        g0_1 = 2*g0_0
+        angles_[0][g] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
+        angles_[2][g] = 0.0
     angles.reshape(len(angles), 3)[...] = angles_.T
 
 
 def _quat_to_euler_xzx(q, angles, angles_buf):
     q0, q1, q2, q3 = q.T
     angles_ = angles_buf[:, :len(angles)]
-    x0 = np.arctan2(q1, q0)
-    x1 = 2*x0
-    x2 = np.arctan2(np.sqrt(q2**2 + q3**2), np.sqrt(q0**2 + q1**2))
-    x3 = np.less_equal(x2, 5e-08)
-    x4 = np.arctan2(-q2, q3)
-    x5 = 2*x4
-    x6 = np.greater_equal(x2, 1.5707962767948966)
-    x7 = q0*q2
-    x8 = q0*q3
-    x9 = q1*q2
-    angles_[0] = np.select([x3,x6,True], [np.select([np.greater(x0, 1.5707963267948966),np.less(x0, -1.5707963267948966),True], [x1 - 6.283185307179586,x1 + 6.283185307179586,x1], default=np.nan),np.select([np.greater(x4, 1.5707963267948966),np.less(x4, -1.5707963267948966),True], [x5 - 6.283185307179586,x5 + 6.283185307179586,x5], default=np.nan),np.arctan2(q1*q3 - x7, x8 + x9)], default=np.nan)
-    angles_[1] = 2*x2
-    angles_[2] = np.where(np.logical_or.reduce((x3,x6)), 0, np.arctan2(q1*q3 + x7, x8 - x9))
+    x0 = q0*q2
+    x1 = q0*q3
+    x2 = q1*q2
+    x3 = np.arctan2(np.sqrt(q2**2 + q3**2), np.sqrt(q0**2 + q1**2))
+    c0 = np.less_equal(x3, 5e-08)
+    c1 = np.greater_equal(x3, 1.5707962767948966)
+    angles_[0] = np.arctan2(q1*q3 - x0, x1 + x2)
+    angles_[1] = 2*x3
+    angles_[2] = np.arctan2(q1*q3 + x0, x1 - x2)
+    g = np.flatnonzero(c1)
+    if g.size:
+        q2_, q3_ = q2[g], q3[g]
+        g1_0 = np.arctan2(-q2_, q3_)
+        g1_1 = 2*g1_0
+        angles_[0][g] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
+        angles_[2][g] = 0.0
+    g = np.flatnonzero(c0)
+    if g.size:
+        q0_, q1_ = q0[g], q1[g]
+        g0_0 = np.arctan2(q1_, q0_)
+        g0_1 = 2*g0_0
+        angles_[0][g] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
+        angles_[2][g] = 0.0
     angles.reshape(len(angles), 3)[...] = angles_.T
 
 
 def _quat_to_euler_yxy(q, angles, angles_buf):
     q0, q1, q2, q3 = q.T
     angles_ = angles_buf[:, :len(angles)]
-    x0 = np.arctan2(q2, q0)
-    x1 = 2*x0
-    x2 = np.arctan2(np.sqrt(q1**2 + q3**2), np.sqrt(q0**2 + q2**2))
-    x3 = np.less_equal(x2, 5e-08)
-    x4 = np.arctan2(-q3, q1)
-    x5 = 2*x4
-    x6 = np.greater_equal(x2, 1.5707962767948966)
-    x7 = q0*q3
-    x8 = q0*q1
-    x9 = q2*q3
-    angles_[0] = np.select([x3,x6,True], [np.select([np.greater(x0, 1.5707963267948966),np.less(x0, -1.5707963267948966),True], [x1 - 6.283185307179586,x1 + 6.283185307179586,x1], default=np.nan),np.select([np.greater(x4, 1.5707963267948966),np.less(x4, -1.5707963267948966),True], [x5 - 6.283185307179586,x5 + 6.283185307179586,x5], default=np.nan),np.arctan2(q1*q2 - x7, x8 + x9)], default=np.nan)
-    angles_[1] = 2*x2
-    angles_[2] = np.where(np.logical_or.reduce((x3,x6)), 0, np.arctan2(q1*q2 + x7, x8 - x9))
+    x0 = q0*q3
+    x1 = q0*q1
+    x2 = q2*q3
+    x3 = np.arctan2(np.sqrt(q1**2 + q3**2), np.sqrt(q0**2 + q2**2))
+    c0 = np.less_equal(x3, 5e-08)
+    c1 = np.greater_equal(x3, 1.5707962767948966)
+    angles_[0] = np.arctan2(q1*q2 - x0, x1 + x2)
+    angles_[1] = 2*x3
+    angles_[2] = np.arctan2(q1*q2 + x0, x1 - x2)
+    g = np.flatnonzero(c1)
+    if g.size:
+        q1_, q3_ = q1[g], q3[g]
+        g1_0 = np.arctan2(-q3_, q1_)
+        g1_1 = 2*g1_0
+        angles_[0][g] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
+        angles_[2][g] = 0.0
+    g = np.flatnonzero(c0)
+    if g.size:
+        q0_, q2_ = q0[g], q2[g]
+        g0_0 = np.arctan2(q2_, q0_)
+        g0_1 = 2*g0_0
+        angles_[0][g] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
+        angles_[2][g] = 0.0
     angles.reshape(len(angles), 3)[...] = angles_.T
 
 
 def _quat_to_euler_yzy(q, angles, angles_buf):
     q0, q1, q2, q3 = q.T
     angles_ = angles_buf[:, :len(angles)]
-    x0 = np.arctan2(q2, q0)
-    x1 = 2*x0
-    x2 = np.arctan2(np.sqrt(q1**2 + q3**2), np.sqrt(q0**2 + q2**2))
-    x3 = np.less_equal(x2, 5e-08)
-    x4 = np.arctan2(q1, q3)
-    x5 = 2*x4
-    x6 = np.greater_equal(x2, 1.5707962767948966)
-    x7 = q0*q1
-    x8 = q0*q3
-    x9 = q1*q2
-    angles_[0] = np.select([x3,x6,True], [np.select([np.greater(x0, 1.5707963267948966),np.less(x0, -1.5707963267948966),True], [x1 - 6.283185307179586,x1 + 6.283185307179586,x1], default=np.nan),np.select([np.greater(x4, 1.5707963267948966),np.less(x4, -1.5707963267948966),True], [x5 - 6.283185307179586,x5 + 6.283185307179586,x5], default=np.nan),np.arctan2(q2*q3 + x7, x8 - x9)], default=np.nan)
-    angles_[1] = 2*x2
-    angles_[2] = np.where(np.logical_or.reduce((x3,x6)), 0, np.arctan2(q2*q3 - x7, x8 + x9))
+    x0 = q0*q1
+    x1 = q0*q3
+    x2 = q1*q2
+    x3 = np.arctan2(np.sqrt(q1**2 + q3**2), np.sqrt(q0**2 + q2**2))
+    c0 = np.less_equal(x3, 5e-08)
+    c1 = np.greater_equal(x3, 1.5707962767948966)
+    angles_[0] = np.arctan2(q2*q3 + x0, x1 - x2)
+    angles_[1] = 2*x3
+    angles_[2] = np.arctan2(q2*q3 - x0, x1 + x2)
+    g = np.flatnonzero(c1)
+    if g.size:
+        q1_, q3_ = q1[g], q3[g]
+        g1_0 = np.arctan2(q1_, q3_)
+        g1_1 = 2*g1_0
+        angles_[0][g] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
+        angles_[2][g] = 0.0
+    g = np.flatnonzero(c0)
+    if g.size:
+        q0_, q2_ = q0[g], q2[g]
+        g0_0 = np.arctan2(q2_, q0_)
+        g0_1 = 2*g0_0
+        angles_[0][g] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
+        angles_[2][g] = 0.0
     angles.reshape(len(angles), 3)[...] = angles_.T
 
 
 def _quat_to_euler_zxz(q, angles, angles_buf):
     q0, q1, q2, q3 = q.T
     angles_ = angles_buf[:, :len(angles)]
-    x0 = np.arctan2(q3, q0)
-    x1 = 2*x0
-    x2 = np.arctan2(np.sqrt(q1**2 + q2**2), np.sqrt(q0**2 + q3**2))
-    x3 = np.less_equal(x2, 5e-08)
-    x4 = np.arctan2(q2, q1)
-    x5 = 2*x4
-    x6 = np.greater_equal(x2, 1.5707962767948966)
-    x7 = q0*q2
-    x8 = q0*q1
-    x9 = q2*q3
-    angles_[0] = np.select([x3,x6,True], [np.select([np.greater(x0, 1.5707963267948966),np.less(x0, -1.5707963267948966),True], [x1 - 6.283185307179586,x1 + 6.283185307179586,x1], default=np.nan),np.select([np.greater(x4, 1.5707963267948966),np.less(x4, -1.5707963267948966),True], [x5 - 6.283185307179586,x5 + 6.283185307179586,x5], default=np.nan),np.arctan2(q1*q3 + x7, x8 - x9)], default=np.nan)
-    angles_[1] = 2*x2
-    angles_[2] = np.where(np.logical_or.reduce((x3,x6)), 0, np.arctan2(q1*q3 - x7, x8 + x9))
+    x0 = q0*q2
+    x1 = q0*q1
+    x2 = q2*q3
+    x3 = np.arctan2(np.sqrt(q1**2 + q2**2), np.sqrt(q0**2 + q3**2))
+    c0 = np.less_equal(x3, 5e-08)
+    c1 = np.greater_equal(x3, 1.5707962767948966)
+    angles_[0] = np.arctan2(q1*q3 + x0, x1 - x2)
+    angles_[1] = 2*x3
+    angles_[2] = np.arctan2(q1*q3 - x0, x1 + x2)
+    g = np.flatnonzero(c1)
+    if g.size:
+        q1_, q2_ = q1[g], q2[g]
+        g1_0 = np.arctan2(q2_, q1_)
+        g1_1 = 2*g1_0
+        angles_[0][g] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
+        angles_[2][g] = 0.0
+    g = np.flatnonzero(c0)
+    if g.size:
+        q0_, q3_ = q0[g], q3[g]
+        g0_0 = np.arctan2(q3_, q0_)
+        g0_1 = 2*g0_0
+        angles_[0][g] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
+        angles_[2][g] = 0.0
     angles.reshape(len(angles), 3)[...] = angles_.T
 
 
 def _quat_to_euler_zyz(q, angles, angles_buf):
     q0, q1, q2, q3 = q.T
     angles_ = angles_buf[:, :len(angles)]
-    x0 = np.arctan2(q3, q0)
-    x1 = 2*x0
-    x2 = np.arctan2(np.sqrt(q1**2 + q2**2), np.sqrt(q0**2 + q3**2))
-    x3 = np.less_equal(x2, 5e-08)
-    x4 = np.arctan2(-q1, q2)
-    x5 = 2*x4
-    x6 = np.greater_equal(x2, 1.5707962767948966)
-    x7 = q0*q1
-    x8 = q0*q2
-    x9 = q1*q3
-    angles_[0] = np.select([x3,x6,True], [np.select([np.greater(x0, 1.5707963267948966),np.less(x0, -1.5707963267948966),True], [x1 - 6.283185307179586,x1 + 6.283185307179586,x1], default=np.nan),np.select([np.greater(x4, 1.5707963267948966),np.less(x4, -1.5707963267948966),True], [x5 - 6.283185307179586,x5 + 6.283185307179586,x5], default=np.nan),np.arctan2(q2*q3 - x7, x8 + x9)], default=np.nan)
-    angles_[1] = 2*x2
-    angles_[2] = np.where(np.logical_or.reduce((x3,x6)), 0, np.arctan2(q2*q3 + x7, x8 - x9))
+    x0 = q0*q1
+    x1 = q0*q2
+    x2 = q1*q3
+    x3 = np.arctan2(np.sqrt(q1**2 + q2**2), np.sqrt(q0**2 + q3**2))
+    c0 = np.less_equal(x3, 5e-08)
+    c1 = np.greater_equal(x3, 1.5707962767948966)
+    angles_[0] = np.arctan2(q2*q3 - x0, x1 + x2)
+    angles_[1] = 2*x3
+    angles_[2] = np.arctan2(q2*q3 + x0, x1 - x2)
+    g = np.flatnonzero(c1)
+    if g.size:
+        q1_, q2_ = q1[g], q2[g]
+        g1_0 = np.arctan2(-q1_, q2_)
+        g1_1 = 2*g1_0
+        angles_[0][g] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
+        angles_[2][g] = 0.0
+    g = np.flatnonzero(c0)
+    if g.size:
+        q0_, q3_ = q0[g], q3[g]
+        g0_0 = np.arctan2(q3_, q0_)
+        g0_1 = 2*g0_0
+        angles_[0][g] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
+        angles_[2][g] = 0.0
     angles.reshape(len(angles), 3)[...] = angles_.T
 
 
 def _quat_to_euler_xyz_fixed(q, angles, angles_buf):
     q0, q1, q2, q3 = q.T
     angles_ = angles_buf[:, :len(angles)]
-    x0 = q1 + q3
-    x1 = q0 - q2
-    x2 = np.arctan2(x0, x1)
-    x3 = 2*x2
-    x4 = q0 + q2
-    x5 = q1 - q3
-    x6 = 2*np.arctan2(np.sqrt(x4**2 + x5**2), np.sqrt(x0**2 + x1**2)) - 1.5707963267948966
-    x7 = np.less_equal(x6, -1.5707962267948967)
-    x8 = np.arctan2(x5, x4)
-    x9 = 2*x8
-    x10 = np.greater_equal(x6, 1.5707962267948967)
-    x11 = 2*q0
-    x12 = 2*q2
-    x13 = q3**2
-    x14 = q1**2
-    x15 = q0**2 - q2**2
-    angles_[0] = np.select([x7,x10,True], [np.select([np.greater(x2, 1.5707963267948966),np.less(x2, -1.5707963267948966),True], [x3 - 6.283185307179586,x3 + 6.283185307179586,x3], default=np.nan),np.select([np.greater(x8, 1.5707963267948966),np.less(x8, -1.5707963267948966),True], [x9 - 6.283185307179586,x9 + 6.283185307179586,x9], default=np.nan),np.arctan2(q1*x11 + q3*x12, x13 - x14 + x15)], default=np.nan)
-    angles_[1] = x6
-    angles_[2] = np.where(np.logical_or.reduce((x10,x7)), 0, np.arctan2(q1*x12 + q3*x11, -x13 + x14 + x15))
+    x0 = 2*q0
+    x1 = 2*q2
+    x2 = q3**2
+    x3 = q1**2
+    x4 = q0**2 - q2**2
+    x5 = 2*np.arctan2(np.sqrt((q0 + q2)**2 + (-q1 + q3)**2), np.sqrt((q0 - q2)**2 + (q1 + q3)**2)) - 1.5707963267948966
+    c0 = np.less_equal(x5, -1.5707962267948967)
+    c1 = np.greater_equal(x5, 1.5707962267948967)
+    angles_[0] = np.arctan2(q1*x0 + q3*x1, x2 - x3 + x4)
+    angles_[1] = x5
+    angles_[2] = np.arctan2(q1*x1 + q3*x0, -x2 + x3 + x4)
+    g = np.flatnonzero(c1)
+    if g.size:
+        q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
+        g1_0 = np.arctan2(q1_ - q3_, q0_ + q2_)
+        g1_1 = 2*g1_0
+        angles_[0][g] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
+        angles_[2][g] = 0.0
+    g = np.flatnonzero(c0)
+    if g.size:
+        q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
+        g0_0 = np.arctan2(q1_ + q3_, q0_ - q2_)
+        g0_1 = 2*g0_0
+        angles_[0][g] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
+        angles_[2][g] = 0.0
     angles.reshape(len(angles), 3)[...] = angles_.T
 
 
 def _quat_to_euler_xzy_fixed(q, angles, angles_buf):
     q0, q1, q2, q3 = q.T
     angles_ = angles_buf[:, :len(angles)]
-    x0 = q1 - q2
-    x1 = q0 - q3
-    x2 = np.arctan2(x0, x1)
-    x3 = 2*x2
-    x4 = q0 + q3
-    x5 = q1 + q2
-    x6 = 2*np.arctan2(np.sqrt(x4**2 + x5**2), np.sqrt(x0**2 + x1**2)) - 1.5707963267948966
-    x7 = np.less_equal(x6, -1.5707962267948967)
-    x8 = np.arctan2(x5, x4)
-    x9 = 2*x8
-    x10 = np.greater_equal(x6, 1.5707962267948967)
-    x11 = 2*q0
-    x12 = 2*q3
-    x13 = q2**2
-    x14 = q1**2
-    x15 = q0**2 - q3**2
-    angles_[0] = np.select([x7,x10,True], [np.select([np.greater(x2, 1.5707963267948966),np.less(x2, -1.5707963267948966),True], [x3 - 6.283185307179586,x3 + 6.283185307179586,x3], default=np.nan),np.select([np.greater(x8, 1.5707963267948966),np.less(x8, -1.5707963267948966),True], [x9 - 6.283185307179586,x9 + 6.283185307179586,x9], default=np.nan),np.arctan2(q1*x11 - q2*x12, x13 - x14 + x15)], default=np.nan)
-    angles_[1] = x6
-    angles_[2] = np.where(np.logical_or.reduce((x10,x7)), 0, np.arctan2(-q1*x12 + q2*x11, -x13 + x14 + x15))
+    x0 = 2*q0
+    x1 = 2*q3
+    x2 = q2**2
+    x3 = q1**2
+    x4 = q0**2 - q3**2
+    x5 = 2*np.arctan2(np.sqrt((q0 + q3)**2 + (q1 + q2)**2), np.sqrt((q0 - q3)**2 + (q1 - q2)**2)) - 1.5707963267948966
+    c0 = np.less_equal(x5, -1.5707962267948967)
+    c1 = np.greater_equal(x5, 1.5707962267948967)
+    angles_[0] = np.arctan2(q1*x0 - q2*x1, x2 - x3 + x4)
+    angles_[1] = x5
+    angles_[2] = np.arctan2(-q1*x1 + q2*x0, -x2 + x3 + x4)
+    g = np.flatnonzero(c1)
+    if g.size:
+        q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
+        g1_0 = np.arctan2(q1_ + q2_, q0_ + q3_)
+        g1_1 = 2*g1_0
+        angles_[0][g] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
+        angles_[2][g] = 0.0
+    g = np.flatnonzero(c0)
+    if g.size:
+        q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
+        g0_0 = np.arctan2(q1_ - q2_, q0_ - q3_)
+        g0_1 = 2*g0_0
+        angles_[0][g] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
+        angles_[2][g] = 0.0
     angles.reshape(len(angles), 3)[...] = angles_.T
 
 
 def _quat_to_euler_yxz_fixed(q, angles, angles_buf):
     q0, q1, q2, q3 = q.T
     angles_ = angles_buf[:, :len(angles)]
-    x0 = q2 - q3
-    x1 = q0 - q1
-    x2 = np.arctan2(x0, x1)
-    x3 = 2*x2
-    x4 = q0 + q1
-    x5 = q2 + q3
-    x6 = 2*np.arctan2(np.sqrt(x4**2 + x5**2), np.sqrt(x0**2 + x1**2)) - 1.5707963267948966
-    x7 = np.less_equal(x6, -1.5707962267948967)
-    x8 = np.arctan2(x5, x4)
-    x9 = 2*x8
-    x10 = np.greater_equal(x6, 1.5707962267948967)
-    x11 = 2*q0
-    x12 = 2*q1
-    x13 = q3**2
-    x14 = q2**2
-    x15 = q0**2 - q1**2
-    angles_[0] = np.select([x7,x10,True], [np.select([np.greater(x2, 1.5707963267948966),np.less(x2, -1.5707963267948966),True], [x3 - 6.283185307179586,x3 + 6.283185307179586,x3], default=np.nan),np.select([np.greater(x8, 1.5707963267948966),np.less(x8, -1.5707963267948966),True], [x9 - 6.283185307179586,x9 + 6.283185307179586,x9], default=np.nan),np.arctan2(q2*x11 - q3*x12, x13 - x14 + x15)], default=np.nan)
-    angles_[1] = x6
-    angles_[2] = np.where(np.logical_or.reduce((x10,x7)), 0, np.arctan2(-q2*x12 + q3*x11, -x13 + x14 + x15))
+    x0 = 2*q0
+    x1 = 2*q1
+    x2 = q3**2
+    x3 = q2**2
+    x4 = q0**2 - q1**2
+    x5 = 2*np.arctan2(np.sqrt((q0 + q1)**2 + (q2 + q3)**2), np.sqrt((q0 - q1)**2 + (q2 - q3)**2)) - 1.5707963267948966
+    c0 = np.less_equal(x5, -1.5707962267948967)
+    c1 = np.greater_equal(x5, 1.5707962267948967)
+    angles_[0] = np.arctan2(q2*x0 - q3*x1, x2 - x3 + x4)
+    angles_[1] = x5
+    angles_[2] = np.arctan2(-q2*x1 + q3*x0, -x2 + x3 + x4)
+    g = np.flatnonzero(c1)
+    if g.size:
+        q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
+        g1_0 = np.arctan2(q2_ + q3_, q0_ + q1_)
+        g1_1 = 2*g1_0
+        angles_[0][g] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
+        angles_[2][g] = 0.0
+    g = np.flatnonzero(c0)
+    if g.size:
+        q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
+        g0_0 = np.arctan2(q2_ - q3_, q0_ - q1_)
+        g0_1 = 2*g0_0
+        angles_[0][g] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
+        angles_[2][g] = 0.0
     angles.reshape(len(angles), 3)[...] = angles_.T
 
 
 def _quat_to_euler_yzx_fixed(q, angles, angles_buf):
     q0, q1, q2, q3 = q.T
     angles_ = angles_buf[:, :len(angles)]
-    x0 = q1 + q2
-    x1 = q0 - q3
-    x2 = np.arctan2(x0, x1)
-    x3 = 2*x2
-    x4 = q0 + q3
-    x5 = q1 - q2
-    x6 = 2*np.arctan2(np.sqrt(x4**2 + x5**2), np.sqrt(x0**2 + x1**2)) - 1.5707963267948966
-    x7 = np.less_equal(x6, -1.5707962267948967)
-    x8 = np.arctan2(-x5, x4)
-    x9 = 2*x8
-    x10 = np.greater_equal(x6, 1.5707962267948967)
-    x11 = 2*q0
-    x12 = 2*q3
-    x13 = q1**2
-    x14 = q2**2
-    x15 = q0**2 - q3**2
-    angles_[0] = np.select([x7,x10,True], [np.select([np.greater(x2, 1.5707963267948966),np.less(x2, -1.5707963267948966),True], [x3 - 6.283185307179586,x3 + 6.283185307179586,x3], default=np.nan),np.select([np.greater(x8, 1.5707963267948966),np.less(x8, -1.5707963267948966),True], [x9 - 6.283185307179586,x9 + 6.283185307179586,x9], default=np.nan),np.arctan2(q1*x12 + q2*x11, x13 - x14 + x15)], default=np.nan)
-    angles_[1] = x6
-    angles_[2] = np.where(np.logical_or.reduce((x10,x7)), 0, np.arctan2(q1*x11 + q2*x12, -x13 + x14 + x15))
+    x0 = 2*q0
+    x1 = 2*q3
+    x2 = q1**2
+    x3 = q2**2
+    x4 = q0**2 - q3**2
+    x5 = 2*np.arctan2(np.sqrt((q0 + q3)**2 + (q1 - q2)**2), np.sqrt((q0 - q3)**2 + (q1 + q2)**2)) - 1.5707963267948966
+    c0 = np.less_equal(x5, -1.5707962267948967)
+    c1 = np.greater_equal(x5, 1.5707962267948967)
+    angles_[0] = np.arctan2(q1*x1 + q2*x0, x2 - x3 + x4)
+    angles_[1] = x5
+    angles_[2] = np.arctan2(q1*x0 + q2*x1, -x2 + x3 + x4)
+    g = np.flatnonzero(c1)
+    if g.size:
+        q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
+        g1_0 = np.arctan2(-q1_ + q2_, q0_ + q3_)
+        g1_1 = 2*g1_0
+        angles_[0][g] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
+        angles_[2][g] = 0.0
+    g = np.flatnonzero(c0)
+    if g.size:
+        q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
+        g0_0 = np.arctan2(q1_ + q2_, q0_ - q3_)
+        g0_1 = 2*g0_0
+        angles_[0][g] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
+        angles_[2][g] = 0.0
     angles.reshape(len(angles), 3)[...] = angles_.T
 
 
 def _quat_to_euler_zxy_fixed(q, angles, angles_buf):
     q0, q1, q2, q3 = q.T
     angles_ = angles_buf[:, :len(angles)]
-    x0 = q2 + q3
-    x1 = q0 - q1
-    x2 = np.arctan2(x0, x1)
-    x3 = 2*x2
-    x4 = q0 + q1
-    x5 = q2 - q3
-    x6 = 2*np.arctan2(np.sqrt(x4**2 + x5**2), np.sqrt(x0**2 + x1**2)) - 1.5707963267948966
-    x7 = np.less_equal(x6, -1.5707962267948967)
-    x8 = np.arctan2(-x5, x4)
-    x9 = 2*x8
-    x10 = np.greater_equal(x6, 1.5707962267948967)
-    x11 = 2*q0
-    x12 = 2*q1
-    x13 = q2**2
-    x14 = q3**2
-    x15 = q0**2 - q1**2
-    angles_[0] = np.select([x7,x10,True], [np.select([np.greater(x2, 1.5707963267948966),np.less(x2, -1.5707963267948966),True], [x3 - 6.283185307179586,x3 + 6.283185307179586,x3], default=np.nan),np.select([np.greater(x8, 1.5707963267948966),np.less(x8, -1.5707963267948966),True], [x9 - 6.283185307179586,x9 + 6.283185307179586,x9], default=np.nan),np.arctan2(q2*x12 + q3*x11, x13 - x14 + x15)], default=np.nan)
-    angles_[1] = x6
-    angles_[2] = np.where(np.logical_or.reduce((x10,x7)), 0, np.arctan2(q2*x11 + q3*x12, -x13 + x14 + x15))
+    x0 = 2*q0
+    x1 = 2*q1
+    x2 = q2**2
+    x3 = q3**2
+    x4 = q0**2 - q1**2
+    x5 = 2*np.arctan2(np.sqrt((q0 + q1)**2 + (q2 - q3)**2), np.sqrt((q0 - q1)**2 + (q2 + q3)**2)) - 1.5707963267948966
+    c0 = np.less_equal(x5, -1.5707962267948967)
+    c1 = np.greater_equal(x5, 1.5707962267948967)
+    angles_[0] = np.arctan2(q2*x1 + q3*x0, x2 - x3 + x4)
+    angles_[1] = x5
+    angles_[2] = np.arctan2(q2*x0 + q3*x1, -x2 + x3 + x4)
+    g = np.flatnonzero(c1)
+    if g.size:
+        q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
+        g1_0 = np.arctan2(-q2_ + q3_, q0_ + q1_)
+        g1_1 = 2*g1_0
+        angles_[0][g] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
+        angles_[2][g] = 0.0
+    g = np.flatnonzero(c0)
+    if g.size:
+        q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
+        g0_0 = np.arctan2(q2_ + q3_, q0_ - q1_)
+        g0_1 = 2*g0_0
+        angles_[0][g] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
+        angles_[2][g] = 0.0
     angles.reshape(len(angles), 3)[...] = angles_.T
 
 
 def _quat_to_euler_zyx_fixed(q, angles, angles_buf):
     q0, q1, q2, q3 = q.T
     angles_ = angles_buf[:, :len(angles)]
-    x0 = -q1 + q3
-    x1 = q0 - q2
-    x2 = np.arctan2(x0, x1)
-    x3 = 2*x2
-    x4 = q0 + q2
-    x5 = q1 + q3
-    x6 = 2*np.arctan2(np.sqrt(x4**2 + x5**2), np.sqrt(x0**2 + x1**2)) - 1.5707963267948966
-    x7 = np.less_equal(x6, -1.5707962267948967)
-    x8 = np.arctan2(x5, x4)
-    x9 = 2*x8
-    x10 = np.greater_equal(x6, 1.5707962267948967)
-    x11 = 2*q0
-    x12 = 2*q2
-    x13 = q1**2
-    x14 = q3**2
-    x15 = q0**2 - q2**2
-    angles_[0] = np.select([x7,x10,True], [np.select([np.greater(x2, 1.5707963267948966),np.less(x2, -1.5707963267948966),True], [x3 - 6.283185307179586,x3 + 6.283185307179586,x3], default=np.nan),np.select([np.greater(x8, 1.5707963267948966),np.less(x8, -1.5707963267948966),True], [x9 - 6.283185307179586,x9 + 6.283185307179586,x9], default=np.nan),np.arctan2(-q1*x12 + q3*x11, x13 - x14 + x15)], default=np.nan)
-    angles_[1] = x6
-    angles_[2] = np.where(np.logical_or.reduce((x10,x7)), 0, np.arctan2(q1*x11 - q3*x12, -x13 + x14 + x15))
+    x0 = 2*q0
+    x1 = 2*q2
+    x2 = q1**2
+    x3 = q3**2
+    x4 = q0**2 - q2**2
+    x5 = 2*np.arctan2(np.sqrt((q0 + q2)**2 + (q1 + q3)**2), np.sqrt((q0 - q2)**2 + (-q1 + q3)**2)) - 1.5707963267948966
+    c0 = np.less_equal(x5, -1.5707962267948967)
+    c1 = np.greater_equal(x5, 1.5707962267948967)
+    angles_[0] = np.arctan2(-q1*x1 + q3*x0, x2 - x3 + x4)
+    angles_[1] = x5
+    angles_[2] = np.arctan2(q1*x0 - q3*x1, -x2 + x3 + x4)
+    g = np.flatnonzero(c1)
+    if g.size:
+        q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
+        g1_0 = np.arctan2(q1_ + q3_, q0_ + q2_)
+        g1_1 = 2*g1_0
+        angles_[0][g] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
+        angles_[2][g] = 0.0
+    g = np.flatnonzero(c0)
+    if g.size:
+        q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
+        g0_0 = np.arctan2(-q1_ + q3_, q0_ - q2_)
+        g0_1 = 2*g0_0
+        angles_[0][g] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
+        angles_[2][g] = 0.0
     angles.reshape(len(angles), 3)[...] = angles_.T
 
 
 def _quat_to_euler_xyx_fixed(q, angles, angles_buf):
     q0, q1, q2, q3 = q.T
     angles_ = angles_buf[:, :len(angles)]
-    x0 = np.arctan2(q1, q0)
-    x1 = 2*x0
-    x2 = np.arctan2(np.sqrt(q2**2 + q3**2), np.sqrt(q0**2 + q1**2))
-    x3 = np.less_equal(x2, 5e-08)
-    x4 = np.arctan2(-q3, q2)
-    x5 = 2*x4
-    x6 = np.greater_equal(x2, 1.5707962767948966)
-    x7 = q0*q3
-    x8 = q0*q2
-    x9 = q1*q3
-    angles_[0] = np.select([x3,x6,True], [np.select([np.greater(x0, 1.5707963267948966),np.less(x0, -1.5707963267948966),True], [x1 - 6.283185307179586,x1 + 6.283185307179586,x1], default=np.nan),np.select([np.greater(x4, 1.5707963267948966),np.less(x4, -1.5707963267948966),True], [x5 - 6.283185307179586,x5 + 6.283185307179586,x5], default=np.nan),np.arctan2(q1*q2 - x7, x8 + x9)], default=np.nan)
-    angles_[1] = 2*x2
-    angles_[2] = np.where(np.logical_or.reduce((x3,x6)), 0, np.arctan2(q1*q2 + x7, x8 - x9))
+    x0 = q0*q3
+    x1 = q0*q2
+    x2 = q1*q3
+    x3 = np.arctan2(np.sqrt(q2**2 + q3**2), np.sqrt(q0**2 + q1**2))
+    c0 = np.less_equal(x3, 5e-08)
+    c1 = np.greater_equal(x3, 1.5707962767948966)
+    angles_[0] = np.arctan2(q1*q2 - x0, x1 + x2)
+    angles_[1] = 2*x3
+    angles_[2] = np.arctan2(q1*q2 + x0, x1 - x2)
+    g = np.flatnonzero(c1)
+    if g.size:
+        q2_, q3_ = q2[g], q3[g]
+        g1_0 = np.arctan2(-q3_, q2_)
+        g1_1 = 2*g1_0
+        angles_[0][g] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
+        angles_[2][g] = 0.0
+    g = np.flatnonzero(c0)
+    if g.size:
+        q0_, q1_ = q0[g], q1[g]
+        g0_0 = np.arctan2(q1_, q0_)
+        g0_1 = 2*g0_0
+        angles_[0][g] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
+        angles_[2][g] = 0.0
     angles.reshape(len(angles), 3)[...] = angles_.T
 
 
 def _quat_to_euler_xzx_fixed(q, angles, angles_buf):
     q0, q1, q2, q3 = q.T
     angles_ = angles_buf[:, :len(angles)]
-    x0 = np.arctan2(q1, q0)
-    x1 = 2*x0
-    x2 = np.arctan2(np.sqrt(q2**2 + q3**2), np.sqrt(q0**2 + q1**2))
-    x3 = np.less_equal(x2, 5e-08)
-    x4 = np.arctan2(q2, q3)
-    x5 = 2*x4
-    x6 = np.greater_equal(x2, 1.5707962767948966)
-    x7 = q0*q2
-    x8 = q0*q3
-    x9 = q1*q2
-    angles_[0] = np.select([x3,x6,True], [np.select([np.greater(x0, 1.5707963267948966),np.less(x0, -1.5707963267948966),True], [x1 - 6.283185307179586,x1 + 6.283185307179586,x1], default=np.nan),np.select([np.greater(x4, 1.5707963267948966),np.less(x4, -1.5707963267948966),True], [x5 - 6.283185307179586,x5 + 6.283185307179586,x5], default=np.nan),np.arctan2(q1*q3 + x7, x8 - x9)], default=np.nan)
-    angles_[1] = 2*x2
-    angles_[2] = np.where(np.logical_or.reduce((x3,x6)), 0, np.arctan2(q1*q3 - x7, x8 + x9))
+    x0 = q0*q2
+    x1 = q0*q3
+    x2 = q1*q2
+    x3 = np.arctan2(np.sqrt(q2**2 + q3**2), np.sqrt(q0**2 + q1**2))
+    c0 = np.less_equal(x3, 5e-08)
+    c1 = np.greater_equal(x3, 1.5707962767948966)
+    angles_[0] = np.arctan2(q1*q3 + x0, x1 - x2)
+    angles_[1] = 2*x3
+    angles_[2] = np.arctan2(q1*q3 - x0, x1 + x2)
+    g = np.flatnonzero(c1)
+    if g.size:
+        q2_, q3_ = q2[g], q3[g]
+        g1_0 = np.arctan2(q2_, q3_)
+        g1_1 = 2*g1_0
+        angles_[0][g] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
+        angles_[2][g] = 0.0
+    g = np.flatnonzero(c0)
+    if g.size:
+        q0_, q1_ = q0[g], q1[g]
+        g0_0 = np.arctan2(q1_, q0_)
+        g0_1 = 2*g0_0
+        angles_[0][g] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
+        angles_[2][g] = 0.0
     angles.reshape(len(angles), 3)[...] = angles_.T
 
 
 def _quat_to_euler_yxy_fixed(q, angles, angles_buf):
     q0, q1, q2, q3 = q.T
     angles_ = angles_buf[:, :len(angles)]
-    x0 = np.arctan2(q2, q0)
-    x1 = 2*x0
-    x2 = np.arctan2(np.sqrt(q1**2 + q3**2), np.sqrt(q0**2 + q2**2))
-    x3 = np.less_equal(x2, 5e-08)
-    x4 = np.arctan2(q3, q1)
-    x5 = 2*x4
-    x6 = np.greater_equal(x2, 1.5707962767948966)
-    x7 = q0*q3
-    x8 = q0*q1
-    x9 = q2*q3
-    angles_[0] = np.select([x3,x6,True], [np.select([np.greater(x0, 1.5707963267948966),np.less(x0, -1.5707963267948966),True], [x1 - 6.283185307179586,x1 + 6.283185307179586,x1], default=np.nan),np.select([np.greater(x4, 1.5707963267948966),np.less(x4, -1.5707963267948966),True], [x5 - 6.283185307179586,x5 + 6.283185307179586,x5], default=np.nan),np.arctan2(q1*q2 + x7, x8 - x9)], default=np.nan)
-    angles_[1] = 2*x2
-    angles_[2] = np.where(np.logical_or.reduce((x3,x6)), 0, np.arctan2(q1*q2 - x7, x8 + x9))
+    x0 = q0*q3
+    x1 = q0*q1
+    x2 = q2*q3
+    x3 = np.arctan2(np.sqrt(q1**2 + q3**2), np.sqrt(q0**2 + q2**2))
+    c0 = np.less_equal(x3, 5e-08)
+    c1 = np.greater_equal(x3, 1.5707962767948966)
+    angles_[0] = np.arctan2(q1*q2 + x0, x1 - x2)
+    angles_[1] = 2*x3
+    angles_[2] = np.arctan2(q1*q2 - x0, x1 + x2)
+    g = np.flatnonzero(c1)
+    if g.size:
+        q1_, q3_ = q1[g], q3[g]
+        g1_0 = np.arctan2(q3_, q1_)
+        g1_1 = 2*g1_0
+        angles_[0][g] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
+        angles_[2][g] = 0.0
+    g = np.flatnonzero(c0)
+    if g.size:
+        q0_, q2_ = q0[g], q2[g]
+        g0_0 = np.arctan2(q2_, q0_)
+        g0_1 = 2*g0_0
+        angles_[0][g] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
+        angles_[2][g] = 0.0
     angles.reshape(len(angles), 3)[...] = angles_.T
 
 
 def _quat_to_euler_yzy_fixed(q, angles, angles_buf):
     q0, q1, q2, q3 = q.T
     angles_ = angles_buf[:, :len(angles)]
-    x0 = np.arctan2(q2, q0)
-    x1 = 2*x0
-    x2 = np.arctan2(np.sqrt(q1**2 + q3**2), np.sqrt(q0**2 + q2**2))
-    x3 = np.less_equal(x2, 5e-08)
-    x4 = np.arctan2(-q1, q3)
-    x5 = 2*x4
-    x6 = np.greater_equal(x2, 1.5707962767948966)
-    x7 = q0*q1
-    x8 = q0*q3
-    x9 = q1*q2
-    angles_[0] = np.select([x3,x6,True], [np.select([np.greater(x0, 1.5707963267948966),np.less(x0, -1.5707963267948966),True], [x1 - 6.283185307179586,x1 + 6.283185307179586,x1], default=np.nan),np.select([np.greater(x4, 1.5707963267948966),np.less(x4, -1.5707963267948966),True], [x5 - 6.283185307179586,x5 + 6.283185307179586,x5], default=np.nan),np.arctan2(q2*q3 - x7, x8 + x9)], default=np.nan)
-    angles_[1] = 2*x2
-    angles_[2] = np.where(np.logical_or.reduce((x3,x6)), 0, np.arctan2(q2*q3 + x7, x8 - x9))
+    x0 = q0*q1
+    x1 = q0*q3
+    x2 = q1*q2
+    x3 = np.arctan2(np.sqrt(q1**2 + q3**2), np.sqrt(q0**2 + q2**2))
+    c0 = np.less_equal(x3, 5e-08)
+    c1 = np.greater_equal(x3, 1.5707962767948966)
+    angles_[0] = np.arctan2(q2*q3 - x0, x1 + x2)
+    angles_[1] = 2*x3
+    angles_[2] = np.arctan2(q2*q3 + x0, x1 - x2)
+    g = np.flatnonzero(c1)
+    if g.size:
+        q1_, q3_ = q1[g], q3[g]
+        g1_0 = np.arctan2(-q1_, q3_)
+        g1_1 = 2*g1_0
+        angles_[0][g] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
+        angles_[2][g] = 0.0
+    g = np.flatnonzero(c0)
+    if g.size:
+        q0_, q2_ = q0[g], q2[g]
+        g0_0 = np.arctan2(q2_, q0_)
+        g0_1 = 2*g0_0
+        angles_[0][g] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
+        angles_[2][g] = 0.0
     angles.reshape(len(angles), 3)[...] = angles_.T
 
 
 def _quat_to_euler_zxz_fixed(q, angles, angles_buf):
     q0, q1, q2, q3 = q.T
     angles_ = angles_buf[:, :len(angles)]
-    x0 = np.arctan2(q3, q0)
-    x1 = 2*x0
-    x2 = np.arctan2(np.sqrt(q1**2 + q2**2), np.sqrt(q0**2 + q3**2))
-    x3 = np.less_equal(x2, 5e-08)
-    x4 = np.arctan2(-q2, q1)
-    x5 = 2*x4
-    x6 = np.greater_equal(x2, 1.5707962767948966)
-    x7 = q0*q2
-    x8 = q0*q1
-    x9 = q2*q3
-    angles_[0] = np.select([x3,x6,True], [np.select([np.greater(x0, 1.5707963267948966),np.less(x0, -1.5707963267948966),True], [x1 - 6.283185307179586,x1 + 6.283185307179586,x1], default=np.nan),np.select([np.greater(x4, 1.5707963267948966),np.less(x4, -1.5707963267948966),True], [x5 - 6.283185307179586,x5 + 6.283185307179586,x5], default=np.nan),np.arctan2(q1*q3 - x7, x8 + x9)], default=np.nan)
-    angles_[1] = 2*x2
-    angles_[2] = np.where(np.logical_or.reduce((x3,x6)), 0, np.arctan2(q1*q3 + x7, x8 - x9))
+    x0 = q0*q2
+    x1 = q0*q1
+    x2 = q2*q3
+    x3 = np.arctan2(np.sqrt(q1**2 + q2**2), np.sqrt(q0**2 + q3**2))
+    c0 = np.less_equal(x3, 5e-08)
+    c1 = np.greater_equal(x3, 1.5707962767948966)
+    angles_[0] = np.arctan2(q1*q3 - x0, x1 + x2)
+    angles_[1] = 2*x3
+    angles_[2] = np.arctan2(q1*q3 + x0, x1 - x2)
+    g = np.flatnonzero(c1)
+    if g.size:
+        q1_, q2_ = q1[g], q2[g]
+        g1_0 = np.arctan2(-q2_, q1_)
+        g1_1 = 2*g1_0
+        angles_[0][g] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
+        angles_[2][g] = 0.0
+    g = np.flatnonzero(c0)
+    if g.size:
+        q0_, q3_ = q0[g], q3[g]
+        g0_0 = np.arctan2(q3_, q0_)
+        g0_1 = 2*g0_0
+        angles_[0][g] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
+        angles_[2][g] = 0.0
     angles.reshape(len(angles), 3)[...] = angles_.T
 
 
 def _quat_to_euler_zyz_fixed(q, angles, angles_buf):
     q0, q1, q2, q3 = q.T
     angles_ = angles_buf[:, :len(angles)]
-    x0 = np.arctan2(q3, q0)
-    x1 = 2*x0
-    x2 = np.arctan2(np.sqrt(q1**2 + q2**2), np.sqrt(q0**2 + q3**2))
-    x3 = np.less_equal(x2, 5e-08)
-    x4 = np.arctan2(q1, q2)
-    x5 = 2*x4
-    x6 = np.greater_equal(x2, 1.5707962767948966)
-    x7 = q0*q1
-    x8 = q0*q2
-    x9 = q1*q3
-    angles_[0] = np.select([x3,x6,True], [np.select([np.greater(x0, 1.5707963267948966),np.less(x0, -1.5707963267948966),True], [x1 - 6.283185307179586,x1 + 6.283185307179586,x1], default=np.nan),np.select([np.greater(x4, 1.5707963267948966),np.less(x4, -1.5707963267948966),True], [x5 - 6.283185307179586,x5 + 6.283185307179586,x5], default=np.nan),np.arctan2(q2*q3 + x7, x8 - x9)], default=np.nan)
-    angles_[1] = 2*x2
-    angles_[2] = np.where(np.logical_or.reduce((x3,x6)), 0, np.arctan2(q2*q3 - x7, x8 + x9))
+    x0 = q0*q1
+    x1 = q0*q2
+    x2 = q1*q3
+    x3 = np.arctan2(np.sqrt(q1**2 + q2**2), np.sqrt(q0**2 + q3**2))
+    c0 = np.less_equal(x3, 5e-08)
+    c1 = np.greater_equal(x3, 1.5707962767948966)
+    angles_[0] = np.arctan2(q2*q3 + x0, x1 - x2)
+    angles_[1] = 2*x3
+    angles_[2] = np.arctan2(q2*q3 - x0, x1 + x2)
+    g = np.flatnonzero(c1)
+    if g.size:
+        q1_, q2_ = q1[g], q2[g]
+        g1_0 = np.arctan2(q1_, q2_)
+        g1_1 = 2*g1_0
+        angles_[0][g] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
+        angles_[2][g] = 0.0
+    g = np.flatnonzero(c0)
+    if g.size:
+        q0_, q3_ = q0[g], q3[g]
+        g0_0 = np.arctan2(q3_, q0_)
+        g0_1 = 2*g0_0
+        angles_[0][g] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
+        angles_[2][g] = 0.0
     angles.reshape(len(angles), 3)[...] = angles_.T
 
 
@@ -1798,30 +1990,30 @@ def quat_to_euler(q, seq, out=None):
     source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
     Total ops per sequence:
 
-    - ``XYZ``: 56
-    - ``XZY``: 56
-    - ``YXZ``: 56
-    - ``YZX``: 57
-    - ``ZXY``: 57
-    - ``ZYX``: 56
-    - ``XYX``: 43
-    - ``XZX``: 44
-    - ``YXY``: 44
-    - ``YZY``: 43
-    - ``ZXZ``: 43
-    - ``ZYZ``: 44
-    - ``xyz``: 56
-    - ``xzy``: 56
-    - ``yxz``: 56
-    - ``yzx``: 57
-    - ``zxy``: 57
-    - ``zyx``: 56
-    - ``xyx``: 44
-    - ``xzx``: 43
-    - ``yxy``: 43
-    - ``yzy``: 44
-    - ``zxz``: 44
-    - ``zyz``: 43
+    - ``XYZ``: 46
+    - ``XZY``: 46
+    - ``YXZ``: 46
+    - ``YZX``: 46
+    - ``ZXY``: 46
+    - ``ZYX``: 46
+    - ``XYX``: 31
+    - ``XZX``: 32
+    - ``YXY``: 32
+    - ``YZY``: 31
+    - ``ZXZ``: 31
+    - ``ZYZ``: 32
+    - ``xyz``: 46
+    - ``xzy``: 46
+    - ``yxz``: 46
+    - ``yzx``: 46
+    - ``zxy``: 46
+    - ``zyx``: 46
+    - ``xyx``: 32
+    - ``xzx``: 31
+    - ``yxy``: 31
+    - ``yzy``: 32
+    - ``zxz``: 32
+    - ``zyz``: 31
 
     Examples
     --------

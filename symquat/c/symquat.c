@@ -341,7 +341,7 @@ static void quat_to_axis_angle_kernel(const double *q, double *axis, double *ang
     const double q3 = q[3];
     const double x0 = sqrt((q1*q1) + (q2*q2) + (q3*q3));
     const double x1 = copysign(1.0, q0)/x0;
-    const double x2 = x0 > 0.0;
+    const int x2 = x0 > 0.0;
     axis[0] = ((x2) ? (q1*x1) : (1.0));
     axis[1] = ((x2) ? (q2*x1) : (0.0));
     axis[2] = ((x2) ? (q3*x1) : (0.0));
@@ -1274,7 +1274,7 @@ void symquat_euler_zyz_fixed_to_quat_n(size_t n, const double *restrict angles, 
 
 /* quat_to_euler_xyz: The angles of the X-Y-Z turns about the turned axes (intrinsic) that give the rotation of q.
  * Catalog: eq34, xyz-explicit (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 56.
+ * Total ops: 46.
  * Arrays: q[4] -> angles[3] per element.
  * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
@@ -1284,25 +1284,28 @@ static void quat_to_euler_xyz_kernel(const double *q, double *angles)
     const double q1 = q[1];
     const double q2 = q[2];
     const double q3 = q[3];
-    const double x0 = q1 - q3;
-    const double x1 = q0 - q2;
-    const double x2 = atan2(x0, x1);
-    const double x3 = 2.0*x2;
-    const double x4 = q0 + q2;
-    const double x5 = q1 + q3;
-    const double x6 = 2.0*atan2(sqrt((x4*x4) + (x5*x5)), sqrt((x0*x0) + (x1*x1))) - 1.5707963267948966;
-    const double x7 = x6 <= -1.5707962267948967;
-    const double x8 = atan2(x5, x4);
-    const double x9 = 2.0*x8;
-    const double x10 = x6 >= 1.5707962267948967;
-    const double x11 = 2.0*q0;
-    const double x12 = 2.0*q2;
-    const double x13 = (q3*q3);
-    const double x14 = (q1*q1);
-    const double x15 = (q0*q0) - (q2*q2);
-    angles[0] = ((x7) ? (((x2 > 1.5707963267948966) ? (x3 - 6.283185307179586) : (((x2 < -1.5707963267948966) ? (x3 + 6.283185307179586) : (x3))))) : (((x10) ? (((x8 > 1.5707963267948966) ? (x9 - 6.283185307179586) : (((x8 < -1.5707963267948966) ? (x9 + 6.283185307179586) : (x9))))) : (atan2(q1*x11 - q3*x12, x13 - x14 + x15)))));
-    angles[1] = x6;
-    angles[2] = ((x10 || x7) ? (0.0) : (atan2(-q1*x12 + q3*x11, -x13 + x14 + x15)));
+    const double x0 = 2.0*q0;
+    const double x1 = 2.0*q2;
+    const double x2 = (q3*q3);
+    const double x3 = (q1*q1);
+    const double x4 = (q0*q0) - (q2*q2);
+    const double x5 = 2.0*atan2(sqrt(((q0 + q2)*(q0 + q2)) + ((q1 + q3)*(q1 + q3))), sqrt(((q0 - q2)*(q0 - q2)) + ((-q1 + q3)*(-q1 + q3)))) - 1.5707963267948966;
+    const int c0 = x5 <= -1.5707962267948967;
+    const int c1 = x5 >= 1.5707962267948967;
+    angles[0] = atan2(q1*x0 - q3*x1, x2 - x3 + x4);
+    angles[1] = x5;
+    angles[2] = atan2(-q1*x1 + q3*x0, -x2 + x3 + x4);
+    if (c0) {
+        const double g0_0 = atan2(q1 - q3, q0 - q2);
+        const double g0_1 = 2.0*g0_0;
+        angles[0] = ((g0_0 > 1.5707963267948966) ? (g0_1 - 6.283185307179586) : (((g0_0 < -1.5707963267948966) ? (g0_1 + 6.283185307179586) : (g0_1))));
+        angles[2] = 0.0;
+    } else if (c1) {
+        const double g1_0 = atan2(q1 + q3, q0 + q2);
+        const double g1_1 = 2.0*g1_0;
+        angles[0] = ((g1_0 > 1.5707963267948966) ? (g1_1 - 6.283185307179586) : (((g1_0 < -1.5707963267948966) ? (g1_1 + 6.283185307179586) : (g1_1))));
+        angles[2] = 0.0;
+    }
 }
 
 void symquat_quat_to_euler_xyz(const double *q, double *angles)
@@ -1319,7 +1322,7 @@ void symquat_quat_to_euler_xyz_n(size_t n, const double *restrict q, double *res
 
 /* quat_to_euler_xzy: The angles of the X-Z-Y turns about the turned axes (intrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 56.
+ * Total ops: 46.
  * Arrays: q[4] -> angles[3] per element.
  * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
@@ -1329,25 +1332,28 @@ static void quat_to_euler_xzy_kernel(const double *q, double *angles)
     const double q1 = q[1];
     const double q2 = q[2];
     const double q3 = q[3];
-    const double x0 = q1 + q2;
-    const double x1 = q0 - q3;
-    const double x2 = atan2(x0, x1);
-    const double x3 = 2.0*x2;
-    const double x4 = q0 + q3;
-    const double x5 = q1 - q2;
-    const double x6 = 2.0*atan2(sqrt((x4*x4) + (x5*x5)), sqrt((x0*x0) + (x1*x1))) - 1.5707963267948966;
-    const double x7 = x6 <= -1.5707962267948967;
-    const double x8 = atan2(x5, x4);
-    const double x9 = 2.0*x8;
-    const double x10 = x6 >= 1.5707962267948967;
-    const double x11 = 2.0*q0;
-    const double x12 = 2.0*q3;
-    const double x13 = (q2*q2);
-    const double x14 = (q1*q1);
-    const double x15 = (q0*q0) - (q3*q3);
-    angles[0] = ((x7) ? (((x2 > 1.5707963267948966) ? (x3 - 6.283185307179586) : (((x2 < -1.5707963267948966) ? (x3 + 6.283185307179586) : (x3))))) : (((x10) ? (((x8 > 1.5707963267948966) ? (x9 - 6.283185307179586) : (((x8 < -1.5707963267948966) ? (x9 + 6.283185307179586) : (x9))))) : (atan2(q1*x11 + q2*x12, x13 - x14 + x15)))));
-    angles[1] = x6;
-    angles[2] = ((x10 || x7) ? (0.0) : (atan2(q1*x12 + q2*x11, -x13 + x14 + x15)));
+    const double x0 = 2.0*q0;
+    const double x1 = 2.0*q3;
+    const double x2 = (q2*q2);
+    const double x3 = (q1*q1);
+    const double x4 = (q0*q0) - (q3*q3);
+    const double x5 = 2.0*atan2(sqrt(((q0 + q3)*(q0 + q3)) + ((q1 - q2)*(q1 - q2))), sqrt(((q0 - q3)*(q0 - q3)) + ((q1 + q2)*(q1 + q2)))) - 1.5707963267948966;
+    const int c0 = x5 <= -1.5707962267948967;
+    const int c1 = x5 >= 1.5707962267948967;
+    angles[0] = atan2(q1*x0 + q2*x1, x2 - x3 + x4);
+    angles[1] = x5;
+    angles[2] = atan2(q1*x1 + q2*x0, -x2 + x3 + x4);
+    if (c0) {
+        const double g0_0 = atan2(q1 + q2, q0 - q3);
+        const double g0_1 = 2.0*g0_0;
+        angles[0] = ((g0_0 > 1.5707963267948966) ? (g0_1 - 6.283185307179586) : (((g0_0 < -1.5707963267948966) ? (g0_1 + 6.283185307179586) : (g0_1))));
+        angles[2] = 0.0;
+    } else if (c1) {
+        const double g1_0 = atan2(q1 - q2, q0 + q3);
+        const double g1_1 = 2.0*g1_0;
+        angles[0] = ((g1_0 > 1.5707963267948966) ? (g1_1 - 6.283185307179586) : (((g1_0 < -1.5707963267948966) ? (g1_1 + 6.283185307179586) : (g1_1))));
+        angles[2] = 0.0;
+    }
 }
 
 void symquat_quat_to_euler_xzy(const double *q, double *angles)
@@ -1364,7 +1370,7 @@ void symquat_quat_to_euler_xzy_n(size_t n, const double *restrict q, double *res
 
 /* quat_to_euler_yxz: The angles of the Y-X-Z turns about the turned axes (intrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 56.
+ * Total ops: 46.
  * Arrays: q[4] -> angles[3] per element.
  * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
@@ -1374,25 +1380,28 @@ static void quat_to_euler_yxz_kernel(const double *q, double *angles)
     const double q1 = q[1];
     const double q2 = q[2];
     const double q3 = q[3];
-    const double x0 = q2 + q3;
-    const double x1 = q0 - q1;
-    const double x2 = atan2(x0, x1);
-    const double x3 = 2.0*x2;
-    const double x4 = q0 + q1;
-    const double x5 = q2 - q3;
-    const double x6 = 2.0*atan2(sqrt((x4*x4) + (x5*x5)), sqrt((x0*x0) + (x1*x1))) - 1.5707963267948966;
-    const double x7 = x6 <= -1.5707962267948967;
-    const double x8 = atan2(x5, x4);
-    const double x9 = 2.0*x8;
-    const double x10 = x6 >= 1.5707962267948967;
-    const double x11 = 2.0*q0;
-    const double x12 = 2.0*q1;
-    const double x13 = (q3*q3);
-    const double x14 = (q2*q2);
-    const double x15 = (q0*q0) - (q1*q1);
-    angles[0] = ((x7) ? (((x2 > 1.5707963267948966) ? (x3 - 6.283185307179586) : (((x2 < -1.5707963267948966) ? (x3 + 6.283185307179586) : (x3))))) : (((x10) ? (((x8 > 1.5707963267948966) ? (x9 - 6.283185307179586) : (((x8 < -1.5707963267948966) ? (x9 + 6.283185307179586) : (x9))))) : (atan2(q2*x11 + q3*x12, x13 - x14 + x15)))));
-    angles[1] = x6;
-    angles[2] = ((x10 || x7) ? (0.0) : (atan2(q2*x12 + q3*x11, -x13 + x14 + x15)));
+    const double x0 = 2.0*q0;
+    const double x1 = 2.0*q1;
+    const double x2 = (q3*q3);
+    const double x3 = (q2*q2);
+    const double x4 = (q0*q0) - (q1*q1);
+    const double x5 = 2.0*atan2(sqrt(((q0 + q1)*(q0 + q1)) + ((q2 - q3)*(q2 - q3))), sqrt(((q0 - q1)*(q0 - q1)) + ((q2 + q3)*(q2 + q3)))) - 1.5707963267948966;
+    const int c0 = x5 <= -1.5707962267948967;
+    const int c1 = x5 >= 1.5707962267948967;
+    angles[0] = atan2(q2*x0 + q3*x1, x2 - x3 + x4);
+    angles[1] = x5;
+    angles[2] = atan2(q2*x1 + q3*x0, -x2 + x3 + x4);
+    if (c0) {
+        const double g0_0 = atan2(q2 + q3, q0 - q1);
+        const double g0_1 = 2.0*g0_0;
+        angles[0] = ((g0_0 > 1.5707963267948966) ? (g0_1 - 6.283185307179586) : (((g0_0 < -1.5707963267948966) ? (g0_1 + 6.283185307179586) : (g0_1))));
+        angles[2] = 0.0;
+    } else if (c1) {
+        const double g1_0 = atan2(q2 - q3, q0 + q1);
+        const double g1_1 = 2.0*g1_0;
+        angles[0] = ((g1_0 > 1.5707963267948966) ? (g1_1 - 6.283185307179586) : (((g1_0 < -1.5707963267948966) ? (g1_1 + 6.283185307179586) : (g1_1))));
+        angles[2] = 0.0;
+    }
 }
 
 void symquat_quat_to_euler_yxz(const double *q, double *angles)
@@ -1409,7 +1418,7 @@ void symquat_quat_to_euler_yxz_n(size_t n, const double *restrict q, double *res
 
 /* quat_to_euler_yzx: The angles of the Y-Z-X turns about the turned axes (intrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 57.
+ * Total ops: 46.
  * Arrays: q[4] -> angles[3] per element.
  * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
@@ -1419,25 +1428,28 @@ static void quat_to_euler_yzx_kernel(const double *q, double *angles)
     const double q1 = q[1];
     const double q2 = q[2];
     const double q3 = q[3];
-    const double x0 = q1 - q2;
-    const double x1 = q0 - q3;
-    const double x2 = atan2(-x0, x1);
-    const double x3 = 2.0*x2;
-    const double x4 = q0 + q3;
-    const double x5 = q1 + q2;
-    const double x6 = 2.0*atan2(sqrt((x4*x4) + (x5*x5)), sqrt((x0*x0) + (x1*x1))) - 1.5707963267948966;
-    const double x7 = x6 <= -1.5707962267948967;
-    const double x8 = atan2(x5, x4);
-    const double x9 = 2.0*x8;
-    const double x10 = x6 >= 1.5707962267948967;
-    const double x11 = 2.0*q0;
-    const double x12 = 2.0*q3;
-    const double x13 = (q1*q1);
-    const double x14 = (q2*q2);
-    const double x15 = (q0*q0) - (q3*q3);
-    angles[0] = ((x7) ? (((x2 > 1.5707963267948966) ? (x3 - 6.283185307179586) : (((x2 < -1.5707963267948966) ? (x3 + 6.283185307179586) : (x3))))) : (((x10) ? (((x8 > 1.5707963267948966) ? (x9 - 6.283185307179586) : (((x8 < -1.5707963267948966) ? (x9 + 6.283185307179586) : (x9))))) : (atan2(-q1*x12 + q2*x11, x13 - x14 + x15)))));
-    angles[1] = x6;
-    angles[2] = ((x10 || x7) ? (0.0) : (atan2(q1*x11 - q2*x12, -x13 + x14 + x15)));
+    const double x0 = 2.0*q0;
+    const double x1 = 2.0*q3;
+    const double x2 = (q1*q1);
+    const double x3 = (q2*q2);
+    const double x4 = (q0*q0) - (q3*q3);
+    const double x5 = 2.0*atan2(sqrt(((q0 + q3)*(q0 + q3)) + ((q1 + q2)*(q1 + q2))), sqrt(((q0 - q3)*(q0 - q3)) + ((q1 - q2)*(q1 - q2)))) - 1.5707963267948966;
+    const int c0 = x5 <= -1.5707962267948967;
+    const int c1 = x5 >= 1.5707962267948967;
+    angles[0] = atan2(-q1*x1 + q2*x0, x2 - x3 + x4);
+    angles[1] = x5;
+    angles[2] = atan2(q1*x0 - q2*x1, -x2 + x3 + x4);
+    if (c0) {
+        const double g0_0 = atan2(-q1 + q2, q0 - q3);
+        const double g0_1 = 2.0*g0_0;
+        angles[0] = ((g0_0 > 1.5707963267948966) ? (g0_1 - 6.283185307179586) : (((g0_0 < -1.5707963267948966) ? (g0_1 + 6.283185307179586) : (g0_1))));
+        angles[2] = 0.0;
+    } else if (c1) {
+        const double g1_0 = atan2(q1 + q2, q0 + q3);
+        const double g1_1 = 2.0*g1_0;
+        angles[0] = ((g1_0 > 1.5707963267948966) ? (g1_1 - 6.283185307179586) : (((g1_0 < -1.5707963267948966) ? (g1_1 + 6.283185307179586) : (g1_1))));
+        angles[2] = 0.0;
+    }
 }
 
 void symquat_quat_to_euler_yzx(const double *q, double *angles)
@@ -1454,7 +1466,7 @@ void symquat_quat_to_euler_yzx_n(size_t n, const double *restrict q, double *res
 
 /* quat_to_euler_zxy: The angles of the Z-X-Y turns about the turned axes (intrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 57.
+ * Total ops: 46.
  * Arrays: q[4] -> angles[3] per element.
  * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
@@ -1464,25 +1476,28 @@ static void quat_to_euler_zxy_kernel(const double *q, double *angles)
     const double q1 = q[1];
     const double q2 = q[2];
     const double q3 = q[3];
-    const double x0 = q2 - q3;
-    const double x1 = q0 - q1;
-    const double x2 = atan2(-x0, x1);
-    const double x3 = 2.0*x2;
-    const double x4 = q0 + q1;
-    const double x5 = q2 + q3;
-    const double x6 = 2.0*atan2(sqrt((x4*x4) + (x5*x5)), sqrt((x0*x0) + (x1*x1))) - 1.5707963267948966;
-    const double x7 = x6 <= -1.5707962267948967;
-    const double x8 = atan2(x5, x4);
-    const double x9 = 2.0*x8;
-    const double x10 = x6 >= 1.5707962267948967;
-    const double x11 = 2.0*q0;
-    const double x12 = 2.0*q1;
-    const double x13 = (q2*q2);
-    const double x14 = (q3*q3);
-    const double x15 = (q0*q0) - (q1*q1);
-    angles[0] = ((x7) ? (((x2 > 1.5707963267948966) ? (x3 - 6.283185307179586) : (((x2 < -1.5707963267948966) ? (x3 + 6.283185307179586) : (x3))))) : (((x10) ? (((x8 > 1.5707963267948966) ? (x9 - 6.283185307179586) : (((x8 < -1.5707963267948966) ? (x9 + 6.283185307179586) : (x9))))) : (atan2(-q2*x12 + q3*x11, x13 - x14 + x15)))));
-    angles[1] = x6;
-    angles[2] = ((x10 || x7) ? (0.0) : (atan2(q2*x11 - q3*x12, -x13 + x14 + x15)));
+    const double x0 = 2.0*q0;
+    const double x1 = 2.0*q1;
+    const double x2 = (q2*q2);
+    const double x3 = (q3*q3);
+    const double x4 = (q0*q0) - (q1*q1);
+    const double x5 = 2.0*atan2(sqrt(((q0 + q1)*(q0 + q1)) + ((q2 + q3)*(q2 + q3))), sqrt(((q0 - q1)*(q0 - q1)) + ((q2 - q3)*(q2 - q3)))) - 1.5707963267948966;
+    const int c0 = x5 <= -1.5707962267948967;
+    const int c1 = x5 >= 1.5707962267948967;
+    angles[0] = atan2(-q2*x1 + q3*x0, x2 - x3 + x4);
+    angles[1] = x5;
+    angles[2] = atan2(q2*x0 - q3*x1, -x2 + x3 + x4);
+    if (c0) {
+        const double g0_0 = atan2(-q2 + q3, q0 - q1);
+        const double g0_1 = 2.0*g0_0;
+        angles[0] = ((g0_0 > 1.5707963267948966) ? (g0_1 - 6.283185307179586) : (((g0_0 < -1.5707963267948966) ? (g0_1 + 6.283185307179586) : (g0_1))));
+        angles[2] = 0.0;
+    } else if (c1) {
+        const double g1_0 = atan2(q2 + q3, q0 + q1);
+        const double g1_1 = 2.0*g1_0;
+        angles[0] = ((g1_0 > 1.5707963267948966) ? (g1_1 - 6.283185307179586) : (((g1_0 < -1.5707963267948966) ? (g1_1 + 6.283185307179586) : (g1_1))));
+        angles[2] = 0.0;
+    }
 }
 
 void symquat_quat_to_euler_zxy(const double *q, double *angles)
@@ -1499,7 +1514,7 @@ void symquat_quat_to_euler_zxy_n(size_t n, const double *restrict q, double *res
 
 /* quat_to_euler_zyx: The angles of the Z-Y-X turns about the turned axes (intrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 56.
+ * Total ops: 46.
  * Arrays: q[4] -> angles[3] per element.
  * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
@@ -1509,25 +1524,28 @@ static void quat_to_euler_zyx_kernel(const double *q, double *angles)
     const double q1 = q[1];
     const double q2 = q[2];
     const double q3 = q[3];
-    const double x0 = q1 + q3;
-    const double x1 = q0 - q2;
-    const double x2 = atan2(x0, x1);
-    const double x3 = 2.0*x2;
-    const double x4 = q0 + q2;
-    const double x5 = -q1 + q3;
-    const double x6 = 2.0*atan2(sqrt((x4*x4) + (x5*x5)), sqrt((x0*x0) + (x1*x1))) - 1.5707963267948966;
-    const double x7 = x6 <= -1.5707962267948967;
-    const double x8 = atan2(x5, x4);
-    const double x9 = 2.0*x8;
-    const double x10 = x6 >= 1.5707962267948967;
-    const double x11 = 2.0*q0;
-    const double x12 = 2.0*q2;
-    const double x13 = (q1*q1);
-    const double x14 = (q3*q3);
-    const double x15 = (q0*q0) - (q2*q2);
-    angles[0] = ((x7) ? (((x2 > 1.5707963267948966) ? (x3 - 6.283185307179586) : (((x2 < -1.5707963267948966) ? (x3 + 6.283185307179586) : (x3))))) : (((x10) ? (((x8 > 1.5707963267948966) ? (x9 - 6.283185307179586) : (((x8 < -1.5707963267948966) ? (x9 + 6.283185307179586) : (x9))))) : (atan2(q1*x12 + q3*x11, x13 - x14 + x15)))));
-    angles[1] = x6;
-    angles[2] = ((x10 || x7) ? (0.0) : (atan2(q1*x11 + q3*x12, -x13 + x14 + x15)));
+    const double x0 = 2.0*q0;
+    const double x1 = 2.0*q2;
+    const double x2 = (q1*q1);
+    const double x3 = (q3*q3);
+    const double x4 = (q0*q0) - (q2*q2);
+    const double x5 = 2.0*atan2(sqrt(((q0 + q2)*(q0 + q2)) + ((-q1 + q3)*(-q1 + q3))), sqrt(((q0 - q2)*(q0 - q2)) + ((q1 + q3)*(q1 + q3)))) - 1.5707963267948966;
+    const int c0 = x5 <= -1.5707962267948967;
+    const int c1 = x5 >= 1.5707962267948967;
+    angles[0] = atan2(q1*x1 + q3*x0, x2 - x3 + x4);
+    angles[1] = x5;
+    angles[2] = atan2(q1*x0 + q3*x1, -x2 + x3 + x4);
+    if (c0) {
+        const double g0_0 = atan2(q1 + q3, q0 - q2);
+        const double g0_1 = 2.0*g0_0;
+        angles[0] = ((g0_0 > 1.5707963267948966) ? (g0_1 - 6.283185307179586) : (((g0_0 < -1.5707963267948966) ? (g0_1 + 6.283185307179586) : (g0_1))));
+        angles[2] = 0.0;
+    } else if (c1) {
+        const double g1_0 = atan2(-q1 + q3, q0 + q2);
+        const double g1_1 = 2.0*g1_0;
+        angles[0] = ((g1_0 > 1.5707963267948966) ? (g1_1 - 6.283185307179586) : (((g1_0 < -1.5707963267948966) ? (g1_1 + 6.283185307179586) : (g1_1))));
+        angles[2] = 0.0;
+    }
 }
 
 void symquat_quat_to_euler_zyx(const double *q, double *angles)
@@ -1544,7 +1562,7 @@ void symquat_quat_to_euler_zyx_n(size_t n, const double *restrict q, double *res
 
 /* quat_to_euler_xyx: The angles of the X-Y-X turns about the turned axes (intrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 43.
+ * Total ops: 31.
  * Arrays: q[4] -> angles[3] per element.
  * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
@@ -1554,19 +1572,26 @@ static void quat_to_euler_xyx_kernel(const double *q, double *angles)
     const double q1 = q[1];
     const double q2 = q[2];
     const double q3 = q[3];
-    const double x0 = atan2(q1, q0);
-    const double x1 = 2.0*x0;
-    const double x2 = atan2(sqrt((q2*q2) + (q3*q3)), sqrt((q0*q0) + (q1*q1)));
-    const double x3 = x2 <= 5e-08;
-    const double x4 = atan2(q3, q2);
-    const double x5 = 2.0*x4;
-    const double x6 = x2 >= 1.5707962767948966;
-    const double x7 = q0*q3;
-    const double x8 = q0*q2;
-    const double x9 = q1*q3;
-    angles[0] = ((x3) ? (((x0 > 1.5707963267948966) ? (x1 - 6.283185307179586) : (((x0 < -1.5707963267948966) ? (x1 + 6.283185307179586) : (x1))))) : (((x6) ? (((x4 > 1.5707963267948966) ? (x5 - 6.283185307179586) : (((x4 < -1.5707963267948966) ? (x5 + 6.283185307179586) : (x5))))) : (atan2(q1*q2 + x7, x8 - x9)))));
-    angles[1] = 2.0*x2;
-    angles[2] = ((x3 || x6) ? (0.0) : (atan2(q1*q2 - x7, x8 + x9)));
+    const double x0 = q0*q3;
+    const double x1 = q0*q2;
+    const double x2 = q1*q3;
+    const double x3 = atan2(sqrt((q2*q2) + (q3*q3)), sqrt((q0*q0) + (q1*q1)));
+    const int c0 = x3 <= 5e-08;
+    const int c1 = x3 >= 1.5707962767948966;
+    angles[0] = atan2(q1*q2 + x0, x1 - x2);
+    angles[1] = 2.0*x3;
+    angles[2] = atan2(q1*q2 - x0, x1 + x2);
+    if (c0) {
+        const double g0_0 = atan2(q1, q0);
+        const double g0_1 = 2.0*g0_0;
+        angles[0] = ((g0_0 > 1.5707963267948966) ? (g0_1 - 6.283185307179586) : (((g0_0 < -1.5707963267948966) ? (g0_1 + 6.283185307179586) : (g0_1))));
+        angles[2] = 0.0;
+    } else if (c1) {
+        const double g1_0 = atan2(q3, q2);
+        const double g1_1 = 2.0*g1_0;
+        angles[0] = ((g1_0 > 1.5707963267948966) ? (g1_1 - 6.283185307179586) : (((g1_0 < -1.5707963267948966) ? (g1_1 + 6.283185307179586) : (g1_1))));
+        angles[2] = 0.0;
+    }
 }
 
 void symquat_quat_to_euler_xyx(const double *q, double *angles)
@@ -1583,7 +1608,7 @@ void symquat_quat_to_euler_xyx_n(size_t n, const double *restrict q, double *res
 
 /* quat_to_euler_xzx: The angles of the X-Z-X turns about the turned axes (intrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 44.
+ * Total ops: 32.
  * Arrays: q[4] -> angles[3] per element.
  * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
@@ -1593,19 +1618,26 @@ static void quat_to_euler_xzx_kernel(const double *q, double *angles)
     const double q1 = q[1];
     const double q2 = q[2];
     const double q3 = q[3];
-    const double x0 = atan2(q1, q0);
-    const double x1 = 2.0*x0;
-    const double x2 = atan2(sqrt((q2*q2) + (q3*q3)), sqrt((q0*q0) + (q1*q1)));
-    const double x3 = x2 <= 5e-08;
-    const double x4 = atan2(-q2, q3);
-    const double x5 = 2.0*x4;
-    const double x6 = x2 >= 1.5707962767948966;
-    const double x7 = q0*q2;
-    const double x8 = q0*q3;
-    const double x9 = q1*q2;
-    angles[0] = ((x3) ? (((x0 > 1.5707963267948966) ? (x1 - 6.283185307179586) : (((x0 < -1.5707963267948966) ? (x1 + 6.283185307179586) : (x1))))) : (((x6) ? (((x4 > 1.5707963267948966) ? (x5 - 6.283185307179586) : (((x4 < -1.5707963267948966) ? (x5 + 6.283185307179586) : (x5))))) : (atan2(q1*q3 - x7, x8 + x9)))));
-    angles[1] = 2.0*x2;
-    angles[2] = ((x3 || x6) ? (0.0) : (atan2(q1*q3 + x7, x8 - x9)));
+    const double x0 = q0*q2;
+    const double x1 = q0*q3;
+    const double x2 = q1*q2;
+    const double x3 = atan2(sqrt((q2*q2) + (q3*q3)), sqrt((q0*q0) + (q1*q1)));
+    const int c0 = x3 <= 5e-08;
+    const int c1 = x3 >= 1.5707962767948966;
+    angles[0] = atan2(q1*q3 - x0, x1 + x2);
+    angles[1] = 2.0*x3;
+    angles[2] = atan2(q1*q3 + x0, x1 - x2);
+    if (c0) {
+        const double g0_0 = atan2(q1, q0);
+        const double g0_1 = 2.0*g0_0;
+        angles[0] = ((g0_0 > 1.5707963267948966) ? (g0_1 - 6.283185307179586) : (((g0_0 < -1.5707963267948966) ? (g0_1 + 6.283185307179586) : (g0_1))));
+        angles[2] = 0.0;
+    } else if (c1) {
+        const double g1_0 = atan2(-q2, q3);
+        const double g1_1 = 2.0*g1_0;
+        angles[0] = ((g1_0 > 1.5707963267948966) ? (g1_1 - 6.283185307179586) : (((g1_0 < -1.5707963267948966) ? (g1_1 + 6.283185307179586) : (g1_1))));
+        angles[2] = 0.0;
+    }
 }
 
 void symquat_quat_to_euler_xzx(const double *q, double *angles)
@@ -1622,7 +1654,7 @@ void symquat_quat_to_euler_xzx_n(size_t n, const double *restrict q, double *res
 
 /* quat_to_euler_yxy: The angles of the Y-X-Y turns about the turned axes (intrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 44.
+ * Total ops: 32.
  * Arrays: q[4] -> angles[3] per element.
  * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
@@ -1632,19 +1664,26 @@ static void quat_to_euler_yxy_kernel(const double *q, double *angles)
     const double q1 = q[1];
     const double q2 = q[2];
     const double q3 = q[3];
-    const double x0 = atan2(q2, q0);
-    const double x1 = 2.0*x0;
-    const double x2 = atan2(sqrt((q1*q1) + (q3*q3)), sqrt((q0*q0) + (q2*q2)));
-    const double x3 = x2 <= 5e-08;
-    const double x4 = atan2(-q3, q1);
-    const double x5 = 2.0*x4;
-    const double x6 = x2 >= 1.5707962767948966;
-    const double x7 = q0*q3;
-    const double x8 = q0*q1;
-    const double x9 = q2*q3;
-    angles[0] = ((x3) ? (((x0 > 1.5707963267948966) ? (x1 - 6.283185307179586) : (((x0 < -1.5707963267948966) ? (x1 + 6.283185307179586) : (x1))))) : (((x6) ? (((x4 > 1.5707963267948966) ? (x5 - 6.283185307179586) : (((x4 < -1.5707963267948966) ? (x5 + 6.283185307179586) : (x5))))) : (atan2(q1*q2 - x7, x8 + x9)))));
-    angles[1] = 2.0*x2;
-    angles[2] = ((x3 || x6) ? (0.0) : (atan2(q1*q2 + x7, x8 - x9)));
+    const double x0 = q0*q3;
+    const double x1 = q0*q1;
+    const double x2 = q2*q3;
+    const double x3 = atan2(sqrt((q1*q1) + (q3*q3)), sqrt((q0*q0) + (q2*q2)));
+    const int c0 = x3 <= 5e-08;
+    const int c1 = x3 >= 1.5707962767948966;
+    angles[0] = atan2(q1*q2 - x0, x1 + x2);
+    angles[1] = 2.0*x3;
+    angles[2] = atan2(q1*q2 + x0, x1 - x2);
+    if (c0) {
+        const double g0_0 = atan2(q2, q0);
+        const double g0_1 = 2.0*g0_0;
+        angles[0] = ((g0_0 > 1.5707963267948966) ? (g0_1 - 6.283185307179586) : (((g0_0 < -1.5707963267948966) ? (g0_1 + 6.283185307179586) : (g0_1))));
+        angles[2] = 0.0;
+    } else if (c1) {
+        const double g1_0 = atan2(-q3, q1);
+        const double g1_1 = 2.0*g1_0;
+        angles[0] = ((g1_0 > 1.5707963267948966) ? (g1_1 - 6.283185307179586) : (((g1_0 < -1.5707963267948966) ? (g1_1 + 6.283185307179586) : (g1_1))));
+        angles[2] = 0.0;
+    }
 }
 
 void symquat_quat_to_euler_yxy(const double *q, double *angles)
@@ -1661,7 +1700,7 @@ void symquat_quat_to_euler_yxy_n(size_t n, const double *restrict q, double *res
 
 /* quat_to_euler_yzy: The angles of the Y-Z-Y turns about the turned axes (intrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 43.
+ * Total ops: 31.
  * Arrays: q[4] -> angles[3] per element.
  * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
@@ -1671,19 +1710,26 @@ static void quat_to_euler_yzy_kernel(const double *q, double *angles)
     const double q1 = q[1];
     const double q2 = q[2];
     const double q3 = q[3];
-    const double x0 = atan2(q2, q0);
-    const double x1 = 2.0*x0;
-    const double x2 = atan2(sqrt((q1*q1) + (q3*q3)), sqrt((q0*q0) + (q2*q2)));
-    const double x3 = x2 <= 5e-08;
-    const double x4 = atan2(q1, q3);
-    const double x5 = 2.0*x4;
-    const double x6 = x2 >= 1.5707962767948966;
-    const double x7 = q0*q1;
-    const double x8 = q0*q3;
-    const double x9 = q1*q2;
-    angles[0] = ((x3) ? (((x0 > 1.5707963267948966) ? (x1 - 6.283185307179586) : (((x0 < -1.5707963267948966) ? (x1 + 6.283185307179586) : (x1))))) : (((x6) ? (((x4 > 1.5707963267948966) ? (x5 - 6.283185307179586) : (((x4 < -1.5707963267948966) ? (x5 + 6.283185307179586) : (x5))))) : (atan2(q2*q3 + x7, x8 - x9)))));
-    angles[1] = 2.0*x2;
-    angles[2] = ((x3 || x6) ? (0.0) : (atan2(q2*q3 - x7, x8 + x9)));
+    const double x0 = q0*q1;
+    const double x1 = q0*q3;
+    const double x2 = q1*q2;
+    const double x3 = atan2(sqrt((q1*q1) + (q3*q3)), sqrt((q0*q0) + (q2*q2)));
+    const int c0 = x3 <= 5e-08;
+    const int c1 = x3 >= 1.5707962767948966;
+    angles[0] = atan2(q2*q3 + x0, x1 - x2);
+    angles[1] = 2.0*x3;
+    angles[2] = atan2(q2*q3 - x0, x1 + x2);
+    if (c0) {
+        const double g0_0 = atan2(q2, q0);
+        const double g0_1 = 2.0*g0_0;
+        angles[0] = ((g0_0 > 1.5707963267948966) ? (g0_1 - 6.283185307179586) : (((g0_0 < -1.5707963267948966) ? (g0_1 + 6.283185307179586) : (g0_1))));
+        angles[2] = 0.0;
+    } else if (c1) {
+        const double g1_0 = atan2(q1, q3);
+        const double g1_1 = 2.0*g1_0;
+        angles[0] = ((g1_0 > 1.5707963267948966) ? (g1_1 - 6.283185307179586) : (((g1_0 < -1.5707963267948966) ? (g1_1 + 6.283185307179586) : (g1_1))));
+        angles[2] = 0.0;
+    }
 }
 
 void symquat_quat_to_euler_yzy(const double *q, double *angles)
@@ -1700,7 +1746,7 @@ void symquat_quat_to_euler_yzy_n(size_t n, const double *restrict q, double *res
 
 /* quat_to_euler_zxz: The angles of the Z-X-Z turns about the turned axes (intrinsic) that give the rotation of q.
  * Catalog: eq34, zxz-explicit (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 43.
+ * Total ops: 31.
  * Arrays: q[4] -> angles[3] per element.
  * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
@@ -1710,19 +1756,26 @@ static void quat_to_euler_zxz_kernel(const double *q, double *angles)
     const double q1 = q[1];
     const double q2 = q[2];
     const double q3 = q[3];
-    const double x0 = atan2(q3, q0);
-    const double x1 = 2.0*x0;
-    const double x2 = atan2(sqrt((q1*q1) + (q2*q2)), sqrt((q0*q0) + (q3*q3)));
-    const double x3 = x2 <= 5e-08;
-    const double x4 = atan2(q2, q1);
-    const double x5 = 2.0*x4;
-    const double x6 = x2 >= 1.5707962767948966;
-    const double x7 = q0*q2;
-    const double x8 = q0*q1;
-    const double x9 = q2*q3;
-    angles[0] = ((x3) ? (((x0 > 1.5707963267948966) ? (x1 - 6.283185307179586) : (((x0 < -1.5707963267948966) ? (x1 + 6.283185307179586) : (x1))))) : (((x6) ? (((x4 > 1.5707963267948966) ? (x5 - 6.283185307179586) : (((x4 < -1.5707963267948966) ? (x5 + 6.283185307179586) : (x5))))) : (atan2(q1*q3 + x7, x8 - x9)))));
-    angles[1] = 2.0*x2;
-    angles[2] = ((x3 || x6) ? (0.0) : (atan2(q1*q3 - x7, x8 + x9)));
+    const double x0 = q0*q2;
+    const double x1 = q0*q1;
+    const double x2 = q2*q3;
+    const double x3 = atan2(sqrt((q1*q1) + (q2*q2)), sqrt((q0*q0) + (q3*q3)));
+    const int c0 = x3 <= 5e-08;
+    const int c1 = x3 >= 1.5707962767948966;
+    angles[0] = atan2(q1*q3 + x0, x1 - x2);
+    angles[1] = 2.0*x3;
+    angles[2] = atan2(q1*q3 - x0, x1 + x2);
+    if (c0) {
+        const double g0_0 = atan2(q3, q0);
+        const double g0_1 = 2.0*g0_0;
+        angles[0] = ((g0_0 > 1.5707963267948966) ? (g0_1 - 6.283185307179586) : (((g0_0 < -1.5707963267948966) ? (g0_1 + 6.283185307179586) : (g0_1))));
+        angles[2] = 0.0;
+    } else if (c1) {
+        const double g1_0 = atan2(q2, q1);
+        const double g1_1 = 2.0*g1_0;
+        angles[0] = ((g1_0 > 1.5707963267948966) ? (g1_1 - 6.283185307179586) : (((g1_0 < -1.5707963267948966) ? (g1_1 + 6.283185307179586) : (g1_1))));
+        angles[2] = 0.0;
+    }
 }
 
 void symquat_quat_to_euler_zxz(const double *q, double *angles)
@@ -1739,7 +1792,7 @@ void symquat_quat_to_euler_zxz_n(size_t n, const double *restrict q, double *res
 
 /* quat_to_euler_zyz: The angles of the Z-Y-Z turns about the turned axes (intrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 44.
+ * Total ops: 32.
  * Arrays: q[4] -> angles[3] per element.
  * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
@@ -1749,19 +1802,26 @@ static void quat_to_euler_zyz_kernel(const double *q, double *angles)
     const double q1 = q[1];
     const double q2 = q[2];
     const double q3 = q[3];
-    const double x0 = atan2(q3, q0);
-    const double x1 = 2.0*x0;
-    const double x2 = atan2(sqrt((q1*q1) + (q2*q2)), sqrt((q0*q0) + (q3*q3)));
-    const double x3 = x2 <= 5e-08;
-    const double x4 = atan2(-q1, q2);
-    const double x5 = 2.0*x4;
-    const double x6 = x2 >= 1.5707962767948966;
-    const double x7 = q0*q1;
-    const double x8 = q0*q2;
-    const double x9 = q1*q3;
-    angles[0] = ((x3) ? (((x0 > 1.5707963267948966) ? (x1 - 6.283185307179586) : (((x0 < -1.5707963267948966) ? (x1 + 6.283185307179586) : (x1))))) : (((x6) ? (((x4 > 1.5707963267948966) ? (x5 - 6.283185307179586) : (((x4 < -1.5707963267948966) ? (x5 + 6.283185307179586) : (x5))))) : (atan2(q2*q3 - x7, x8 + x9)))));
-    angles[1] = 2.0*x2;
-    angles[2] = ((x3 || x6) ? (0.0) : (atan2(q2*q3 + x7, x8 - x9)));
+    const double x0 = q0*q1;
+    const double x1 = q0*q2;
+    const double x2 = q1*q3;
+    const double x3 = atan2(sqrt((q1*q1) + (q2*q2)), sqrt((q0*q0) + (q3*q3)));
+    const int c0 = x3 <= 5e-08;
+    const int c1 = x3 >= 1.5707962767948966;
+    angles[0] = atan2(q2*q3 - x0, x1 + x2);
+    angles[1] = 2.0*x3;
+    angles[2] = atan2(q2*q3 + x0, x1 - x2);
+    if (c0) {
+        const double g0_0 = atan2(q3, q0);
+        const double g0_1 = 2.0*g0_0;
+        angles[0] = ((g0_0 > 1.5707963267948966) ? (g0_1 - 6.283185307179586) : (((g0_0 < -1.5707963267948966) ? (g0_1 + 6.283185307179586) : (g0_1))));
+        angles[2] = 0.0;
+    } else if (c1) {
+        const double g1_0 = atan2(-q1, q2);
+        const double g1_1 = 2.0*g1_0;
+        angles[0] = ((g1_0 > 1.5707963267948966) ? (g1_1 - 6.283185307179586) : (((g1_0 < -1.5707963267948966) ? (g1_1 + 6.283185307179586) : (g1_1))));
+        angles[2] = 0.0;
+    }
 }
 
 void symquat_quat_to_euler_zyz(const double *q, double *angles)
@@ -1778,7 +1838,7 @@ void symquat_quat_to_euler_zyz_n(size_t n, const double *restrict q, double *res
 
 /* quat_to_euler_xyz_fixed: The angles of the X-Y-Z turns about the fixed axes (extrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 56.
+ * Total ops: 46.
  * Arrays: q[4] -> angles[3] per element.
  * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
@@ -1788,25 +1848,28 @@ static void quat_to_euler_xyz_fixed_kernel(const double *q, double *angles)
     const double q1 = q[1];
     const double q2 = q[2];
     const double q3 = q[3];
-    const double x0 = q1 + q3;
-    const double x1 = q0 - q2;
-    const double x2 = atan2(x0, x1);
-    const double x3 = 2.0*x2;
-    const double x4 = q0 + q2;
-    const double x5 = q1 - q3;
-    const double x6 = 2.0*atan2(sqrt((x4*x4) + (x5*x5)), sqrt((x0*x0) + (x1*x1))) - 1.5707963267948966;
-    const double x7 = x6 <= -1.5707962267948967;
-    const double x8 = atan2(x5, x4);
-    const double x9 = 2.0*x8;
-    const double x10 = x6 >= 1.5707962267948967;
-    const double x11 = 2.0*q0;
-    const double x12 = 2.0*q2;
-    const double x13 = (q3*q3);
-    const double x14 = (q1*q1);
-    const double x15 = (q0*q0) - (q2*q2);
-    angles[0] = ((x7) ? (((x2 > 1.5707963267948966) ? (x3 - 6.283185307179586) : (((x2 < -1.5707963267948966) ? (x3 + 6.283185307179586) : (x3))))) : (((x10) ? (((x8 > 1.5707963267948966) ? (x9 - 6.283185307179586) : (((x8 < -1.5707963267948966) ? (x9 + 6.283185307179586) : (x9))))) : (atan2(q1*x11 + q3*x12, x13 - x14 + x15)))));
-    angles[1] = x6;
-    angles[2] = ((x10 || x7) ? (0.0) : (atan2(q1*x12 + q3*x11, -x13 + x14 + x15)));
+    const double x0 = 2.0*q0;
+    const double x1 = 2.0*q2;
+    const double x2 = (q3*q3);
+    const double x3 = (q1*q1);
+    const double x4 = (q0*q0) - (q2*q2);
+    const double x5 = 2.0*atan2(sqrt(((q0 + q2)*(q0 + q2)) + ((-q1 + q3)*(-q1 + q3))), sqrt(((q0 - q2)*(q0 - q2)) + ((q1 + q3)*(q1 + q3)))) - 1.5707963267948966;
+    const int c0 = x5 <= -1.5707962267948967;
+    const int c1 = x5 >= 1.5707962267948967;
+    angles[0] = atan2(q1*x0 + q3*x1, x2 - x3 + x4);
+    angles[1] = x5;
+    angles[2] = atan2(q1*x1 + q3*x0, -x2 + x3 + x4);
+    if (c0) {
+        const double g0_0 = atan2(q1 + q3, q0 - q2);
+        const double g0_1 = 2.0*g0_0;
+        angles[0] = ((g0_0 > 1.5707963267948966) ? (g0_1 - 6.283185307179586) : (((g0_0 < -1.5707963267948966) ? (g0_1 + 6.283185307179586) : (g0_1))));
+        angles[2] = 0.0;
+    } else if (c1) {
+        const double g1_0 = atan2(q1 - q3, q0 + q2);
+        const double g1_1 = 2.0*g1_0;
+        angles[0] = ((g1_0 > 1.5707963267948966) ? (g1_1 - 6.283185307179586) : (((g1_0 < -1.5707963267948966) ? (g1_1 + 6.283185307179586) : (g1_1))));
+        angles[2] = 0.0;
+    }
 }
 
 void symquat_quat_to_euler_xyz_fixed(const double *q, double *angles)
@@ -1823,7 +1886,7 @@ void symquat_quat_to_euler_xyz_fixed_n(size_t n, const double *restrict q, doubl
 
 /* quat_to_euler_xzy_fixed: The angles of the X-Z-Y turns about the fixed axes (extrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 56.
+ * Total ops: 46.
  * Arrays: q[4] -> angles[3] per element.
  * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
@@ -1833,25 +1896,28 @@ static void quat_to_euler_xzy_fixed_kernel(const double *q, double *angles)
     const double q1 = q[1];
     const double q2 = q[2];
     const double q3 = q[3];
-    const double x0 = q1 - q2;
-    const double x1 = q0 - q3;
-    const double x2 = atan2(x0, x1);
-    const double x3 = 2.0*x2;
-    const double x4 = q0 + q3;
-    const double x5 = q1 + q2;
-    const double x6 = 2.0*atan2(sqrt((x4*x4) + (x5*x5)), sqrt((x0*x0) + (x1*x1))) - 1.5707963267948966;
-    const double x7 = x6 <= -1.5707962267948967;
-    const double x8 = atan2(x5, x4);
-    const double x9 = 2.0*x8;
-    const double x10 = x6 >= 1.5707962267948967;
-    const double x11 = 2.0*q0;
-    const double x12 = 2.0*q3;
-    const double x13 = (q2*q2);
-    const double x14 = (q1*q1);
-    const double x15 = (q0*q0) - (q3*q3);
-    angles[0] = ((x7) ? (((x2 > 1.5707963267948966) ? (x3 - 6.283185307179586) : (((x2 < -1.5707963267948966) ? (x3 + 6.283185307179586) : (x3))))) : (((x10) ? (((x8 > 1.5707963267948966) ? (x9 - 6.283185307179586) : (((x8 < -1.5707963267948966) ? (x9 + 6.283185307179586) : (x9))))) : (atan2(q1*x11 - q2*x12, x13 - x14 + x15)))));
-    angles[1] = x6;
-    angles[2] = ((x10 || x7) ? (0.0) : (atan2(-q1*x12 + q2*x11, -x13 + x14 + x15)));
+    const double x0 = 2.0*q0;
+    const double x1 = 2.0*q3;
+    const double x2 = (q2*q2);
+    const double x3 = (q1*q1);
+    const double x4 = (q0*q0) - (q3*q3);
+    const double x5 = 2.0*atan2(sqrt(((q0 + q3)*(q0 + q3)) + ((q1 + q2)*(q1 + q2))), sqrt(((q0 - q3)*(q0 - q3)) + ((q1 - q2)*(q1 - q2)))) - 1.5707963267948966;
+    const int c0 = x5 <= -1.5707962267948967;
+    const int c1 = x5 >= 1.5707962267948967;
+    angles[0] = atan2(q1*x0 - q2*x1, x2 - x3 + x4);
+    angles[1] = x5;
+    angles[2] = atan2(-q1*x1 + q2*x0, -x2 + x3 + x4);
+    if (c0) {
+        const double g0_0 = atan2(q1 - q2, q0 - q3);
+        const double g0_1 = 2.0*g0_0;
+        angles[0] = ((g0_0 > 1.5707963267948966) ? (g0_1 - 6.283185307179586) : (((g0_0 < -1.5707963267948966) ? (g0_1 + 6.283185307179586) : (g0_1))));
+        angles[2] = 0.0;
+    } else if (c1) {
+        const double g1_0 = atan2(q1 + q2, q0 + q3);
+        const double g1_1 = 2.0*g1_0;
+        angles[0] = ((g1_0 > 1.5707963267948966) ? (g1_1 - 6.283185307179586) : (((g1_0 < -1.5707963267948966) ? (g1_1 + 6.283185307179586) : (g1_1))));
+        angles[2] = 0.0;
+    }
 }
 
 void symquat_quat_to_euler_xzy_fixed(const double *q, double *angles)
@@ -1868,7 +1934,7 @@ void symquat_quat_to_euler_xzy_fixed_n(size_t n, const double *restrict q, doubl
 
 /* quat_to_euler_yxz_fixed: The angles of the Y-X-Z turns about the fixed axes (extrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 56.
+ * Total ops: 46.
  * Arrays: q[4] -> angles[3] per element.
  * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
@@ -1878,25 +1944,28 @@ static void quat_to_euler_yxz_fixed_kernel(const double *q, double *angles)
     const double q1 = q[1];
     const double q2 = q[2];
     const double q3 = q[3];
-    const double x0 = q2 - q3;
-    const double x1 = q0 - q1;
-    const double x2 = atan2(x0, x1);
-    const double x3 = 2.0*x2;
-    const double x4 = q0 + q1;
-    const double x5 = q2 + q3;
-    const double x6 = 2.0*atan2(sqrt((x4*x4) + (x5*x5)), sqrt((x0*x0) + (x1*x1))) - 1.5707963267948966;
-    const double x7 = x6 <= -1.5707962267948967;
-    const double x8 = atan2(x5, x4);
-    const double x9 = 2.0*x8;
-    const double x10 = x6 >= 1.5707962267948967;
-    const double x11 = 2.0*q0;
-    const double x12 = 2.0*q1;
-    const double x13 = (q3*q3);
-    const double x14 = (q2*q2);
-    const double x15 = (q0*q0) - (q1*q1);
-    angles[0] = ((x7) ? (((x2 > 1.5707963267948966) ? (x3 - 6.283185307179586) : (((x2 < -1.5707963267948966) ? (x3 + 6.283185307179586) : (x3))))) : (((x10) ? (((x8 > 1.5707963267948966) ? (x9 - 6.283185307179586) : (((x8 < -1.5707963267948966) ? (x9 + 6.283185307179586) : (x9))))) : (atan2(q2*x11 - q3*x12, x13 - x14 + x15)))));
-    angles[1] = x6;
-    angles[2] = ((x10 || x7) ? (0.0) : (atan2(-q2*x12 + q3*x11, -x13 + x14 + x15)));
+    const double x0 = 2.0*q0;
+    const double x1 = 2.0*q1;
+    const double x2 = (q3*q3);
+    const double x3 = (q2*q2);
+    const double x4 = (q0*q0) - (q1*q1);
+    const double x5 = 2.0*atan2(sqrt(((q0 + q1)*(q0 + q1)) + ((q2 + q3)*(q2 + q3))), sqrt(((q0 - q1)*(q0 - q1)) + ((q2 - q3)*(q2 - q3)))) - 1.5707963267948966;
+    const int c0 = x5 <= -1.5707962267948967;
+    const int c1 = x5 >= 1.5707962267948967;
+    angles[0] = atan2(q2*x0 - q3*x1, x2 - x3 + x4);
+    angles[1] = x5;
+    angles[2] = atan2(-q2*x1 + q3*x0, -x2 + x3 + x4);
+    if (c0) {
+        const double g0_0 = atan2(q2 - q3, q0 - q1);
+        const double g0_1 = 2.0*g0_0;
+        angles[0] = ((g0_0 > 1.5707963267948966) ? (g0_1 - 6.283185307179586) : (((g0_0 < -1.5707963267948966) ? (g0_1 + 6.283185307179586) : (g0_1))));
+        angles[2] = 0.0;
+    } else if (c1) {
+        const double g1_0 = atan2(q2 + q3, q0 + q1);
+        const double g1_1 = 2.0*g1_0;
+        angles[0] = ((g1_0 > 1.5707963267948966) ? (g1_1 - 6.283185307179586) : (((g1_0 < -1.5707963267948966) ? (g1_1 + 6.283185307179586) : (g1_1))));
+        angles[2] = 0.0;
+    }
 }
 
 void symquat_quat_to_euler_yxz_fixed(const double *q, double *angles)
@@ -1913,7 +1982,7 @@ void symquat_quat_to_euler_yxz_fixed_n(size_t n, const double *restrict q, doubl
 
 /* quat_to_euler_yzx_fixed: The angles of the Y-Z-X turns about the fixed axes (extrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 57.
+ * Total ops: 46.
  * Arrays: q[4] -> angles[3] per element.
  * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
@@ -1923,25 +1992,28 @@ static void quat_to_euler_yzx_fixed_kernel(const double *q, double *angles)
     const double q1 = q[1];
     const double q2 = q[2];
     const double q3 = q[3];
-    const double x0 = q1 + q2;
-    const double x1 = q0 - q3;
-    const double x2 = atan2(x0, x1);
-    const double x3 = 2.0*x2;
-    const double x4 = q0 + q3;
-    const double x5 = q1 - q2;
-    const double x6 = 2.0*atan2(sqrt((x4*x4) + (x5*x5)), sqrt((x0*x0) + (x1*x1))) - 1.5707963267948966;
-    const double x7 = x6 <= -1.5707962267948967;
-    const double x8 = atan2(-x5, x4);
-    const double x9 = 2.0*x8;
-    const double x10 = x6 >= 1.5707962267948967;
-    const double x11 = 2.0*q0;
-    const double x12 = 2.0*q3;
-    const double x13 = (q1*q1);
-    const double x14 = (q2*q2);
-    const double x15 = (q0*q0) - (q3*q3);
-    angles[0] = ((x7) ? (((x2 > 1.5707963267948966) ? (x3 - 6.283185307179586) : (((x2 < -1.5707963267948966) ? (x3 + 6.283185307179586) : (x3))))) : (((x10) ? (((x8 > 1.5707963267948966) ? (x9 - 6.283185307179586) : (((x8 < -1.5707963267948966) ? (x9 + 6.283185307179586) : (x9))))) : (atan2(q1*x12 + q2*x11, x13 - x14 + x15)))));
-    angles[1] = x6;
-    angles[2] = ((x10 || x7) ? (0.0) : (atan2(q1*x11 + q2*x12, -x13 + x14 + x15)));
+    const double x0 = 2.0*q0;
+    const double x1 = 2.0*q3;
+    const double x2 = (q1*q1);
+    const double x3 = (q2*q2);
+    const double x4 = (q0*q0) - (q3*q3);
+    const double x5 = 2.0*atan2(sqrt(((q0 + q3)*(q0 + q3)) + ((q1 - q2)*(q1 - q2))), sqrt(((q0 - q3)*(q0 - q3)) + ((q1 + q2)*(q1 + q2)))) - 1.5707963267948966;
+    const int c0 = x5 <= -1.5707962267948967;
+    const int c1 = x5 >= 1.5707962267948967;
+    angles[0] = atan2(q1*x1 + q2*x0, x2 - x3 + x4);
+    angles[1] = x5;
+    angles[2] = atan2(q1*x0 + q2*x1, -x2 + x3 + x4);
+    if (c0) {
+        const double g0_0 = atan2(q1 + q2, q0 - q3);
+        const double g0_1 = 2.0*g0_0;
+        angles[0] = ((g0_0 > 1.5707963267948966) ? (g0_1 - 6.283185307179586) : (((g0_0 < -1.5707963267948966) ? (g0_1 + 6.283185307179586) : (g0_1))));
+        angles[2] = 0.0;
+    } else if (c1) {
+        const double g1_0 = atan2(-q1 + q2, q0 + q3);
+        const double g1_1 = 2.0*g1_0;
+        angles[0] = ((g1_0 > 1.5707963267948966) ? (g1_1 - 6.283185307179586) : (((g1_0 < -1.5707963267948966) ? (g1_1 + 6.283185307179586) : (g1_1))));
+        angles[2] = 0.0;
+    }
 }
 
 void symquat_quat_to_euler_yzx_fixed(const double *q, double *angles)
@@ -1958,7 +2030,7 @@ void symquat_quat_to_euler_yzx_fixed_n(size_t n, const double *restrict q, doubl
 
 /* quat_to_euler_zxy_fixed: The angles of the Z-X-Y turns about the fixed axes (extrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 57.
+ * Total ops: 46.
  * Arrays: q[4] -> angles[3] per element.
  * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
@@ -1968,25 +2040,28 @@ static void quat_to_euler_zxy_fixed_kernel(const double *q, double *angles)
     const double q1 = q[1];
     const double q2 = q[2];
     const double q3 = q[3];
-    const double x0 = q2 + q3;
-    const double x1 = q0 - q1;
-    const double x2 = atan2(x0, x1);
-    const double x3 = 2.0*x2;
-    const double x4 = q0 + q1;
-    const double x5 = q2 - q3;
-    const double x6 = 2.0*atan2(sqrt((x4*x4) + (x5*x5)), sqrt((x0*x0) + (x1*x1))) - 1.5707963267948966;
-    const double x7 = x6 <= -1.5707962267948967;
-    const double x8 = atan2(-x5, x4);
-    const double x9 = 2.0*x8;
-    const double x10 = x6 >= 1.5707962267948967;
-    const double x11 = 2.0*q0;
-    const double x12 = 2.0*q1;
-    const double x13 = (q2*q2);
-    const double x14 = (q3*q3);
-    const double x15 = (q0*q0) - (q1*q1);
-    angles[0] = ((x7) ? (((x2 > 1.5707963267948966) ? (x3 - 6.283185307179586) : (((x2 < -1.5707963267948966) ? (x3 + 6.283185307179586) : (x3))))) : (((x10) ? (((x8 > 1.5707963267948966) ? (x9 - 6.283185307179586) : (((x8 < -1.5707963267948966) ? (x9 + 6.283185307179586) : (x9))))) : (atan2(q2*x12 + q3*x11, x13 - x14 + x15)))));
-    angles[1] = x6;
-    angles[2] = ((x10 || x7) ? (0.0) : (atan2(q2*x11 + q3*x12, -x13 + x14 + x15)));
+    const double x0 = 2.0*q0;
+    const double x1 = 2.0*q1;
+    const double x2 = (q2*q2);
+    const double x3 = (q3*q3);
+    const double x4 = (q0*q0) - (q1*q1);
+    const double x5 = 2.0*atan2(sqrt(((q0 + q1)*(q0 + q1)) + ((q2 - q3)*(q2 - q3))), sqrt(((q0 - q1)*(q0 - q1)) + ((q2 + q3)*(q2 + q3)))) - 1.5707963267948966;
+    const int c0 = x5 <= -1.5707962267948967;
+    const int c1 = x5 >= 1.5707962267948967;
+    angles[0] = atan2(q2*x1 + q3*x0, x2 - x3 + x4);
+    angles[1] = x5;
+    angles[2] = atan2(q2*x0 + q3*x1, -x2 + x3 + x4);
+    if (c0) {
+        const double g0_0 = atan2(q2 + q3, q0 - q1);
+        const double g0_1 = 2.0*g0_0;
+        angles[0] = ((g0_0 > 1.5707963267948966) ? (g0_1 - 6.283185307179586) : (((g0_0 < -1.5707963267948966) ? (g0_1 + 6.283185307179586) : (g0_1))));
+        angles[2] = 0.0;
+    } else if (c1) {
+        const double g1_0 = atan2(-q2 + q3, q0 + q1);
+        const double g1_1 = 2.0*g1_0;
+        angles[0] = ((g1_0 > 1.5707963267948966) ? (g1_1 - 6.283185307179586) : (((g1_0 < -1.5707963267948966) ? (g1_1 + 6.283185307179586) : (g1_1))));
+        angles[2] = 0.0;
+    }
 }
 
 void symquat_quat_to_euler_zxy_fixed(const double *q, double *angles)
@@ -2003,7 +2078,7 @@ void symquat_quat_to_euler_zxy_fixed_n(size_t n, const double *restrict q, doubl
 
 /* quat_to_euler_zyx_fixed: The angles of the Z-Y-X turns about the fixed axes (extrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 56.
+ * Total ops: 46.
  * Arrays: q[4] -> angles[3] per element.
  * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
@@ -2013,25 +2088,28 @@ static void quat_to_euler_zyx_fixed_kernel(const double *q, double *angles)
     const double q1 = q[1];
     const double q2 = q[2];
     const double q3 = q[3];
-    const double x0 = -q1 + q3;
-    const double x1 = q0 - q2;
-    const double x2 = atan2(x0, x1);
-    const double x3 = 2.0*x2;
-    const double x4 = q0 + q2;
-    const double x5 = q1 + q3;
-    const double x6 = 2.0*atan2(sqrt((x4*x4) + (x5*x5)), sqrt((x0*x0) + (x1*x1))) - 1.5707963267948966;
-    const double x7 = x6 <= -1.5707962267948967;
-    const double x8 = atan2(x5, x4);
-    const double x9 = 2.0*x8;
-    const double x10 = x6 >= 1.5707962267948967;
-    const double x11 = 2.0*q0;
-    const double x12 = 2.0*q2;
-    const double x13 = (q1*q1);
-    const double x14 = (q3*q3);
-    const double x15 = (q0*q0) - (q2*q2);
-    angles[0] = ((x7) ? (((x2 > 1.5707963267948966) ? (x3 - 6.283185307179586) : (((x2 < -1.5707963267948966) ? (x3 + 6.283185307179586) : (x3))))) : (((x10) ? (((x8 > 1.5707963267948966) ? (x9 - 6.283185307179586) : (((x8 < -1.5707963267948966) ? (x9 + 6.283185307179586) : (x9))))) : (atan2(-q1*x12 + q3*x11, x13 - x14 + x15)))));
-    angles[1] = x6;
-    angles[2] = ((x10 || x7) ? (0.0) : (atan2(q1*x11 - q3*x12, -x13 + x14 + x15)));
+    const double x0 = 2.0*q0;
+    const double x1 = 2.0*q2;
+    const double x2 = (q1*q1);
+    const double x3 = (q3*q3);
+    const double x4 = (q0*q0) - (q2*q2);
+    const double x5 = 2.0*atan2(sqrt(((q0 + q2)*(q0 + q2)) + ((q1 + q3)*(q1 + q3))), sqrt(((q0 - q2)*(q0 - q2)) + ((-q1 + q3)*(-q1 + q3)))) - 1.5707963267948966;
+    const int c0 = x5 <= -1.5707962267948967;
+    const int c1 = x5 >= 1.5707962267948967;
+    angles[0] = atan2(-q1*x1 + q3*x0, x2 - x3 + x4);
+    angles[1] = x5;
+    angles[2] = atan2(q1*x0 - q3*x1, -x2 + x3 + x4);
+    if (c0) {
+        const double g0_0 = atan2(-q1 + q3, q0 - q2);
+        const double g0_1 = 2.0*g0_0;
+        angles[0] = ((g0_0 > 1.5707963267948966) ? (g0_1 - 6.283185307179586) : (((g0_0 < -1.5707963267948966) ? (g0_1 + 6.283185307179586) : (g0_1))));
+        angles[2] = 0.0;
+    } else if (c1) {
+        const double g1_0 = atan2(q1 + q3, q0 + q2);
+        const double g1_1 = 2.0*g1_0;
+        angles[0] = ((g1_0 > 1.5707963267948966) ? (g1_1 - 6.283185307179586) : (((g1_0 < -1.5707963267948966) ? (g1_1 + 6.283185307179586) : (g1_1))));
+        angles[2] = 0.0;
+    }
 }
 
 void symquat_quat_to_euler_zyx_fixed(const double *q, double *angles)
@@ -2048,7 +2126,7 @@ void symquat_quat_to_euler_zyx_fixed_n(size_t n, const double *restrict q, doubl
 
 /* quat_to_euler_xyx_fixed: The angles of the X-Y-X turns about the fixed axes (extrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 44.
+ * Total ops: 32.
  * Arrays: q[4] -> angles[3] per element.
  * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
@@ -2058,19 +2136,26 @@ static void quat_to_euler_xyx_fixed_kernel(const double *q, double *angles)
     const double q1 = q[1];
     const double q2 = q[2];
     const double q3 = q[3];
-    const double x0 = atan2(q1, q0);
-    const double x1 = 2.0*x0;
-    const double x2 = atan2(sqrt((q2*q2) + (q3*q3)), sqrt((q0*q0) + (q1*q1)));
-    const double x3 = x2 <= 5e-08;
-    const double x4 = atan2(-q3, q2);
-    const double x5 = 2.0*x4;
-    const double x6 = x2 >= 1.5707962767948966;
-    const double x7 = q0*q3;
-    const double x8 = q0*q2;
-    const double x9 = q1*q3;
-    angles[0] = ((x3) ? (((x0 > 1.5707963267948966) ? (x1 - 6.283185307179586) : (((x0 < -1.5707963267948966) ? (x1 + 6.283185307179586) : (x1))))) : (((x6) ? (((x4 > 1.5707963267948966) ? (x5 - 6.283185307179586) : (((x4 < -1.5707963267948966) ? (x5 + 6.283185307179586) : (x5))))) : (atan2(q1*q2 - x7, x8 + x9)))));
-    angles[1] = 2.0*x2;
-    angles[2] = ((x3 || x6) ? (0.0) : (atan2(q1*q2 + x7, x8 - x9)));
+    const double x0 = q0*q3;
+    const double x1 = q0*q2;
+    const double x2 = q1*q3;
+    const double x3 = atan2(sqrt((q2*q2) + (q3*q3)), sqrt((q0*q0) + (q1*q1)));
+    const int c0 = x3 <= 5e-08;
+    const int c1 = x3 >= 1.5707962767948966;
+    angles[0] = atan2(q1*q2 - x0, x1 + x2);
+    angles[1] = 2.0*x3;
+    angles[2] = atan2(q1*q2 + x0, x1 - x2);
+    if (c0) {
+        const double g0_0 = atan2(q1, q0);
+        const double g0_1 = 2.0*g0_0;
+        angles[0] = ((g0_0 > 1.5707963267948966) ? (g0_1 - 6.283185307179586) : (((g0_0 < -1.5707963267948966) ? (g0_1 + 6.283185307179586) : (g0_1))));
+        angles[2] = 0.0;
+    } else if (c1) {
+        const double g1_0 = atan2(-q3, q2);
+        const double g1_1 = 2.0*g1_0;
+        angles[0] = ((g1_0 > 1.5707963267948966) ? (g1_1 - 6.283185307179586) : (((g1_0 < -1.5707963267948966) ? (g1_1 + 6.283185307179586) : (g1_1))));
+        angles[2] = 0.0;
+    }
 }
 
 void symquat_quat_to_euler_xyx_fixed(const double *q, double *angles)
@@ -2087,7 +2172,7 @@ void symquat_quat_to_euler_xyx_fixed_n(size_t n, const double *restrict q, doubl
 
 /* quat_to_euler_xzx_fixed: The angles of the X-Z-X turns about the fixed axes (extrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 43.
+ * Total ops: 31.
  * Arrays: q[4] -> angles[3] per element.
  * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
@@ -2097,19 +2182,26 @@ static void quat_to_euler_xzx_fixed_kernel(const double *q, double *angles)
     const double q1 = q[1];
     const double q2 = q[2];
     const double q3 = q[3];
-    const double x0 = atan2(q1, q0);
-    const double x1 = 2.0*x0;
-    const double x2 = atan2(sqrt((q2*q2) + (q3*q3)), sqrt((q0*q0) + (q1*q1)));
-    const double x3 = x2 <= 5e-08;
-    const double x4 = atan2(q2, q3);
-    const double x5 = 2.0*x4;
-    const double x6 = x2 >= 1.5707962767948966;
-    const double x7 = q0*q2;
-    const double x8 = q0*q3;
-    const double x9 = q1*q2;
-    angles[0] = ((x3) ? (((x0 > 1.5707963267948966) ? (x1 - 6.283185307179586) : (((x0 < -1.5707963267948966) ? (x1 + 6.283185307179586) : (x1))))) : (((x6) ? (((x4 > 1.5707963267948966) ? (x5 - 6.283185307179586) : (((x4 < -1.5707963267948966) ? (x5 + 6.283185307179586) : (x5))))) : (atan2(q1*q3 + x7, x8 - x9)))));
-    angles[1] = 2.0*x2;
-    angles[2] = ((x3 || x6) ? (0.0) : (atan2(q1*q3 - x7, x8 + x9)));
+    const double x0 = q0*q2;
+    const double x1 = q0*q3;
+    const double x2 = q1*q2;
+    const double x3 = atan2(sqrt((q2*q2) + (q3*q3)), sqrt((q0*q0) + (q1*q1)));
+    const int c0 = x3 <= 5e-08;
+    const int c1 = x3 >= 1.5707962767948966;
+    angles[0] = atan2(q1*q3 + x0, x1 - x2);
+    angles[1] = 2.0*x3;
+    angles[2] = atan2(q1*q3 - x0, x1 + x2);
+    if (c0) {
+        const double g0_0 = atan2(q1, q0);
+        const double g0_1 = 2.0*g0_0;
+        angles[0] = ((g0_0 > 1.5707963267948966) ? (g0_1 - 6.283185307179586) : (((g0_0 < -1.5707963267948966) ? (g0_1 + 6.283185307179586) : (g0_1))));
+        angles[2] = 0.0;
+    } else if (c1) {
+        const double g1_0 = atan2(q2, q3);
+        const double g1_1 = 2.0*g1_0;
+        angles[0] = ((g1_0 > 1.5707963267948966) ? (g1_1 - 6.283185307179586) : (((g1_0 < -1.5707963267948966) ? (g1_1 + 6.283185307179586) : (g1_1))));
+        angles[2] = 0.0;
+    }
 }
 
 void symquat_quat_to_euler_xzx_fixed(const double *q, double *angles)
@@ -2126,7 +2218,7 @@ void symquat_quat_to_euler_xzx_fixed_n(size_t n, const double *restrict q, doubl
 
 /* quat_to_euler_yxy_fixed: The angles of the Y-X-Y turns about the fixed axes (extrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 43.
+ * Total ops: 31.
  * Arrays: q[4] -> angles[3] per element.
  * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
@@ -2136,19 +2228,26 @@ static void quat_to_euler_yxy_fixed_kernel(const double *q, double *angles)
     const double q1 = q[1];
     const double q2 = q[2];
     const double q3 = q[3];
-    const double x0 = atan2(q2, q0);
-    const double x1 = 2.0*x0;
-    const double x2 = atan2(sqrt((q1*q1) + (q3*q3)), sqrt((q0*q0) + (q2*q2)));
-    const double x3 = x2 <= 5e-08;
-    const double x4 = atan2(q3, q1);
-    const double x5 = 2.0*x4;
-    const double x6 = x2 >= 1.5707962767948966;
-    const double x7 = q0*q3;
-    const double x8 = q0*q1;
-    const double x9 = q2*q3;
-    angles[0] = ((x3) ? (((x0 > 1.5707963267948966) ? (x1 - 6.283185307179586) : (((x0 < -1.5707963267948966) ? (x1 + 6.283185307179586) : (x1))))) : (((x6) ? (((x4 > 1.5707963267948966) ? (x5 - 6.283185307179586) : (((x4 < -1.5707963267948966) ? (x5 + 6.283185307179586) : (x5))))) : (atan2(q1*q2 + x7, x8 - x9)))));
-    angles[1] = 2.0*x2;
-    angles[2] = ((x3 || x6) ? (0.0) : (atan2(q1*q2 - x7, x8 + x9)));
+    const double x0 = q0*q3;
+    const double x1 = q0*q1;
+    const double x2 = q2*q3;
+    const double x3 = atan2(sqrt((q1*q1) + (q3*q3)), sqrt((q0*q0) + (q2*q2)));
+    const int c0 = x3 <= 5e-08;
+    const int c1 = x3 >= 1.5707962767948966;
+    angles[0] = atan2(q1*q2 + x0, x1 - x2);
+    angles[1] = 2.0*x3;
+    angles[2] = atan2(q1*q2 - x0, x1 + x2);
+    if (c0) {
+        const double g0_0 = atan2(q2, q0);
+        const double g0_1 = 2.0*g0_0;
+        angles[0] = ((g0_0 > 1.5707963267948966) ? (g0_1 - 6.283185307179586) : (((g0_0 < -1.5707963267948966) ? (g0_1 + 6.283185307179586) : (g0_1))));
+        angles[2] = 0.0;
+    } else if (c1) {
+        const double g1_0 = atan2(q3, q1);
+        const double g1_1 = 2.0*g1_0;
+        angles[0] = ((g1_0 > 1.5707963267948966) ? (g1_1 - 6.283185307179586) : (((g1_0 < -1.5707963267948966) ? (g1_1 + 6.283185307179586) : (g1_1))));
+        angles[2] = 0.0;
+    }
 }
 
 void symquat_quat_to_euler_yxy_fixed(const double *q, double *angles)
@@ -2165,7 +2264,7 @@ void symquat_quat_to_euler_yxy_fixed_n(size_t n, const double *restrict q, doubl
 
 /* quat_to_euler_yzy_fixed: The angles of the Y-Z-Y turns about the fixed axes (extrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 44.
+ * Total ops: 32.
  * Arrays: q[4] -> angles[3] per element.
  * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
@@ -2175,19 +2274,26 @@ static void quat_to_euler_yzy_fixed_kernel(const double *q, double *angles)
     const double q1 = q[1];
     const double q2 = q[2];
     const double q3 = q[3];
-    const double x0 = atan2(q2, q0);
-    const double x1 = 2.0*x0;
-    const double x2 = atan2(sqrt((q1*q1) + (q3*q3)), sqrt((q0*q0) + (q2*q2)));
-    const double x3 = x2 <= 5e-08;
-    const double x4 = atan2(-q1, q3);
-    const double x5 = 2.0*x4;
-    const double x6 = x2 >= 1.5707962767948966;
-    const double x7 = q0*q1;
-    const double x8 = q0*q3;
-    const double x9 = q1*q2;
-    angles[0] = ((x3) ? (((x0 > 1.5707963267948966) ? (x1 - 6.283185307179586) : (((x0 < -1.5707963267948966) ? (x1 + 6.283185307179586) : (x1))))) : (((x6) ? (((x4 > 1.5707963267948966) ? (x5 - 6.283185307179586) : (((x4 < -1.5707963267948966) ? (x5 + 6.283185307179586) : (x5))))) : (atan2(q2*q3 - x7, x8 + x9)))));
-    angles[1] = 2.0*x2;
-    angles[2] = ((x3 || x6) ? (0.0) : (atan2(q2*q3 + x7, x8 - x9)));
+    const double x0 = q0*q1;
+    const double x1 = q0*q3;
+    const double x2 = q1*q2;
+    const double x3 = atan2(sqrt((q1*q1) + (q3*q3)), sqrt((q0*q0) + (q2*q2)));
+    const int c0 = x3 <= 5e-08;
+    const int c1 = x3 >= 1.5707962767948966;
+    angles[0] = atan2(q2*q3 - x0, x1 + x2);
+    angles[1] = 2.0*x3;
+    angles[2] = atan2(q2*q3 + x0, x1 - x2);
+    if (c0) {
+        const double g0_0 = atan2(q2, q0);
+        const double g0_1 = 2.0*g0_0;
+        angles[0] = ((g0_0 > 1.5707963267948966) ? (g0_1 - 6.283185307179586) : (((g0_0 < -1.5707963267948966) ? (g0_1 + 6.283185307179586) : (g0_1))));
+        angles[2] = 0.0;
+    } else if (c1) {
+        const double g1_0 = atan2(-q1, q3);
+        const double g1_1 = 2.0*g1_0;
+        angles[0] = ((g1_0 > 1.5707963267948966) ? (g1_1 - 6.283185307179586) : (((g1_0 < -1.5707963267948966) ? (g1_1 + 6.283185307179586) : (g1_1))));
+        angles[2] = 0.0;
+    }
 }
 
 void symquat_quat_to_euler_yzy_fixed(const double *q, double *angles)
@@ -2204,7 +2310,7 @@ void symquat_quat_to_euler_yzy_fixed_n(size_t n, const double *restrict q, doubl
 
 /* quat_to_euler_zxz_fixed: The angles of the Z-X-Z turns about the fixed axes (extrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 44.
+ * Total ops: 32.
  * Arrays: q[4] -> angles[3] per element.
  * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
@@ -2214,19 +2320,26 @@ static void quat_to_euler_zxz_fixed_kernel(const double *q, double *angles)
     const double q1 = q[1];
     const double q2 = q[2];
     const double q3 = q[3];
-    const double x0 = atan2(q3, q0);
-    const double x1 = 2.0*x0;
-    const double x2 = atan2(sqrt((q1*q1) + (q2*q2)), sqrt((q0*q0) + (q3*q3)));
-    const double x3 = x2 <= 5e-08;
-    const double x4 = atan2(-q2, q1);
-    const double x5 = 2.0*x4;
-    const double x6 = x2 >= 1.5707962767948966;
-    const double x7 = q0*q2;
-    const double x8 = q0*q1;
-    const double x9 = q2*q3;
-    angles[0] = ((x3) ? (((x0 > 1.5707963267948966) ? (x1 - 6.283185307179586) : (((x0 < -1.5707963267948966) ? (x1 + 6.283185307179586) : (x1))))) : (((x6) ? (((x4 > 1.5707963267948966) ? (x5 - 6.283185307179586) : (((x4 < -1.5707963267948966) ? (x5 + 6.283185307179586) : (x5))))) : (atan2(q1*q3 - x7, x8 + x9)))));
-    angles[1] = 2.0*x2;
-    angles[2] = ((x3 || x6) ? (0.0) : (atan2(q1*q3 + x7, x8 - x9)));
+    const double x0 = q0*q2;
+    const double x1 = q0*q1;
+    const double x2 = q2*q3;
+    const double x3 = atan2(sqrt((q1*q1) + (q2*q2)), sqrt((q0*q0) + (q3*q3)));
+    const int c0 = x3 <= 5e-08;
+    const int c1 = x3 >= 1.5707962767948966;
+    angles[0] = atan2(q1*q3 - x0, x1 + x2);
+    angles[1] = 2.0*x3;
+    angles[2] = atan2(q1*q3 + x0, x1 - x2);
+    if (c0) {
+        const double g0_0 = atan2(q3, q0);
+        const double g0_1 = 2.0*g0_0;
+        angles[0] = ((g0_0 > 1.5707963267948966) ? (g0_1 - 6.283185307179586) : (((g0_0 < -1.5707963267948966) ? (g0_1 + 6.283185307179586) : (g0_1))));
+        angles[2] = 0.0;
+    } else if (c1) {
+        const double g1_0 = atan2(-q2, q1);
+        const double g1_1 = 2.0*g1_0;
+        angles[0] = ((g1_0 > 1.5707963267948966) ? (g1_1 - 6.283185307179586) : (((g1_0 < -1.5707963267948966) ? (g1_1 + 6.283185307179586) : (g1_1))));
+        angles[2] = 0.0;
+    }
 }
 
 void symquat_quat_to_euler_zxz_fixed(const double *q, double *angles)
@@ -2243,7 +2356,7 @@ void symquat_quat_to_euler_zxz_fixed_n(size_t n, const double *restrict q, doubl
 
 /* quat_to_euler_zyz_fixed: The angles of the Z-Y-Z turns about the fixed axes (extrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 43.
+ * Total ops: 31.
  * Arrays: q[4] -> angles[3] per element.
  * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
@@ -2253,19 +2366,26 @@ static void quat_to_euler_zyz_fixed_kernel(const double *q, double *angles)
     const double q1 = q[1];
     const double q2 = q[2];
     const double q3 = q[3];
-    const double x0 = atan2(q3, q0);
-    const double x1 = 2.0*x0;
-    const double x2 = atan2(sqrt((q1*q1) + (q2*q2)), sqrt((q0*q0) + (q3*q3)));
-    const double x3 = x2 <= 5e-08;
-    const double x4 = atan2(q1, q2);
-    const double x5 = 2.0*x4;
-    const double x6 = x2 >= 1.5707962767948966;
-    const double x7 = q0*q1;
-    const double x8 = q0*q2;
-    const double x9 = q1*q3;
-    angles[0] = ((x3) ? (((x0 > 1.5707963267948966) ? (x1 - 6.283185307179586) : (((x0 < -1.5707963267948966) ? (x1 + 6.283185307179586) : (x1))))) : (((x6) ? (((x4 > 1.5707963267948966) ? (x5 - 6.283185307179586) : (((x4 < -1.5707963267948966) ? (x5 + 6.283185307179586) : (x5))))) : (atan2(q2*q3 + x7, x8 - x9)))));
-    angles[1] = 2.0*x2;
-    angles[2] = ((x3 || x6) ? (0.0) : (atan2(q2*q3 - x7, x8 + x9)));
+    const double x0 = q0*q1;
+    const double x1 = q0*q2;
+    const double x2 = q1*q3;
+    const double x3 = atan2(sqrt((q1*q1) + (q2*q2)), sqrt((q0*q0) + (q3*q3)));
+    const int c0 = x3 <= 5e-08;
+    const int c1 = x3 >= 1.5707962767948966;
+    angles[0] = atan2(q2*q3 + x0, x1 - x2);
+    angles[1] = 2.0*x3;
+    angles[2] = atan2(q2*q3 - x0, x1 + x2);
+    if (c0) {
+        const double g0_0 = atan2(q3, q0);
+        const double g0_1 = 2.0*g0_0;
+        angles[0] = ((g0_0 > 1.5707963267948966) ? (g0_1 - 6.283185307179586) : (((g0_0 < -1.5707963267948966) ? (g0_1 + 6.283185307179586) : (g0_1))));
+        angles[2] = 0.0;
+    } else if (c1) {
+        const double g1_0 = atan2(q1, q2);
+        const double g1_1 = 2.0*g1_0;
+        angles[0] = ((g1_0 > 1.5707963267948966) ? (g1_1 - 6.283185307179586) : (((g1_0 < -1.5707963267948966) ? (g1_1 + 6.283185307179586) : (g1_1))));
+        angles[2] = 0.0;
+    }
 }
 
 void symquat_quat_to_euler_zyz_fixed(const double *q, double *angles)

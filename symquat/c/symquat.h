@@ -296,7 +296,7 @@ void symquat_euler_zyz_fixed_to_quat_n(size_t n, const double *angles, double *o
 
 /* quat_to_euler_xyz: The angles of the X-Y-Z turns about the turned axes (intrinsic) that give the rotation of q.
  * Catalog: eq34, xyz-explicit (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 56.
+ * Total ops: 46.
  * Arrays: q[4] -> angles[3] per element.
  * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
@@ -305,7 +305,7 @@ void symquat_quat_to_euler_xyz_n(size_t n, const double *q, double *angles);
 
 /* quat_to_euler_xzy: The angles of the X-Z-Y turns about the turned axes (intrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 56.
+ * Total ops: 46.
  * Arrays: q[4] -> angles[3] per element.
  * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
@@ -314,7 +314,7 @@ void symquat_quat_to_euler_xzy_n(size_t n, const double *q, double *angles);
 
 /* quat_to_euler_yxz: The angles of the Y-X-Z turns about the turned axes (intrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 56.
+ * Total ops: 46.
  * Arrays: q[4] -> angles[3] per element.
  * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
@@ -323,7 +323,7 @@ void symquat_quat_to_euler_yxz_n(size_t n, const double *q, double *angles);
 
 /* quat_to_euler_yzx: The angles of the Y-Z-X turns about the turned axes (intrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 57.
+ * Total ops: 46.
  * Arrays: q[4] -> angles[3] per element.
  * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
@@ -332,7 +332,7 @@ void symquat_quat_to_euler_yzx_n(size_t n, const double *q, double *angles);
 
 /* quat_to_euler_zxy: The angles of the Z-X-Y turns about the turned axes (intrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 57.
+ * Total ops: 46.
  * Arrays: q[4] -> angles[3] per element.
  * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
@@ -341,7 +341,7 @@ void symquat_quat_to_euler_zxy_n(size_t n, const double *q, double *angles);
 
 /* quat_to_euler_zyx: The angles of the Z-Y-X turns about the turned axes (intrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 56.
+ * Total ops: 46.
  * Arrays: q[4] -> angles[3] per element.
  * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
@@ -350,7 +350,7 @@ void symquat_quat_to_euler_zyx_n(size_t n, const double *q, double *angles);
 
 /* quat_to_euler_xyx: The angles of the X-Y-X turns about the turned axes (intrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 43.
+ * Total ops: 31.
  * Arrays: q[4] -> angles[3] per element.
  * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
@@ -359,7 +359,7 @@ void symquat_quat_to_euler_xyx_n(size_t n, const double *q, double *angles);
 
 /* quat_to_euler_xzx: The angles of the X-Z-X turns about the turned axes (intrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 44.
+ * Total ops: 32.
  * Arrays: q[4] -> angles[3] per element.
  * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
@@ -368,7 +368,7 @@ void symquat_quat_to_euler_xzx_n(size_t n, const double *q, double *angles);
 
 /* quat_to_euler_yxy: The angles of the Y-X-Y turns about the turned axes (intrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 44.
+ * Total ops: 32.
  * Arrays: q[4] -> angles[3] per element.
  * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
@@ -377,7 +377,7 @@ void symquat_quat_to_euler_yxy_n(size_t n, const double *q, double *angles);
 
 /* quat_to_euler_yzy: The angles of the Y-Z-Y turns about the turned axes (intrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 43.
+ * Total ops: 31.
  * Arrays: q[4] -> angles[3] per element.
  * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
@@ -386,7 +386,7 @@ void symquat_quat_to_euler_yzy_n(size_t n, const double *q, double *angles);
 
 /* quat_to_euler_zxz: The angles of the Z-X-Z turns about the turned axes (intrinsic) that give the rotation of q.
  * Catalog: eq34, zxz-explicit (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 43.
+ * Total ops: 31.
  * Arrays: q[4] -> angles[3] per element.
  * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
@@ -395,7 +395,7 @@ void symquat_quat_to_euler_zxz_n(size_t n, const double *q, double *angles);
 
 /* quat_to_euler_zyz: The angles of the Z-Y-Z turns about the turned axes (intrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 44.
+ * Total ops: 32.
  * Arrays: q[4] -> angles[3] per element.
  * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
@@ -404,7 +404,7 @@ void symquat_quat_to_euler_zyz_n(size_t n, const double *q, double *angles);
 
 /* quat_to_euler_xyz_fixed: The angles of the X-Y-Z turns about the fixed axes (extrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 56.
+ * Total ops: 46.
  * Arrays: q[4] -> angles[3] per element.
  * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
@@ -413,7 +413,7 @@ void symquat_quat_to_euler_xyz_fixed_n(size_t n, const double *q, double *angles
 
 /* quat_to_euler_xzy_fixed: The angles of the X-Z-Y turns about the fixed axes (extrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 56.
+ * Total ops: 46.
  * Arrays: q[4] -> angles[3] per element.
  * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
@@ -422,7 +422,7 @@ void symquat_quat_to_euler_xzy_fixed_n(size_t n, const double *q, double *angles
 
 /* quat_to_euler_yxz_fixed: The angles of the Y-X-Z turns about the fixed axes (extrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 56.
+ * Total ops: 46.
  * Arrays: q[4] -> angles[3] per element.
  * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
@@ -431,7 +431,7 @@ void symquat_quat_to_euler_yxz_fixed_n(size_t n, const double *q, double *angles
 
 /* quat_to_euler_yzx_fixed: The angles of the Y-Z-X turns about the fixed axes (extrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 57.
+ * Total ops: 46.
  * Arrays: q[4] -> angles[3] per element.
  * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
@@ -440,7 +440,7 @@ void symquat_quat_to_euler_yzx_fixed_n(size_t n, const double *q, double *angles
 
 /* quat_to_euler_zxy_fixed: The angles of the Z-X-Y turns about the fixed axes (extrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 57.
+ * Total ops: 46.
  * Arrays: q[4] -> angles[3] per element.
  * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
@@ -449,7 +449,7 @@ void symquat_quat_to_euler_zxy_fixed_n(size_t n, const double *q, double *angles
 
 /* quat_to_euler_zyx_fixed: The angles of the Z-Y-X turns about the fixed axes (extrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 56.
+ * Total ops: 46.
  * Arrays: q[4] -> angles[3] per element.
  * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
@@ -458,7 +458,7 @@ void symquat_quat_to_euler_zyx_fixed_n(size_t n, const double *q, double *angles
 
 /* quat_to_euler_xyx_fixed: The angles of the X-Y-X turns about the fixed axes (extrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 44.
+ * Total ops: 32.
  * Arrays: q[4] -> angles[3] per element.
  * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
@@ -467,7 +467,7 @@ void symquat_quat_to_euler_xyx_fixed_n(size_t n, const double *q, double *angles
 
 /* quat_to_euler_xzx_fixed: The angles of the X-Z-X turns about the fixed axes (extrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 43.
+ * Total ops: 31.
  * Arrays: q[4] -> angles[3] per element.
  * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
@@ -476,7 +476,7 @@ void symquat_quat_to_euler_xzx_fixed_n(size_t n, const double *q, double *angles
 
 /* quat_to_euler_yxy_fixed: The angles of the Y-X-Y turns about the fixed axes (extrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 43.
+ * Total ops: 31.
  * Arrays: q[4] -> angles[3] per element.
  * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
@@ -485,7 +485,7 @@ void symquat_quat_to_euler_yxy_fixed_n(size_t n, const double *q, double *angles
 
 /* quat_to_euler_yzy_fixed: The angles of the Y-Z-Y turns about the fixed axes (extrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 44.
+ * Total ops: 32.
  * Arrays: q[4] -> angles[3] per element.
  * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
@@ -494,7 +494,7 @@ void symquat_quat_to_euler_yzy_fixed_n(size_t n, const double *q, double *angles
 
 /* quat_to_euler_zxz_fixed: The angles of the Z-X-Z turns about the fixed axes (extrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 44.
+ * Total ops: 32.
  * Arrays: q[4] -> angles[3] per element.
  * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
@@ -503,7 +503,7 @@ void symquat_quat_to_euler_zxz_fixed_n(size_t n, const double *q, double *angles
 
 /* quat_to_euler_zyz_fixed: The angles of the Z-Y-Z turns about the fixed axes (extrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 43.
+ * Total ops: 31.
  * Arrays: q[4] -> angles[3] per element.
  * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */

@@ -19,6 +19,7 @@ True
 from __future__ import annotations
 
 import sympy
+from sympy.core.relational import Relational
 
 from symquat.codegen.lower import lower
 from symquat.codegen.printers import CPrinter
@@ -135,14 +136,28 @@ def _stores(fn, values, indent="    ") -> list[str]:
 
 
 def _assign(assignments, indent="    ") -> list[str]:
-    return [f"{indent}const double {s.name} = {_c(e)};" for s, e in assignments]
+    lines = []
+    for s, e in assignments:
+        kind = "int" if isinstance(e, (Relational, sympy.logic.boolalg.Boolean)) else "double"
+        lines.append(f"{indent}const {kind} {s.name} = {_c(e)};")
+    return lines
 
 
 def _kernel(fn, prog) -> list[str]:
     head = f"static void {fn.name}_kernel({', '.join(_params(fn, False))})"
     if prog.body is not None:
-        used = _free([e for _, e in prog.body.assignments] + list(prog.body.outputs))
-        body = _loads(fn, used) + _assign(prog.body.assignments) + _stores(fn, prog.body.outputs)
+        exprs = [e for _, e in prog.body.assignments] + list(prog.body.outputs)
+        for _, _, g in prog.guards:
+            exprs += [e for _, e in g.assignments] + list(g.outputs)
+        body = _loads(fn, _free(exprs)) + _assign(prog.body.assignments) + _stores(fn, prog.body.outputs)
+        # rare branches (gimbal lock): replace some outputs where their condition holds
+        names = [f"{o.name}[{j}]" for o in fn.outputs for j in range(_size(o.kind))]
+        for k, (cond, indices, g) in enumerate(prog.guards):
+            body.append(f"    {'if' if k == 0 else '} else if'} ({cond.name}) {{")
+            body += _assign(g.assignments, "        ")
+            body += [f"        {names[i]} = {_c(e)};" for i, e in zip(indices, g.outputs)]
+        if prog.guards:
+            body.append("    }")
         return [head, "{", *body, "}"]
     exprs = [e for _, e in prog.selectors.assignments] + list(prog.selectors.outputs)
     for c in prog.cases:

@@ -14,6 +14,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import sympy
+from sympy.core.relational import Relational
 
 from symquat.codegen.opcount import count_assignments
 
@@ -40,12 +41,15 @@ class Program:
     selectors: Block | None = None  # outputs: the selector values, assigned to ``d0 … d3``
     selector_symbols: tuple = ()
     cases: tuple = ()
+    # rare branches: (condition symbol, output indices, Block) — where the condition (a body
+    # assignment) holds, the block's outputs replace those outputs; the first guard wins
+    guards: tuple = ()
 
     @property
     def ops(self) -> int:
-        """Operations per call: the body, or the selection plus the longest branch."""
+        """Operations per call: the body (plus the longest guard), or the selection plus the longest branch."""
         if self.body is not None:
-            return self.body.ops
+            return self.body.ops + max((g.ops for _, _, g in self.guards), default=0)
         return self.selection_ops + max(c.ops for c in self.cases)
 
     @property
@@ -57,7 +61,7 @@ class Program:
     def total_ops(self) -> int:
         """Operations of all the code (every branch)."""
         if self.body is not None:
-            return self.body.ops
+            return self.body.ops + sum(g.ops for _, _, g in self.guards)
         return self.selection_ops + sum(c.ops for c in self.cases)
 
 
@@ -108,6 +112,45 @@ def _pair_products(exprs, prefix: str, taken: set):
     return assignments, rebuilt
 
 
+def _split_guards(exprs):
+    """Outputs with ``Piecewise`` of the same conditions ``c1 … ck`` (then True) → rare branches.
+
+    Returns (the outputs with each Piecewise replaced by its last, common value; the
+    conditions; per condition (the output indices, their values)), or None.
+    """
+    pieces = [(i, e) for i, e in enumerate(exprs) if isinstance(e, sympy.Piecewise)]
+    if not pieces:
+        return None
+    # the conditions, in order, of the Piecewise with the most pieces; SymPy merges equal
+    # neighbouring pieces of the others ((0, c1), (0, c2) → (0, c1 | c2)): evaluate each
+    # Piecewise under "c_k holds, the earlier conditions do not"
+    longest = max((e for _, e in pieces), key=lambda e: len(e.args))
+    conditions = tuple(c for _, c in longest.args[:-1])
+    if longest.args[-1].cond != sympy.true or not all(isinstance(c, Relational) for c in conditions):
+        return None
+
+    def under(e, k):
+        repl = {c: sympy.false for c in conditions[:k]}
+        if k < len(conditions):
+            repl[conditions[k]] = sympy.true
+        value = e.xreplace(repl)
+        return None if value.has(*conditions) or isinstance(value, sympy.Piecewise) and value.args[0].cond in conditions else value
+
+    defaults = []
+    for e in exprs:
+        v = under(e, len(conditions)) if isinstance(e, sympy.Piecewise) else e
+        if v is None:
+            return None
+        defaults.append(v)
+    branches = []
+    for k in range(len(conditions)):
+        values = [under(e, k) for _, e in pieces]
+        if any(v is None for v in values):
+            return None
+        branches.append(([i for i, _ in pieces], values))
+    return defaults, conditions, branches
+
+
 def _topological(assignments):
     """Order assignments so that each follows the ones it uses (stable otherwise)."""
     pending = list(assignments)
@@ -142,12 +185,24 @@ def lower(fn) -> Program:
     taken = {s.name for a in fn.args for s in a.symbols} | {s.name for s, _ in fn.pre}
     if not fn.cases:
         exprs = [sympy.sympify(e) for o in fn.outputs for e in o.exprs]
+        split = _split_guards(exprs) if fn.guarded else None
+        conditions = ()
+        if split is not None:
+            exprs, conditions, branches = split
         pairs, exprs = _pair_products(exprs, "y", taken)
         # one CSE over the named pairs and the outputs, so that e.g. sin(a/2) is computed once
-        block = _cse([e for _, e in pairs] + exprs, "x", taken | {s.name for s, _ in pairs})
+        block = _cse([e for _, e in pairs] + exprs + list(conditions), "x",
+                     taken | {s.name for s, _ in pairs})
         named = [(s, e) for (s, _), e in zip(pairs, block.outputs)]
+        n = len(exprs)
+        outs = block.outputs[len(pairs):len(pairs) + n]
+        csyms = [sympy.Symbol(f"c{k}") for k in range(len(conditions))]
+        named += list(zip(csyms, block.outputs[len(pairs) + n:]))
         body = _topological(list(fn.pre) + list(block.assignments) + named)
-        return Program(Block(tuple(body), block.outputs[len(pairs):]))
+        guards = []
+        for k, (indices, values) in enumerate(branches if split is not None else ()):
+            guards.append((csyms[k], tuple(indices), _cse(values, f"g{k}_", taken)))
+        return Program(Block(tuple(body), outs), guards=tuple(guards))
     sel = _cse(fn.selectors, "s", taken)
     dsyms = tuple(sympy.Symbol(f"d{k}", real=True) for k in range(len(fn.selectors)))
     cases = []

@@ -214,6 +214,21 @@ def _kernel(fn, prog) -> list[str]:
         lines += [f"    {s.name} = {_p(e)}" for s, e in prog.body.assignments]
         targets = [t for o in fn.outputs for t in _targets(o)]
         lines += [f"    {_store(t, e)}" for t, e in zip(targets, prog.body.outputs)]
+        # rare branches, last first (the first guard wins): only on the elements they hold for
+        for cond, indices, block in reversed(prog.guards):
+            inputs = sorted({s.name for e in list(block.outputs) + [e for _, e in block.assignments]
+                             for s in sympy.sympify(e).free_symbols} - {s.name for s, _ in block.assignments})
+            rename = {sympy.Symbol(n, real=True): sympy.Symbol(n + "_") for n in inputs}
+            rename.update({sympy.Symbol(n): sympy.Symbol(n + "_") for n in inputs})
+            lines.append(f"    g = np.flatnonzero({cond.name})")
+            lines.append("    if g.size:")
+            if inputs:
+                lines.append(f"        {', '.join(n + '_' for n in inputs)} = {', '.join(n + '[g]' for n in inputs)}")
+            lines += [f"        {s.name} = {_p(e.xreplace(rename))}" for s, e in block.assignments]
+            for i, e in zip(indices, block.outputs):
+                t = targets[i]
+                t = t[:-3] + "[g]" if t.endswith("[:]") else t + "[g]"
+                lines.append(f"        {t} = {_value(sympy.sympify(e).xreplace(rename))}")
         lines += [f"    {o.name}.reshape(len({first}), {int(np.prod(o.shape))})[...] = {o.name}_.T"
                   for o in buffered]
         return lines

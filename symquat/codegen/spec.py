@@ -108,6 +108,9 @@ class Function:
     # the first on ties) and, per branch, the output expressions
     selectors: tuple = ()
     cases: tuple = ()
+    # the Piecewise outputs are rare branches (gimbal lock): computed where their condition
+    # holds only, after the common case (numpy: on the gathered elements; C: if/else)
+    guarded: bool = False
     family: str = ""  # the numpy function the C function belongs to ("euler_to_quat", ...)
     seq: str = ""  # the angle sequence, for the Euler families
     numpy_only: bool = False
@@ -556,7 +559,7 @@ def _euler_inverse_functions():
                        f"in {'[0, π]' if seq[0] == seq[2] else '[−π/2, π/2]'}; gimbal lock (the middle angle "
                        f"within {GIMBAL_TOL:g} of {'0 or π' if seq[0] == seq[2] else '±π/2'}): the third "
                        f"angle is 0, the first carries the whole turn (as symquat.euler.to_euler)",),
-                family="quat_to_euler", seq=s,
+                family="quat_to_euler", seq=s, guarded=True,
             ))
     return out
 
