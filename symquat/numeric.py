@@ -263,11 +263,12 @@ def quat_norm(q, out=None):
 def _quat_inv(q, out, out_buf):
     q0, q1, q2, q3 = q.T
     out_ = out_buf[:, :len(out)]
-    x0 = (q0**2 + q1**2 + q2**2 + q3**2)**(-1.0)
-    np.multiply(q0, x0, out=out_[0])
-    out_[1] = -q1*x0
-    out_[2] = -q2*x0
-    out_[3] = -q3*x0
+    r = (q0**2 + q1**2 + q2**2 + q3**2)**(-1.0)
+    nr = -r
+    np.multiply(q0, r, out=out_[0])
+    np.multiply(nr, q1, out=out_[1])
+    np.multiply(nr, q2, out=out_[2])
+    np.multiply(nr, q3, out=out_[3])
     out.reshape(len(out), 4)[...] = out_.T
 
 
@@ -290,8 +291,8 @@ def quat_inv(q, out=None):
     -----
     Generated from the catalog: eq13 (notebook 01_algebra);
     source: derive("eq13").result.
-    Total ops: 15.
-    q⁻¹ = q̄ / (q0² + q1² + q2² + q3²).
+    Total ops: 13.
+    q⁻¹ = q̄ / (q0² + q1² + q2² + q3²), printed as q̄ r with r = 1/|q| computed once.
 
     Examples
     --------

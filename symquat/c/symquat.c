@@ -109,9 +109,9 @@ void symquat_quat_norm_n(size_t n, const double *restrict q, double *restrict ou
 
 /* quat_inv: The inverse q⁻¹ = q̄ / |q| (inf/nan for q = 0, as a division by zero).
  * Catalog: eq13 (notebook 01_algebra); source: derive("eq13").result.
- * Total ops: 15.
+ * Total ops: 13.
  * Arrays: q[4] -> out[4] per element.
- * q⁻¹ = q̄ / (q0² + q1² + q2² + q3²).
+ * q⁻¹ = q̄ / (q0² + q1² + q2² + q3²), printed as q̄ r with r = 1/|q| computed once.
  */
 static void quat_inv_kernel(const double *q, double *out)
 {
@@ -119,11 +119,12 @@ static void quat_inv_kernel(const double *q, double *out)
     const double q1 = q[1];
     const double q2 = q[2];
     const double q3 = q[3];
-    const double x0 = 1.0/((q0*q0) + (q1*q1) + (q2*q2) + (q3*q3));
-    out[0] = q0*x0;
-    out[1] = -q1*x0;
-    out[2] = -q2*x0;
-    out[3] = -q3*x0;
+    const double r = 1.0/((q0*q0) + (q1*q1) + (q2*q2) + (q3*q3));
+    const double nr = -r;
+    out[0] = q0*r;
+    out[1] = nr*q1;
+    out[2] = nr*q2;
+    out[3] = nr*q3;
 }
 
 void symquat_quat_inv(const double *q, double *out)

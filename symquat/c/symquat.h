@@ -50,9 +50,9 @@ void symquat_quat_norm_n(size_t n, const double *q, double *out);
 
 /* quat_inv: The inverse q⁻¹ = q̄ / |q| (inf/nan for q = 0, as a division by zero).
  * Catalog: eq13 (notebook 01_algebra); source: derive("eq13").result.
- * Total ops: 15.
+ * Total ops: 13.
  * Arrays: q[4] -> out[4] per element.
- * q⁻¹ = q̄ / (q0² + q1² + q2² + q3²).
+ * q⁻¹ = q̄ / (q0² + q1² + q2² + q3²), printed as q̄ r with r = 1/|q| computed once.
  */
 void symquat_quat_inv(const double *q, double *out);
 void symquat_quat_inv_n(size_t n, const double *q, double *out);

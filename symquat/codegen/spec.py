@@ -244,12 +244,24 @@ def _algebra_functions():
     if comps is None:
         comps, src = tuple(L.inverse()), "FALLBACK: L.inverse() (eq13 not derived)"
     prove([sympy.cancel(c) for c in comps], [sympy.cancel(c) for c in L.inverse()], what="eq13")
-    # one reciprocal of the norm, then products: the CSE finds 1/|q| as a common factor
-    comps = tuple(sympy.together(c).xreplace(on_q) for c in comps)
+    # one reciprocal r = 1/|q| (and −r), then products instead of four divisions
+    fractions = [sympy.fraction(sympy.together(c)) for c in comps]
+    denominators = {d for _, d in fractions}
+    pre, r, nr = (), None, None
+    if len(denominators) == 1:
+        (den,) = denominators
+        r, nr = Symbol("r", real=True), Symbol("nr", real=True)
+        rewritten = [(-n) * nr if n.could_extract_minus_sign() else n * r for n, _ in fractions]
+        prove([sympy.cancel(c.xreplace({r: 1 / den, nr: -1 / den})) for c in rewritten],
+              [sympy.cancel(c) for c in comps], what="eq13 with the reciprocal computed once")
+        comps = rewritten
+        pre = ((r, (1 / den).xreplace(on_q)), (nr, -r))
+    comps = tuple(sympy.sympify(c).xreplace(on_q) for c in comps)
     out.append(Function(
         "quat_inv", "The inverse q⁻¹ = q̄ / |q| (inf/nan for q = 0, as a division by zero).",
         (qa,), (Output("out", "quat", comps),), ("eq13",), "01_algebra", src,
-        notes=("q⁻¹ = q̄ / (q0² + q1² + q2² + q3²)",),
+        notes=("q⁻¹ = q̄ / (q0² + q1² + q2² + q3²), printed as q̄ r with r = 1/|q| computed once",),
+        pre=pre,
     ))
     return out
 
