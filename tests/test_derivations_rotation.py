@@ -37,7 +37,7 @@ def test_entry_verified(id):
 def test_eq27_is_an_erratum_with_the_corrected_form():
     r = check("eq27")
     assert r.status == "erratum", r.detail
-    assert r.corrected == r"\bar{A} \circ R \circ A"
+    assert r.corrected == r"R' = \bar{A} \circ R \circ A"
 
 
 def test_eq27_corrected_statement_holds():

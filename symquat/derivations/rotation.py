@@ -293,7 +293,7 @@ def eq27(d):
     rnew = Quaternion(0, xp, yp, zp)
     old = d.step("R = A∘R'∘Ā, R' = x' e⁰₁ + y' e⁰₂ + z' e⁰₃", poly_expand(A * rnew * A.conjugate()))
     d.step("Ā∘R∘A = Ā∘A∘R'∘Ā∘A, reduced by |A| = 1: R' itself", reduce_unit(poly_expand(A.conjugate() * old * A), A))
-    d.corrected = r"\bar{A} \circ R \circ A"
+    d.corrected = r"R' = \bar{A} \circ R \circ A"
     d.step("R' = Ā∘R∘A, R = x e⁰₁ + y e⁰₂ + z e⁰₃", poly_expand(A.conjugate() * rv * A))
 
 
