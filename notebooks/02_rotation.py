@@ -467,8 +467,6 @@ assert statuses == EXPECTED
 # The stored outputs are SymPy's printed forms, which drift between releases: SymPy is pinned.
 
 # %%
-import matplotlib
-
 import symquat
 
-print("symquat", symquat.__version__, "| SymPy", sympy.__version__, "| matplotlib", matplotlib.__version__)
+print("symquat", symquat.__version__, "| SymPy", sympy.__version__)

@@ -230,8 +230,6 @@ assert all(s == "verified" for s in statuses.values())
 # The stored outputs are SymPy's printed forms, which drift between releases: SymPy is pinned.
 
 # %%
-import matplotlib
-
 import symquat
 
-print("symquat", symquat.__version__, "| SymPy", sympy.__version__, "| matplotlib", matplotlib.__version__)
+print("symquat", symquat.__version__, "| SymPy", sympy.__version__)

@@ -316,6 +316,8 @@ def from_rotation_matrix(A, *, branch: int | None = None) -> Quaternion:
     if numeric:
         if _has_float(M):
             q = q / abs(q)
-        else:
+        elif not any(a.atoms(sympy.Function) for a in M):
+            # exact algebraic entries: rationalise denominators (1/sqrt(2) → sqrt(2)/2);
+            # skipped for entries with cos, sin, … where radsimp only costs time
             q = q.applyfunc(sympy.radsimp)
     return q

@@ -289,3 +289,18 @@ def test_other_bad_input():
         rotate([1, 0, 0, 0], [1, 0, 0])
     with pytest.raises(TypeError, match="string"):
         from_axis_angle([1, 0, 0], "pi")
+
+
+@settings(max_examples=25, deadline=None)
+@given(st.tuples(small, small, small, small).filter(any), st.tuples(small, small, small, small).filter(any),
+       st.tuples(small, small, small))
+def test_composition_rules_exactly_on_rational_quaternions(a, b, v):
+    """Active: turning by A then B is turning by B∘A; passive: coordinates under A then B (B in the
+    turned basis) are those under A∘B; both against products of the general rotation matrices."""
+    qa, qb = Quaternion(*a), Quaternion(*b)
+    ma, mb = (to_rotation_matrix(q, form="general") for q in (qa, qb))
+    r = Matrix(v)
+    assert to_rotation_matrix(qb * qa, form="general") == mb * ma  # rational entries: exact
+    assert to_rotation_matrix(qa * qb, form="general").T == mb.T * ma.T
+    twice = rotate(qb, rotate(qa, r))
+    assert (twice - rotate(qb * qa, r)).applyfunc(sympy.expand) == sympy.zeros(3, 1)
