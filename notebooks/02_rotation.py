@@ -80,6 +80,18 @@ r.show()
 assert r.status == "verified"
 
 # %% [markdown]
+# Grouped by the three vectors $\mathbf r$, $\boldsymbol\lambda$ and $\boldsymbol\lambda\times\mathbf r$, the vector
+# part reads $\mathbf r' = (\lambda_0^2 - \boldsymbol\lambda\cdot\boldsymbol\lambda)\,\mathbf r
+# + 2(\boldsymbol\lambda\cdot\mathbf r)\,\boldsymbol\lambda + 2\lambda_0\,\boldsymbol\lambda\times\mathbf r$
+# (any Λ, no unit norm needed) — checked here against the derived result:
+
+# %%
+lam_v, r_v = L.vector, R.vector
+grouped = (L[0] ** 2 - lam_v.dot(lam_v)) * r_v + 2 * lam_v.dot(r_v) * lam_v + 2 * L[0] * lam_v.cross(r_v)
+assert (grouped - derive("eq18").result.vector).applyfunc(sympy.expand) == sympy.zeros(3, 1)
+display(Math(r"\mathbf r' = " + latex(grouped)))
+
+# %% [markdown]
 # ## adjoint-scalar — Присоединённое отображение (The adjoint map keeps the scalar part)
 #
 # As printed:

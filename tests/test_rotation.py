@@ -304,3 +304,17 @@ def test_composition_rules_exactly_on_rational_quaternions(a, b, v):
     assert to_rotation_matrix(qa * qb, form="general").T == mb.T * ma.T
     twice = rotate(qb, rotate(qa, r))
     assert (twice - rotate(qb * qa, r)).applyfunc(sympy.expand) == sympy.zeros(3, 1)
+
+
+def test_to_axis_angle_symbolic_uses_atan2():
+    axis, angle = to_axis_angle(L)
+    norm_v = sqrt(L[1] ** 2 + L[2] ** 2 + L[3] ** 2)
+    assert angle == 2 * sympy.atan2(norm_v, L[0])
+    assert axis == L.vector / norm_v
+
+
+def test_rotate_symbolic_is_eq18_vector_part():
+    from symquat.derivations import derive
+    from symquat.symbols import r0, x, y, z
+
+    assert rotate(L, [x, y, z]) == derive("eq18").result.vector.subs(r0, 0)
