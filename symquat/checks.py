@@ -26,6 +26,7 @@ otherwise the check could not decide (*failed*) — never *verified*.
 
 from __future__ import annotations
 
+import functools
 import random
 import zlib
 
@@ -41,7 +42,11 @@ STRATEGIES = ("expand", "poly", "trig")
 
 
 def flatten(obj) -> list[Expr]:
-    """The scalar entries of a Quaternion, Matrix, expression, or nested tuple of them."""
+    """The scalar entries of a Quaternion, Matrix, expression, or nested tuple of them.
+
+    >>> flatten((Quaternion(1, 2, 3, 4), sympy.Matrix([5, 6])))
+    [1, 2, 3, 4, 5, 6]
+    """
     if isinstance(obj, Quaternion):
         return list(obj)
     if isinstance(obj, MatrixBase):
@@ -66,7 +71,11 @@ def _shape(obj):
 
 
 def residual(printed, derived) -> list[Expr]:
-    """printed − derived, entry by entry; a scalar against a Quaternion counts as s·i0."""
+    """printed − derived, entry by entry; a scalar against a Quaternion counts as s·i0.
+
+    >>> residual(Quaternion(1, 2, 3, 4), 1)
+    [0, 2, 3, 4]
+    """
     if isinstance(printed, Quaternion) and not isinstance(derived, (Quaternion, MatrixBase, tuple, list)):
         derived = Quaternion(derived)
     if isinstance(derived, Quaternion) and not isinstance(printed, (Quaternion, MatrixBase, tuple, list)):
@@ -80,13 +89,43 @@ def residual(printed, derived) -> list[Expr]:
     return [sympy.sympify(p) - sympy.sympify(d) for p, d in zip(flatten(printed), flatten(derived))]
 
 
+@functools.lru_cache(maxsize=None)
+def _square_rule(relation: Expr, eliminate) -> Expr | None:
+    """``r`` if ``relation`` is ``eliminate² − r`` with r free of ``eliminate``, else None."""
+    rest = sympy.expand(eliminate**2 - relation)
+    if rest.has(eliminate):
+        return None
+    return rest
+
+
+def _rem(expr: Expr, relation: Expr, eliminate) -> Expr:
+    """The remainder of ``expr`` modulo ``relation`` as a polynomial in ``eliminate``.
+
+    For the common relations eliminate² = r (|Λ| = 1, c² + s² = 1) the remainder is computed
+    by rewriting eliminateⁿ as r^(n//2)·eliminate^(n%2), which is the same remainder and an
+    order of magnitude faster than building Poly objects for ``sympy.rem``.
+    """
+    rest = _square_rule(relation, eliminate)
+    if rest is None:
+        return sympy.rem(expr, relation, eliminate)
+
+    def is_high_power(p):
+        return p.is_Pow and p.base == eliminate and p.exp.is_Integer and p.exp > 1
+
+    def lower(p):
+        n = int(p.exp)
+        return rest ** (n // 2) * eliminate ** (n % 2)
+
+    return expr.replace(is_high_power, lower)
+
+
 def _reduce(expr: Expr, assumptions) -> Expr:
     expr = sympy.expand(expr)
     for a in assumptions:
         if a.relation is None or expr == 0:
             continue
         try:
-            expr = sympy.expand(sympy.rem(expr, a.relation, a.eliminate))
+            expr = sympy.expand(_rem(expr, a.relation, a.eliminate))
         except sympy.PolynomialError:
             pass  # not polynomial in the eliminated symbol: leave it to the other rewrites
     return expr
@@ -142,7 +181,15 @@ def _poly_normal(expr: Expr, assumptions) -> Expr | None:
 
 
 def canonical(expr: Expr, strategy: str, assumptions=()) -> Expr:
-    """The canonical form of ``expr`` under ``strategy`` and the assumptions' relations."""
+    """The canonical form of ``expr`` under ``strategy`` and the assumptions' relations.
+
+    >>> from symquat.derivations import unit_norm
+    >>> from symquat.symbols import L, phi
+    >>> canonical(L[0]**3, "expand", [unit_norm(L)])
+    -lambda_0*lambda_1**2 - lambda_0*lambda_2**2 - lambda_0*lambda_3**2 + lambda_0
+    >>> canonical(sympy.cos(phi/2)**2 - (1 + sympy.cos(phi))/2, "trig")
+    0
+    """
     if strategy not in STRATEGIES:
         raise ValueError(f"strategy must be one of {STRATEGIES}, not {strategy!r}")
     expr = sympy.sympify(expr)
@@ -156,7 +203,14 @@ def canonical(expr: Expr, strategy: str, assumptions=()) -> Expr:
 
 
 def is_zero(exprs, strategy: str, assumptions=()) -> bool:
-    """True if every expression reduces to exactly 0."""
+    """True if every expression reduces to exactly 0.
+
+    >>> from symquat.symbols import phi
+    >>> is_zero([sympy.sin(phi)**2 + sympy.cos(phi)**2 - 1], "trig")
+    True
+    >>> is_zero([sympy.sin(phi)**2 + sympy.cos(phi)**2 - 1], "expand")
+    False
+    """
     return all(canonical(e, strategy, assumptions) == 0 for e in exprs)
 
 
@@ -184,7 +238,15 @@ def _sample(symbols, assumptions, rng: random.Random) -> dict | None:
 
 
 def probe_nonzero(exprs, assumptions=(), key: str = "", trials: int = 3) -> bool:
-    """True if some expression is clearly nonzero at a random point satisfying the assumptions."""
+    """True if some expression is clearly nonzero at a random point satisfying the assumptions.
+
+    A True answer proves the expressions are not all identically zero; False proves nothing.
+
+    >>> from symquat.derivations import unit_norm
+    >>> from symquat.symbols import L
+    >>> probe_nonzero([L.norm() - 1]), probe_nonzero([L.norm() - 1], [unit_norm(L)])
+    (True, False)
+    """
     exprs = [sympy.sympify(e) for e in exprs]
     exprs = [e for e in exprs if e != 0]
     if not exprs:

@@ -30,9 +30,10 @@ def build(source: Path) -> Path:
     client = NotebookClient(nb, timeout=600, kernel_name="python3", resources={"metadata": {"path": str(NOTEBOOKS)}})
     client.execute()
     # keep the file byte-identical from run to run: no timings in cell metadata
-    for index, cell in enumerate(nb.cells):
+    for k, cell in enumerate(nb.cells):
         cell.metadata.pop("execution", None)
-        cell.id = f"cell-{index}"  # jupytext draws random ids: number the cells instead
+        # jupytext gives each cell a random id: number them instead
+        cell["id"] = f"cell-{k:03d}"
     nb.metadata.pop("widgets", None)
     target = source.with_suffix(".ipynb")
     nbformat.write(nb, target)
