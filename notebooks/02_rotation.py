@@ -112,6 +112,9 @@ assert r.status == "verified"
 #
 # As printed:
 # $$R' = \Lambda \circ R \circ \bar{\Lambda} \quad |\Lambda| = 1 \quad (19), \qquad |R'| = |\Lambda \circ R \circ \bar{\Lambda}| = |\Lambda| |R| |\bar{\Lambda}| = |R|.$$
+#
+# The slide's consequence $|\mathbf r'| = |\mathbf r|$ (the scalar part being kept) is checked with the
+# theorem, eq20.
 
 # %%
 derive("eq19").show()
