@@ -37,12 +37,18 @@ def _matrix_of(coords) -> Matrix:
 
 
 # -- «Ортогональное преобразование» -------------------------------------------------------------
+@functools.lru_cache(maxsize=None)
+def _axis_angle_matrix_of():
+    q = trig_quaternion()
+    general = derive("rotation-coordinates").result
+    return q, half_to_full(_matrix_of(general).xreplace(dict(zip(L, q))))
+
+
 def _axis_angle_matrix(d):
     d.assume(unit_vector(e))
-    q = d.step("Λ = cos(φ/2) + e sin(φ/2)", trig_quaternion())
-    general = derive("rotation-coordinates").result
-    m = _matrix_of(general).xreplace(dict(zip(L, q)))
-    return d.step("A: the matrix of R ↦ Λ∘R∘Λ̄ (rotation-coordinates), in the full angle φ", half_to_full(m))
+    q, m = _axis_angle_matrix_of()
+    d.step("Λ = cos(φ/2) + e sin(φ/2)", q)
+    return d.step("A: the matrix of R ↦ Λ∘R∘Λ̄ (rotation-coordinates), in the full angle φ", m)
 
 
 @derivation("eq1")
@@ -100,13 +106,18 @@ def _solve_linear(expr, u):
     return sympy.expand(-c0 / c1)
 
 
+@functools.lru_cache(maxsize=None)
+def _reduced_trace():
+    # reduce by |Λ| = 1 eliminating λ1 (not λ0): tr A in λ0 alone
+    return sympy.expand(sympy.rem(sympy.expand(_unit_matrix().trace()), sympy.expand(L.norm() - 1), L[1]))
+
+
 def _square_in_trace(d, which: int):
     """λ_which² from the diagonal of A(Λ), as a function of a generic matrix (a_ij)."""
     u = sympy.Dummy("u")
     a = _unit_matrix()
     t_sym = sympy.Symbol(r"\operatorname{tr}A")
-    # reduce by |Λ| = 1 eliminating λ1 (not λ0): tr A in λ0 alone
-    trace = sympy.expand(sympy.rem(sympy.expand(a.trace()), sympy.expand(L.norm() - 1), L[1]))
+    trace = _reduced_trace()
     d.step("tr A(Λ), with λ1² + λ2² + λ3² = 1 − λ0²", trace)
     # tr A is linear in λ0²: solve it for λ0² (u), then for λi² from a_ii
     l0_sq = _solve_linear(trace.subs(L[0] ** 2, u) - t_sym, u)

@@ -87,8 +87,18 @@ def reduce_unit(obj, q=L):
     relation = sympy.expand(q.norm() - 1)
 
     def red(a):
-        a = poly_expand(a)
-        return a if a == 0 else sympy.expand(sympy.rem(a, relation, q[0]))
+        a = sympy.sympify(a)
+        if a == 0:
+            return a
+        from sympy.polys.rings import ring
+
+        # division by the relation in a lex order with q[0] first: every q[0]**k, k ≥ 2, goes
+        rest = sorted((a.free_symbols | relation.free_symbols) - {q[0]}, key=sympy.default_sort_key)
+        try:
+            ring_, *_ = ring([q[0], *rest], sympy.QQ, sympy.lex)
+            return ring_.from_expr(a).rem(ring_.from_expr(relation)).as_expr()
+        except (sympy.PolynomialError, ValueError, TypeError, sympy.CoercionFailed):
+            return sympy.expand(sympy.rem(sympy.expand(a), relation, q[0]))
 
     if isinstance(obj, (Quaternion, Matrix)):
         return obj.applyfunc(red)
@@ -165,7 +175,6 @@ def eq19(d):
     d.assume(unit_norm(L))
     rp = derive("adjoint-scalar").result
     n = d.step("|R'| = r0'² + x'² + y'² + z'², expanded", poly_expand(rp.norm()))
-    d.step("factored", sympy.factor(n))
     d.step("|R'|, reduced by |Λ| = 1", reduce_unit(n))
 
 
@@ -281,7 +290,8 @@ def eq26(d):
     """Ā∘e¹_k∘A with e¹_k of eq25: |A|² e⁰_k, hence e⁰_k for |A| = 1."""
     d.assume(unit_norm(A, "A"))
     back = tuple(poly_expand(A.conjugate() * u * A) for u in derive("eq25").result)
-    d.step("Ā∘e¹_k∘A with e¹_k from eq25, factored", tuple(b.applyfunc(sympy.factor) for b in back))
+    # the scalar part vanishes and each vector part is |A|² e⁰_k: shown for k = 1, factored
+    d.step("Ā∘e¹₁∘A with e¹₁ from eq25, factored", back[0].applyfunc(sympy.factor))
     d.step("reduced by |A| = 1", reduce_unit(back, A))
 
 
