@@ -93,7 +93,7 @@ def from_axis_angle(axis, angle, *, normalize: bool = True) -> Quaternion:
                 comps = comps / sqrt(length_sq)
         elif length_sq != 1:
             comps = comps / sqrt(length_sq)
-    from symquat.symbols import e, ex, ey, ez, phi
+    from symquat.symbols import ex, ey, ez, phi
 
     template = _derived("eq28")
     sub = {phi: angle, ex: comps[0], ey: comps[1], ez: comps[2]}

@@ -20,7 +20,7 @@ from __future__ import annotations
 import functools
 
 import sympy
-from sympy import Matrix, Rational, sqrt
+from sympy import Matrix, sqrt
 
 from symquat.algebra import Quaternion
 from symquat.derivations import derivation, derive, unit_norm, unit_vector

@@ -15,10 +15,10 @@ left, :math:`C = B \circ A`; passive view (eq25–eq27): the basis turns,
 from __future__ import annotations
 
 import sympy
-from sympy import Matrix, Poly, cos, pi, sin, sqrt
+from sympy import Matrix, Poly, cos, pi, sin
 
 from symquat.algebra import Quaternion, i1, i2, i3
-from symquat.derivations import Assumption, derivation, derive, unit_norm, unit_vector
+from symquat.derivations import derivation, derive, unit_norm, unit_vector
 from symquat.symbols import A, B, L, R, e, ex, ey, ez, phi, r0, x, xp, y, yp, z, zp
 
 __all__ = ["half_to_full", "poly_expand", "reduce_unit", "vector_product", "adjoint_vector", "trig_quaternion"]
