@@ -318,3 +318,12 @@ def test_rotate_symbolic_is_eq18_vector_part():
     from symquat.symbols import r0, x, y, z
 
     assert rotate(L, [x, y, z]) == derive("eq18").result.vector.subs(r0, 0)
+
+
+def test_scipy_composition_order_is_the_active_rule():
+    """SciPy's r_B * r_A (A first) is B∘A here (docs/conventions.md)."""
+    qa, qb = _random_unit_quaternions(2, seed=13)
+    ours = _as_float_array(to_rotation_matrix(Quaternion(*map(float, qb)) * Quaternion(*map(float, qa))))
+    np.testing.assert_allclose(ours, (_scipy(qb) * _scipy(qa)).as_matrix(), atol=1e-14)
+    ref = Rotation.from_quat(qa, scalar_first=True).as_matrix()
+    np.testing.assert_allclose(_as_float_array(to_rotation_matrix(Quaternion(*map(float, qa)))), ref, atol=1e-14)
