@@ -15,7 +15,7 @@ left, :math:`C = B \circ A`; passive view (eq25–eq27): the basis turns,
 from __future__ import annotations
 
 import sympy
-from sympy import Matrix, Poly, cos, pi, sin
+from sympy import Matrix, cos, pi, sin
 
 from symquat.algebra import Quaternion, i1, i2, i3
 from symquat.derivations import derivation, derive, unit_norm, unit_vector
@@ -47,10 +47,12 @@ def half_to_full(expr, angle=phi):
     if expr.has(angle):
         raise ValueError("half_to_full: the angle occurs other than in sin(φ/2), cos(φ/2)")
     out = []
-    for (a, b), coeff in Poly(expr, s, c).terms():
+    for term in sympy.Add.make_args(expr):  # expanded: each term is a monomial
+        powers = term.as_powers_dict()
+        a, b = int(powers.get(s, 0)), int(powers.get(c, 0))
         if (a, b) not in full:
             raise ValueError(f"half_to_full: a monomial s^{a} c^{b} is not quadratic in the half angle")
-        out.append(coeff * full[(a, b)])
+        out.append(term.xreplace({s: 1, c: 1}) * full[(a, b)])
     return sympy.expand(sympy.Add(*out))
 
 
