@@ -327,3 +327,14 @@ def test_scipy_composition_order_is_the_active_rule():
     np.testing.assert_allclose(ours, (_scipy(qb) * _scipy(qa)).as_matrix(), atol=1e-14)
     ref = Rotation.from_quat(qa, scalar_first=True).as_matrix()
     np.testing.assert_allclose(_as_float_array(to_rotation_matrix(Quaternion(*map(float, qa)))), ref, atol=1e-14)
+
+
+def test_conventions_doc_rotation_pins_name_existing_tests():
+    """docs/conventions.md names tests of this file that pin the active/passive conventions."""
+    import re
+    from pathlib import Path
+
+    text = (Path(__file__).resolve().parent.parent / "docs" / "conventions.md").read_text(encoding="utf-8")
+    pins = re.findall(r"`tests/test_rotation\.py::(test_\w+)`", text)
+    assert len(pins) >= 5
+    assert all(name in globals() for name in pins), pins
