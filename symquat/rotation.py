@@ -20,6 +20,8 @@ a turn by φ about e, counter-clockwise seen from the tip of e; the turn B after
 
 from __future__ import annotations
 
+import math
+
 import sympy
 from sympy import Float, Matrix, S, atan2, sqrt
 from sympy.matrices import MatrixBase
@@ -297,6 +299,8 @@ def from_rotation_matrix(A, *, branch: int | None = None) -> Quaternion:
     squares = [1 + t] + [1 + 2 * M[i, i] - t for i in range(3)]
     if numeric:
         Mf = M.evalf(30)
+        if not all(a.is_real and math.isfinite(float(a)) for a in Mf):
+            raise ValueError("A must be a rotation matrix: its entries must be finite real numbers")
         det = Mf.det()
         if det <= 0:
             shown = M.det() if not _has_float(M) else sympy.N(det, 6)

@@ -255,6 +255,8 @@ def test_from_rotation_matrix_inverts_to_rotation_matrix_exactly(q):
     (-np.eye(3), "det A"),
     ([[1, 0.1, 0], [0, 1, 0], [0, 0, 1]], "AᵀA"),
     (2 * sympy.eye(3), "AᵀA"),
+    (np.full((3, 3), np.nan), "finite"),
+    (sympy.diag(sympy.I, 1, 1), "finite"),
 ])
 def test_from_rotation_matrix_rejects_non_rotations(bad, match):
     with pytest.raises(ValueError, match=match):
