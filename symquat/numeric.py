@@ -76,15 +76,21 @@ def _run(kernel, fname, inputs, outputs, out, quiet=False, buffered=True):
     buffer and then writes them to the (strided) output at once: cheaper than strided writes.
     """
     arrays = [_input(v, name, kind, fname) for v, name, kind in inputs]
-    leads = [a.shape[:a.ndim - len(_SHAPES[kind])] for a, (_, _, kind) in zip(arrays, inputs)]
-    try:
-        lead = np.broadcast_shapes(*leads)
-    except ValueError:
-        names = ", ".join(f"{name} {s}" for (_, name, _), s in zip(inputs, leads))
-        raise ValueError(f"{fname}: the leading shapes do not broadcast: {names}") from None
+    trailing = [_SHAPES[kind] for _, _, kind in inputs]
+    leads = [a.shape[:a.ndim - len(t)] for a, t in zip(arrays, trailing)]
+    lead = leads[0]
+    if any(s != lead for s in leads[1:]):
+        try:
+            lead = np.broadcast_shapes(*leads)
+        except ValueError:
+            names = ", ".join(f"{name} {s}" for (_, name, _), s in zip(inputs, leads))
+            raise ValueError(f"{fname}: the leading shapes do not broadcast: {names}") from None
     n = math.prod(lead)
-    flat = [np.ascontiguousarray(np.broadcast_to(a, lead + _SHAPES[kind])).reshape((n,) + _SHAPES[kind])
-            for a, (_, _, kind) in zip(arrays, inputs)]
+    flat = []
+    for a, s, t in zip(arrays, leads, trailing):
+        if s != lead:
+            a = np.broadcast_to(a, lead + t)
+        flat.append(np.ascontiguousarray(a).reshape((n,) + t))
     shapes = [(lead + _SHAPES[kind], dtype) for kind, dtype in outputs]
     if out is None:
         results = [np.empty(shape, dtype) for shape, dtype in shapes]
@@ -102,18 +108,23 @@ def _run(kernel, fname, inputs, outputs, out, quiet=False, buffered=True):
             if not r.flags.writeable:
                 raise ValueError(f"{fname}: out is read-only")
     # write into (n, ...) views of the results; into temporaries where that is not possible
-    targets = []
+    # (a non-contiguous out, or one that overlaps an input)
+    targets, copies = [], []
     for r, (kind, _) in zip(results, outputs):
-        direct = r.flags.c_contiguous and not any(np.may_share_memory(r, a) for a in flat)
+        direct = out is None or (r.flags.c_contiguous and not any(np.may_share_memory(r, a) for a in flat))
         targets.append(r.reshape((n,) + _SHAPES[kind]) if direct else np.empty((n,) + _SHAPES[kind], r.dtype))
+        copies.append(not direct)
     buffers = [np.empty((math.prod(_SHAPES[kind]), min(n, _BLOCK)), dtype)
                for kind, dtype in outputs if buffered and _SHAPES[kind]]
     with np.errstate(divide="ignore", invalid="ignore") if quiet else nullcontext():
-        for i in range(0, n, _BLOCK):
-            j = min(i + _BLOCK, n)
-            kernel(*[a[i:j] for a in flat], *[t[i:j] for t in targets], *buffers)
-    for r, t in zip(results, targets):
-        if not np.shares_memory(r, t):
+        if n <= _BLOCK:
+            kernel(*flat, *targets, *buffers)
+        else:
+            for i in range(0, n, _BLOCK):
+                j = min(i + _BLOCK, n)
+                kernel(*[a[i:j] for a in flat], *[t[i:j] for t in targets], *buffers)
+    for r, t, copy in zip(results, targets, copies):
+        if copy:
             r[...] = t.reshape(r.shape)
     if out is None:
         results = [r[()] if r.ndim == 0 else r for r in results]
