@@ -255,6 +255,8 @@ def test_from_rotation_matrix_inverts_to_rotation_matrix_exactly(q):
     (-np.eye(3), "det A"),
     ([[1, 0.1, 0], [0, 1, 0], [0, 0, 1]], "AᵀA"),
     (2 * sympy.eye(3), "AᵀA"),
+    (np.full((3, 3), np.nan), "finite"),
+    (sympy.diag(sympy.I, 1, 1), "finite"),
 ])
 def test_from_rotation_matrix_rejects_non_rotations(bad, match):
     with pytest.raises(ValueError, match=match):
@@ -289,3 +291,52 @@ def test_other_bad_input():
         rotate([1, 0, 0, 0], [1, 0, 0])
     with pytest.raises(TypeError, match="string"):
         from_axis_angle([1, 0, 0], "pi")
+
+
+@settings(max_examples=25, deadline=None)
+@given(st.tuples(small, small, small, small).filter(any), st.tuples(small, small, small, small).filter(any),
+       st.tuples(small, small, small))
+def test_composition_rules_exactly_on_rational_quaternions(a, b, v):
+    """Active: turning by A then B is turning by B∘A; passive: coordinates under A then B (B in the
+    turned basis) are those under A∘B; both against products of the general rotation matrices."""
+    qa, qb = Quaternion(*a), Quaternion(*b)
+    ma, mb = (to_rotation_matrix(q, form="general") for q in (qa, qb))
+    r = Matrix(v)
+    assert to_rotation_matrix(qb * qa, form="general") == mb * ma  # rational entries: exact
+    assert to_rotation_matrix(qa * qb, form="general").T == mb.T * ma.T
+    twice = rotate(qb, rotate(qa, r))
+    assert (twice - rotate(qb * qa, r)).applyfunc(sympy.expand) == sympy.zeros(3, 1)
+
+
+def test_to_axis_angle_symbolic_uses_atan2():
+    axis, angle = to_axis_angle(L)
+    norm_v = sqrt(L[1] ** 2 + L[2] ** 2 + L[3] ** 2)
+    assert angle == 2 * sympy.atan2(norm_v, L[0])
+    assert axis == L.vector / norm_v
+
+
+def test_rotate_symbolic_is_eq18_vector_part():
+    from symquat.derivations import derive
+    from symquat.symbols import r0, x, y, z
+
+    assert rotate(L, [x, y, z]) == derive("eq18").result.vector.subs(r0, 0)
+
+
+def test_scipy_composition_order_is_the_active_rule():
+    """SciPy's r_B * r_A (A first) is B∘A here (docs/conventions.md)."""
+    qa, qb = _random_unit_quaternions(2, seed=13)
+    ours = _as_float_array(to_rotation_matrix(Quaternion(*map(float, qb)) * Quaternion(*map(float, qa))))
+    np.testing.assert_allclose(ours, (_scipy(qb) * _scipy(qa)).as_matrix(), atol=1e-14)
+    ref = Rotation.from_quat(qa, scalar_first=True).as_matrix()
+    np.testing.assert_allclose(_as_float_array(to_rotation_matrix(Quaternion(*map(float, qa)))), ref, atol=1e-14)
+
+
+def test_conventions_doc_rotation_pins_name_existing_tests():
+    """docs/conventions.md names tests of this file that pin the active/passive conventions."""
+    import re
+    from pathlib import Path
+
+    text = (Path(__file__).resolve().parent.parent / "docs" / "conventions.md").read_text(encoding="utf-8")
+    pins = re.findall(r"`tests/test_rotation\.py::(test_\w+)`", text)
+    assert len(pins) >= 5
+    assert all(name in globals() for name in pins), pins
