@@ -7,7 +7,9 @@
 Not a test: it prints a table of milliseconds per 10**6 elements and the ratios that the
 targets of docs/performance.md are stated in.  Everything runs in ONE process, on ONE thread
 (BLAS/OpenMP/numba threads = 1, the process pinned to one core), on the same inputs, so the
-ratios are meaningful even though absolute times drift from run to run.
+ratios are meaningful even though absolute times drift from run to run; the columns of one
+row are timed in turn (one call of each per round, median of the rounds), so a change of the
+machine's load hits them alike.
 
 What is timed, per library (inputs are built before the clock starts):
 
@@ -191,6 +193,36 @@ def median_ms(fn: Callable[[], object], repeat: int) -> float:
         if gc_was:
             gc.enable()
     return 1e3 * statistics.median(times)
+
+
+def median_ms_interleaved(calls: dict, repeat: int, notes: list) -> dict:
+    """Median ms per column, the columns timed in turn (round-robin) rather than one after the other.
+
+    On a shared machine the load changes over seconds: taking one call of every column per
+    round makes the columns of one row see the same conditions, so their ratios hold even when
+    the absolute times drift.  One warm-up call each first; a column that raises is dropped
+    with a note.
+    """
+    live = {}
+    for col, fn in calls.items():
+        try:
+            fn()
+            live[col] = fn
+        except Exception as exc:  # a broken column is reported, not fatal
+            notes.append(f"{col} failed: {type(exc).__name__}: {exc}")
+    times = {col: [] for col in live}
+    gc_was = gc.isenabled()
+    gc.disable()
+    try:
+        for _ in range(repeat):
+            for col, fn in live.items():
+                t0 = time.perf_counter()
+                fn()
+                times[col].append(time.perf_counter() - t0)
+    finally:
+        if gc_was:
+            gc.enable()
+    return {col: 1e3 * statistics.median(t) for col, t in times.items()}
 
 
 COLUMNS = ["scipy", "quaternion", "quaternionic", "textbook", "symquat", "symquat out=",
@@ -516,9 +548,10 @@ def main(argv=None) -> int:
     nt = args.triad_mb * 2**20 // 8
     ta, tb, tc = np.zeros(nt), np.ones(nt), np.full(nt, 2.0)
     lib = mods["_mem"]
-    t_triad = median_ms(lambda: lib.triad(nt, _native.ptr(ta), _native.ptr(tb), _native.ptr(tc), 3.0), k)
+    def run_triad():
+        return median_ms(lambda: lib.triad(nt, _native.ptr(ta), _native.ptr(tb), _native.ptr(tc), 3.0), k)
+    t_triad = run_triad()
     triad_gbs = 24 * nt / (t_triad * 1e-3) / 1e9
-    del ta, tb, tc
     print(f"\ntriad a = b + s·c, {args.triad_mb} MB per array: {t_triad:.1f} ms, "
           f"{triad_gbs:.1f} GB/s (24 B per element counted, as STREAM does)")
 
@@ -529,19 +562,25 @@ def main(argv=None) -> int:
     scale = 1e6 / n
     t_start = time.perf_counter()
     for op in ops:
-        for col, call in op.calls.items():
-            try:
-                op.ms[col] = median_ms(call, k) * scale
-            except Exception as exc:  # a broken column is reported, not fatal
-                op.notes.append(f"{col} failed: {type(exc).__name__}: {exc}")
+        for col, ms in median_ms_interleaved(op.calls, k, op.notes).items():
+            op.ms[col] = ms * scale
         print(f"  timed {op.name:<24} {len(op.ms)} columns", file=sys.stderr, flush=True)
     elapsed = time.perf_counter() - t_start
+    # the triad again after the run: the floors use the better of the two (the less disturbed)
+    t_triad2 = run_triad()
+    del ta, tb, tc
+    triad_gbs2 = 24 * nt / (t_triad2 * 1e-3) / 1e9
+    print(f"triad after the run: {triad_gbs2:.1f} GB/s", file=sys.stderr)
+    triad_first = triad_gbs
+    triad_gbs = max(triad_gbs, triad_gbs2)
 
     # --- table --------------------------------------------------------------------------------
     cols = [c for c in COLUMNS if any(c in op.ms for op in ops)]
     head = (["op (ms per 10⁶)", "B/elem", "memory floor"] + cols
             + ["symquat vs scipy", "symquat vs textbook", "C / copy loop"])
-    print("\nfloor = bytes moved per element / triad bandwidth (ms per 10⁶): the memory limit for arrays larger than the caches")
+    print(f"\ntriad before / after the run: {triad_first:.1f} / {triad_gbs2:.1f} GB/s; "
+          f"memory floor = bytes moved per element / {triad_gbs:.1f} GB/s (ms per 10⁶): "
+          f"the memory limit for arrays larger than the caches")
     print("\n| " + " | ".join(head) + " |")
     print("|" + "---|" + "---:|" * (len(head) - 1))
     rows = []
@@ -597,6 +636,7 @@ def main(argv=None) -> int:
     if args.json:
         args.json.write_text(json.dumps({"machine": info, "pinned": pinned, "n": n, "repeat": k,
                                          "triad_ms": t_triad, "triad_gbs": triad_gbs,
+                                         "triad_gbs_before_after": [triad_first, triad_gbs2],
                                          "triad_mb": args.triad_mb, "notes": notes, "load_before": load0,
                                          "load_after": " ".join(f"{x:.2f}" for x in os.getloadavg()),
                                          "ops": rows}, indent=1, ensure_ascii=False))

@@ -35,7 +35,9 @@ def machine(peers: dict) -> str:
             f"{m.get('quaternion', '—')}, quaternionic {m.get('quaternionic', '—')}, mpmath; "
             f"C: {m['cc']}, `{m['cflags']}`. N = {peers['n']:,} elements per call, median of "
             f"{peers['repeat']} calls after one warm-up. STREAM-like triad, {peers['triad_mb']} MB "
-            f"per array: **{peers['triad_gbs']:.1f} GB/s**.")
+            f"per array, before / after the timing run: "
+            + " / ".join(f"{x:.1f}" for x in peers.get("triad_gbs_before_after", [peers["triad_gbs"]]))
+            + f" GB/s; the floors use **{peers['triad_gbs']:.1f} GB/s**.")
 
 
 def timing(peers: dict) -> str:
