@@ -7,7 +7,7 @@
     python benchmarks/report.py peers.json accuracy.json --into docs/performance.md
 
 With ``--into`` the tables replace what stands between the markers ``<!-- machine -->``,
-``<!-- timing -->``, ``<!-- accuracy -->`` and their closing ``<!-- /… -->`` in that file;
+``<!-- opcounts -->`` (from ``symquat.codegen.op_counts()``), ``<!-- timing -->``, ``<!-- accuracy -->`` and their closing ``<!-- /… -->`` in that file;
 the prose around them is left alone (it must be re-read against the new numbers).
 """
 
@@ -24,6 +24,59 @@ TIME_COLS = ["scipy", "quaternion", "quaternionic", "textbook", "symquat", "symq
 
 def fmt(x):
     return "—" if x is None else (f"{x:.0f}" if x >= 100 else f"{x:.1f}" if x >= 10 else f"{x:.2f}")
+
+
+#: (label, functions, SymForce, how) of the op-count table; counts come from the generator
+OPS_ROWS = [
+    ("product `quat_mul`", ["quat_mul"], "28", "eq9 as derived: 16 ×, 12 ±"),
+    ("quaternion → matrix `quat_to_matrix`", ["quat_to_matrix"], "28",
+     "diagonal rewritten with \\|Λ\\| = 1, 2λk computed once"),
+    ("matrix → quaternion `matrix_to_quat`", ["matrix_to_quat"], "107 (branchless)",
+     "largest-pivot selection, then one branch"),
+    ("rotate a vector `quat_rotate`", ["quat_rotate"], "43 (33 for a cross-product form)",
+     "v + λ0 t + λ×t, t = 2λ×v"),
+    ("Euler → quaternion, symmetric (ZXZ, …)", "euler_sym", "25 (17 factored)", "half-angle sum and difference"),
+    ("Euler → quaternion, asymmetric (XYZ, …)", "euler_asym", "25", "shared products named once"),
+    ("axis-angle → quaternion", ["axis_angle_to_quat"], "6", "trig form"),
+    ("quaternion → axis-angle", ["quat_to_axis_angle"], "—", "atan2, no arccos"),
+    ("conjugate / norm / inverse", ["quat_conj", "quat_norm", "quat_inv"], "—", "eq11 / eq12 / eq13"),
+    ("quaternion → Euler, symmetric", "to_euler_sym", "—", "atan2 forms and the gimbal-lock branches"),
+    ("quaternion → Euler, asymmetric", "to_euler_asym", "—", "atan2 forms and the gimbal-lock branches"),
+    ("quaternion → 2×2 complex matrix", ["quat_to_complex_matrix"], "—", "numpy only"),
+]
+
+
+def opcounts() -> str:
+    """The op-count table, from ``symquat.codegen.op_counts()`` (needs the package importable)."""
+    from symquat.codegen import op_counts
+
+    oc = op_counts()
+
+    def family(kind):
+        names = [k for k in oc if ("_fixed" not in k)]
+        if kind.startswith("euler"):
+            names = [k for k in names if k.startswith("euler_")]
+            seq = lambda k: k.split("_")[1]
+        else:
+            names = [k for k in names if k.startswith("quat_to_euler_")]
+            seq = lambda k: k.split("_")[3]
+        sym = kind.endswith("_sym")
+        return [k for k in names if (seq(k)[0] == seq(k)[2]) == sym]
+
+    lines = ["| function | symquat (per call) | SymForce | how |", "|---|---:|---:|---|"]
+    for label, names, symforce, how in OPS_ROWS:
+        names = family(names) if isinstance(names, str) else names
+        per = [oc[k][0] for k in names]
+        allb = [oc[k][1] for k in names]
+
+        def span(xs):
+            if "/" in label:  # different functions in one row
+                return " / ".join(map(str, xs))
+            return str(xs[0]) if min(xs) == max(xs) else f"{min(xs)}–{max(xs)}"
+
+        cell = f"**{span(per)}**" + (f" ({span(allb)} in all branches)" if allb != per else "")
+        lines.append(f"| {label} | {cell} | {symforce} | {how} |")
+    return "\n".join(lines)
 
 
 def machine(peers: dict) -> str:
@@ -120,7 +173,8 @@ def main(argv) -> int:
         print(__doc__, file=sys.stderr)
         return 2
     peers, acc = (json.loads(Path(a).read_text()) for a in argv)
-    blocks = {"machine": machine(peers), "timing": timing(peers), "accuracy": accuracy(acc)}
+    blocks = {"machine": machine(peers), "opcounts": opcounts(), "timing": timing(peers),
+              "accuracy": accuracy(acc)}
     if into is None:
         print("\n\n".join(blocks.values()))
         return 0
