@@ -323,7 +323,7 @@ def _quat_rotate(q, v, out, out_buf):
     t2 = 2*q3
     x0 = t1*v2 - t2*v1
     x1 = t0*v1 - t1*v0
-    x2 = -t0*v2 + t2*v0
+    x2 = t2*v0 - t0*v2
     np.add(q0*x0 + q2*x1 - q3*x2, v0, out=out_[0])
     np.add(q0*x2 - q1*x1 + q3*x0, v1, out=out_[1])
     np.add(q0*x1 + q1*x2 - q2*x0, v2, out=out_[2])
@@ -378,16 +378,15 @@ def _quat_to_matrix(q, out, out_buf):
     y6 = q2*t1
     y7 = q2*t2
     y8 = q3*t2
-    x0 = y8 - 1
-    np.subtract(-x0, y6, out=out_[0])
-    np.add(-y2, y4, out=out_[1])
+    np.subtract(1 - y6, y8, out=out_[0])
+    np.subtract(y4, y2, out=out_[1])
     np.add(y1, y5, out=out_[2])
     np.add(y2, y4, out=out_[3])
-    np.subtract(-x0, y3, out=out_[4])
-    np.add(-y0, y7, out=out_[5])
-    np.add(-y1, y5, out=out_[6])
+    np.subtract(1 - y3, y8, out=out_[4])
+    np.subtract(y7, y0, out=out_[5])
+    np.subtract(y5, y1, out=out_[6])
     np.add(y0, y7, out=out_[7])
-    np.add(-y3 - y6, 1, out=out_[8])
+    np.subtract(1 - y3, y6, out=out_[8])
     out.reshape(len(out), 9)[...] = out_.T
 
 
@@ -410,7 +409,7 @@ def quat_to_matrix(q, out=None):
     -----
     Generated from the catalog: quat-to-matrix (notebook 03_matrices);
     source: derive("quat-to-matrix").result.
-    Total ops: 25.
+    Total ops: 24.
     diagonal 1 − 2(q_j² + q_k²): the lecture's 2(q0² + q_i²) − 1 with |q| = 1.
 
     Examples
@@ -454,14 +453,14 @@ def _matrix_to_quat_0(i, out, d0, m01, m02, m10, m12, m20, m21):
     x0 = np.sqrt(d0)
     x1 = 0.5/x0
     out[i, 0] = 0.5*x0
-    out[i, 1] = x1*(-m12 + m21)
+    out[i, 1] = x1*(m21 - m12)
     out[i, 2] = x1*(m02 - m20)
-    out[i, 3] = x1*(-m01 + m10)
+    out[i, 3] = x1*(m10 - m01)
 
 
 def _matrix_to_quat_1(i, out, d1, m01, m02, m10, m12, m20, m21):
     """Branch 1 of matrix_to_quat: m00 - m11 - m22 + 1 (4 q1²) is the largest."""
-    x0 = -m12 + m21
+    x0 = m21 - m12
     x1 = np.copysign(np.sqrt(d1), x0)
     x2 = 0.5/x1
     out[i, 0] = x0*x2
@@ -483,7 +482,7 @@ def _matrix_to_quat_2(i, out, d2, m01, m02, m10, m12, m20, m21):
 
 def _matrix_to_quat_3(i, out, d3, m01, m02, m10, m12, m20, m21):
     """Branch 3 of matrix_to_quat: -m00 - m11 + m22 + 1 (4 q3²) is the largest."""
-    x0 = -m01 + m10
+    x0 = m10 - m01
     x1 = np.copysign(np.sqrt(d3), x0)
     x2 = 0.5/x1
     out[i, 0] = x0*x2
@@ -634,9 +633,9 @@ def _euler_xyz_to_quat(angles, out, out_buf):
     y1 = x1*x4
     y2 = x3*x5
     y3 = x4*x5
-    np.add(-x7*y0, x8*y3, out=out_[0])
+    np.subtract(x8*y3, x7*y0, out=out_[0])
     np.add(x7*y2, x8*y1, out=out_[1])
-    np.add(-x7*y1, x8*y2, out=out_[2])
+    np.subtract(x8*y2, x7*y1, out=out_[2])
     np.add(x7*y3, x8*y0, out=out_[3])
     out.reshape(len(out), 4)[...] = out_.T
 
@@ -658,7 +657,7 @@ def _euler_xzy_to_quat(angles, out, out_buf):
     y2 = x3*x5
     y3 = x4*x5
     np.add(x7*y0, x8*y3, out=out_[0])
-    np.add(-x7*y2, x8*y1, out=out_[1])
+    np.subtract(x8*y1, x7*y2, out=out_[1])
     np.subtract(x7*y3, x8*y0, out=out_[2])
     np.add(x7*y1, x8*y2, out=out_[3])
     out.reshape(len(out), 4)[...] = out_.T
@@ -682,7 +681,7 @@ def _euler_yxz_to_quat(angles, out, out_buf):
     y3 = x4*x5
     np.add(x7*y0, x8*y3, out=out_[0])
     np.add(x7*y1, x8*y2, out=out_[1])
-    np.add(-x7*y2, x8*y1, out=out_[2])
+    np.subtract(x8*y1, x7*y2, out=out_[2])
     np.subtract(x7*y3, x8*y0, out=out_[3])
     out.reshape(len(out), 4)[...] = out_.T
 
@@ -703,10 +702,10 @@ def _euler_yzx_to_quat(angles, out, out_buf):
     y1 = x1*x4
     y2 = x3*x5
     y3 = x4*x5
-    np.add(-x7*y0, x8*y3, out=out_[0])
+    np.subtract(x8*y3, x7*y0, out=out_[0])
     np.add(x7*y3, x8*y0, out=out_[1])
     np.add(x7*y2, x8*y1, out=out_[2])
-    np.add(-x7*y1, x8*y2, out=out_[3])
+    np.subtract(x8*y2, x7*y1, out=out_[3])
     out.reshape(len(out), 4)[...] = out_.T
 
 
@@ -726,8 +725,8 @@ def _euler_zxy_to_quat(angles, out, out_buf):
     y1 = x1*x4
     y2 = x3*x5
     y3 = x4*x5
-    np.add(-x7*y0, x8*y3, out=out_[0])
-    np.add(-x7*y1, x8*y2, out=out_[1])
+    np.subtract(x8*y3, x7*y0, out=out_[0])
+    np.subtract(x8*y2, x7*y1, out=out_[1])
     np.add(x7*y3, x8*y0, out=out_[2])
     np.add(x7*y2, x8*y1, out=out_[3])
     out.reshape(len(out), 4)[...] = out_.T
@@ -752,7 +751,7 @@ def _euler_zyx_to_quat(angles, out, out_buf):
     np.add(x7*y0, x8*y3, out=out_[0])
     np.subtract(x7*y3, x8*y0, out=out_[1])
     np.add(x7*y1, x8*y2, out=out_[2])
-    np.add(-x7*y2, x8*y1, out=out_[3])
+    np.subtract(x8*y1, x7*y2, out=out_[3])
     out.reshape(len(out), 4)[...] = out_.T
 
 
@@ -875,7 +874,7 @@ def _euler_xyz_fixed_to_quat(angles, out, out_buf):
     y2 = x3*x5
     y3 = x4*x5
     np.add(x7*y0, x8*y3, out=out_[0])
-    np.add(-x7*y2, x8*y1, out=out_[1])
+    np.subtract(x8*y1, x7*y2, out=out_[1])
     np.add(x7*y1, x8*y2, out=out_[2])
     np.subtract(x7*y3, x8*y0, out=out_[3])
     out.reshape(len(out), 4)[...] = out_.T
@@ -897,10 +896,10 @@ def _euler_xzy_fixed_to_quat(angles, out, out_buf):
     y1 = x1*x4
     y2 = x3*x5
     y3 = x4*x5
-    np.add(-x7*y0, x8*y3, out=out_[0])
+    np.subtract(x8*y3, x7*y0, out=out_[0])
     np.add(x7*y2, x8*y1, out=out_[1])
     np.add(x7*y3, x8*y0, out=out_[2])
-    np.add(-x7*y1, x8*y2, out=out_[3])
+    np.subtract(x8*y2, x7*y1, out=out_[3])
     out.reshape(len(out), 4)[...] = out_.T
 
 
@@ -920,8 +919,8 @@ def _euler_yxz_fixed_to_quat(angles, out, out_buf):
     y1 = x1*x4
     y2 = x3*x5
     y3 = x4*x5
-    np.add(-x7*y0, x8*y3, out=out_[0])
-    np.add(-x7*y1, x8*y2, out=out_[1])
+    np.subtract(x8*y3, x7*y0, out=out_[0])
+    np.subtract(x8*y2, x7*y1, out=out_[1])
     np.add(x7*y2, x8*y1, out=out_[2])
     np.add(x7*y3, x8*y0, out=out_[3])
     out.reshape(len(out), 4)[...] = out_.T
@@ -945,7 +944,7 @@ def _euler_yzx_fixed_to_quat(angles, out, out_buf):
     y3 = x4*x5
     np.add(x7*y0, x8*y3, out=out_[0])
     np.subtract(x7*y3, x8*y0, out=out_[1])
-    np.add(-x7*y2, x8*y1, out=out_[2])
+    np.subtract(x8*y1, x7*y2, out=out_[2])
     np.add(x7*y1, x8*y2, out=out_[3])
     out.reshape(len(out), 4)[...] = out_.T
 
@@ -969,7 +968,7 @@ def _euler_zxy_fixed_to_quat(angles, out, out_buf):
     np.add(x7*y0, x8*y3, out=out_[0])
     np.add(x7*y1, x8*y2, out=out_[1])
     np.subtract(x7*y3, x8*y0, out=out_[2])
-    np.add(-x7*y2, x8*y1, out=out_[3])
+    np.subtract(x8*y1, x7*y2, out=out_[3])
     out.reshape(len(out), 4)[...] = out_.T
 
 
@@ -989,9 +988,9 @@ def _euler_zyx_fixed_to_quat(angles, out, out_buf):
     y1 = x1*x4
     y2 = x3*x5
     y3 = x4*x5
-    np.add(-x7*y0, x8*y3, out=out_[0])
+    np.subtract(x8*y3, x7*y0, out=out_[0])
     np.add(x7*y3, x8*y0, out=out_[1])
-    np.add(-x7*y1, x8*y2, out=out_[2])
+    np.subtract(x8*y2, x7*y1, out=out_[2])
     np.add(x7*y2, x8*y1, out=out_[3])
     out.reshape(len(out), 4)[...] = out_.T
 
@@ -1106,12 +1105,12 @@ def _quat_to_euler_xyz(q, angles, angles_buf):
     x2 = q3**2
     x3 = q1**2
     x4 = q0**2 - q2**2
-    x5 = 2*np.arctan2(np.sqrt((q0 + q2)**2 + (q1 + q3)**2), np.sqrt((q0 - q2)**2 + (-q1 + q3)**2)) - 1.5707963267948966
+    x5 = 2*np.arctan2(np.sqrt((q0 + q2)**2 + (q1 + q3)**2), np.sqrt((q0 - q2)**2 + (q3 - q1)**2)) - 1.5707963267948966
     c0 = np.less_equal(x5, -1.5707962267948967)
     c1 = np.greater_equal(x5, 1.5707962267948967)
     angles_[0] = np.arctan2(q1*x0 - q3*x1, x2 - x3 + x4)
     angles_[1] = x5
-    angles_[2] = np.arctan2(-q1*x1 + q3*x0, -x2 + x3 + x4)
+    angles_[2] = np.arctan2(q3*x0 - q1*x1, x3 - x2 + x4)
     g = np.flatnonzero(c1)
     if g.size:
         q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
@@ -1142,7 +1141,7 @@ def _quat_to_euler_xzy(q, angles, angles_buf):
     c1 = np.greater_equal(x5, 1.5707962267948967)
     angles_[0] = np.arctan2(q1*x0 + q2*x1, x2 - x3 + x4)
     angles_[1] = x5
-    angles_[2] = np.arctan2(q1*x1 + q2*x0, -x2 + x3 + x4)
+    angles_[2] = np.arctan2(q1*x1 + q2*x0, x3 - x2 + x4)
     g = np.flatnonzero(c1)
     if g.size:
         q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
@@ -1173,7 +1172,7 @@ def _quat_to_euler_yxz(q, angles, angles_buf):
     c1 = np.greater_equal(x5, 1.5707962267948967)
     angles_[0] = np.arctan2(q2*x0 + q3*x1, x2 - x3 + x4)
     angles_[1] = x5
-    angles_[2] = np.arctan2(q2*x1 + q3*x0, -x2 + x3 + x4)
+    angles_[2] = np.arctan2(q2*x1 + q3*x0, x3 - x2 + x4)
     g = np.flatnonzero(c1)
     if g.size:
         q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
@@ -1202,9 +1201,9 @@ def _quat_to_euler_yzx(q, angles, angles_buf):
     x5 = 2*np.arctan2(np.sqrt((q0 + q3)**2 + (q1 + q2)**2), np.sqrt((q0 - q3)**2 + (q1 - q2)**2)) - 1.5707963267948966
     c0 = np.less_equal(x5, -1.5707962267948967)
     c1 = np.greater_equal(x5, 1.5707962267948967)
-    angles_[0] = np.arctan2(-q1*x1 + q2*x0, x2 - x3 + x4)
+    angles_[0] = np.arctan2(q2*x0 - q1*x1, x2 - x3 + x4)
     angles_[1] = x5
-    angles_[2] = np.arctan2(q1*x0 - q2*x1, -x2 + x3 + x4)
+    angles_[2] = np.arctan2(q1*x0 - q2*x1, x3 - x2 + x4)
     g = np.flatnonzero(c1)
     if g.size:
         q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
@@ -1215,7 +1214,7 @@ def _quat_to_euler_yzx(q, angles, angles_buf):
     g = np.flatnonzero(c0)
     if g.size:
         q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
-        g0_0 = np.arctan2(-q1_ + q2_, q0_ - q3_)
+        g0_0 = np.arctan2(q2_ - q1_, q0_ - q3_)
         g0_1 = 2*g0_0
         angles_[0][g] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
         angles_[2][g] = 0.0
@@ -1233,9 +1232,9 @@ def _quat_to_euler_zxy(q, angles, angles_buf):
     x5 = 2*np.arctan2(np.sqrt((q0 + q1)**2 + (q2 + q3)**2), np.sqrt((q0 - q1)**2 + (q2 - q3)**2)) - 1.5707963267948966
     c0 = np.less_equal(x5, -1.5707962267948967)
     c1 = np.greater_equal(x5, 1.5707962267948967)
-    angles_[0] = np.arctan2(-q2*x1 + q3*x0, x2 - x3 + x4)
+    angles_[0] = np.arctan2(q3*x0 - q2*x1, x2 - x3 + x4)
     angles_[1] = x5
-    angles_[2] = np.arctan2(q2*x0 - q3*x1, -x2 + x3 + x4)
+    angles_[2] = np.arctan2(q2*x0 - q3*x1, x3 - x2 + x4)
     g = np.flatnonzero(c1)
     if g.size:
         q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
@@ -1246,7 +1245,7 @@ def _quat_to_euler_zxy(q, angles, angles_buf):
     g = np.flatnonzero(c0)
     if g.size:
         q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
-        g0_0 = np.arctan2(-q2_ + q3_, q0_ - q1_)
+        g0_0 = np.arctan2(q3_ - q2_, q0_ - q1_)
         g0_1 = 2*g0_0
         angles_[0][g] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
         angles_[2][g] = 0.0
@@ -1261,16 +1260,16 @@ def _quat_to_euler_zyx(q, angles, angles_buf):
     x2 = q1**2
     x3 = q3**2
     x4 = q0**2 - q2**2
-    x5 = 2*np.arctan2(np.sqrt((q0 + q2)**2 + (-q1 + q3)**2), np.sqrt((q0 - q2)**2 + (q1 + q3)**2)) - 1.5707963267948966
+    x5 = 2*np.arctan2(np.sqrt((q0 + q2)**2 + (q3 - q1)**2), np.sqrt((q0 - q2)**2 + (q1 + q3)**2)) - 1.5707963267948966
     c0 = np.less_equal(x5, -1.5707962267948967)
     c1 = np.greater_equal(x5, 1.5707962267948967)
     angles_[0] = np.arctan2(q1*x1 + q3*x0, x2 - x3 + x4)
     angles_[1] = x5
-    angles_[2] = np.arctan2(q1*x0 + q3*x1, -x2 + x3 + x4)
+    angles_[2] = np.arctan2(q1*x0 + q3*x1, x3 - x2 + x4)
     g = np.flatnonzero(c1)
     if g.size:
         q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
-        g1_0 = np.arctan2(-q1_ + q3_, q0_ + q2_)
+        g1_0 = np.arctan2(q3_ - q1_, q0_ + q2_)
         g1_1 = 2*g1_0
         angles_[0][g] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
         angles_[2][g] = 0.0
@@ -1466,12 +1465,12 @@ def _quat_to_euler_xyz_fixed(q, angles, angles_buf):
     x2 = q3**2
     x3 = q1**2
     x4 = q0**2 - q2**2
-    x5 = 2*np.arctan2(np.sqrt((q0 + q2)**2 + (-q1 + q3)**2), np.sqrt((q0 - q2)**2 + (q1 + q3)**2)) - 1.5707963267948966
+    x5 = 2*np.arctan2(np.sqrt((q0 + q2)**2 + (q3 - q1)**2), np.sqrt((q0 - q2)**2 + (q1 + q3)**2)) - 1.5707963267948966
     c0 = np.less_equal(x5, -1.5707962267948967)
     c1 = np.greater_equal(x5, 1.5707962267948967)
     angles_[0] = np.arctan2(q1*x0 + q3*x1, x2 - x3 + x4)
     angles_[1] = x5
-    angles_[2] = np.arctan2(q1*x1 + q3*x0, -x2 + x3 + x4)
+    angles_[2] = np.arctan2(q1*x1 + q3*x0, x3 - x2 + x4)
     g = np.flatnonzero(c1)
     if g.size:
         q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
@@ -1502,7 +1501,7 @@ def _quat_to_euler_xzy_fixed(q, angles, angles_buf):
     c1 = np.greater_equal(x5, 1.5707962267948967)
     angles_[0] = np.arctan2(q1*x0 - q2*x1, x2 - x3 + x4)
     angles_[1] = x5
-    angles_[2] = np.arctan2(-q1*x1 + q2*x0, -x2 + x3 + x4)
+    angles_[2] = np.arctan2(q2*x0 - q1*x1, x3 - x2 + x4)
     g = np.flatnonzero(c1)
     if g.size:
         q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
@@ -1533,7 +1532,7 @@ def _quat_to_euler_yxz_fixed(q, angles, angles_buf):
     c1 = np.greater_equal(x5, 1.5707962267948967)
     angles_[0] = np.arctan2(q2*x0 - q3*x1, x2 - x3 + x4)
     angles_[1] = x5
-    angles_[2] = np.arctan2(-q2*x1 + q3*x0, -x2 + x3 + x4)
+    angles_[2] = np.arctan2(q3*x0 - q2*x1, x3 - x2 + x4)
     g = np.flatnonzero(c1)
     if g.size:
         q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
@@ -1564,11 +1563,11 @@ def _quat_to_euler_yzx_fixed(q, angles, angles_buf):
     c1 = np.greater_equal(x5, 1.5707962267948967)
     angles_[0] = np.arctan2(q1*x1 + q2*x0, x2 - x3 + x4)
     angles_[1] = x5
-    angles_[2] = np.arctan2(q1*x0 + q2*x1, -x2 + x3 + x4)
+    angles_[2] = np.arctan2(q1*x0 + q2*x1, x3 - x2 + x4)
     g = np.flatnonzero(c1)
     if g.size:
         q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
-        g1_0 = np.arctan2(-q1_ + q2_, q0_ + q3_)
+        g1_0 = np.arctan2(q2_ - q1_, q0_ + q3_)
         g1_1 = 2*g1_0
         angles_[0][g] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
         angles_[2][g] = 0.0
@@ -1595,11 +1594,11 @@ def _quat_to_euler_zxy_fixed(q, angles, angles_buf):
     c1 = np.greater_equal(x5, 1.5707962267948967)
     angles_[0] = np.arctan2(q2*x1 + q3*x0, x2 - x3 + x4)
     angles_[1] = x5
-    angles_[2] = np.arctan2(q2*x0 + q3*x1, -x2 + x3 + x4)
+    angles_[2] = np.arctan2(q2*x0 + q3*x1, x3 - x2 + x4)
     g = np.flatnonzero(c1)
     if g.size:
         q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
-        g1_0 = np.arctan2(-q2_ + q3_, q0_ + q1_)
+        g1_0 = np.arctan2(q3_ - q2_, q0_ + q1_)
         g1_1 = 2*g1_0
         angles_[0][g] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
         angles_[2][g] = 0.0
@@ -1621,12 +1620,12 @@ def _quat_to_euler_zyx_fixed(q, angles, angles_buf):
     x2 = q1**2
     x3 = q3**2
     x4 = q0**2 - q2**2
-    x5 = 2*np.arctan2(np.sqrt((q0 + q2)**2 + (q1 + q3)**2), np.sqrt((q0 - q2)**2 + (-q1 + q3)**2)) - 1.5707963267948966
+    x5 = 2*np.arctan2(np.sqrt((q0 + q2)**2 + (q1 + q3)**2), np.sqrt((q0 - q2)**2 + (q3 - q1)**2)) - 1.5707963267948966
     c0 = np.less_equal(x5, -1.5707962267948967)
     c1 = np.greater_equal(x5, 1.5707962267948967)
-    angles_[0] = np.arctan2(-q1*x1 + q3*x0, x2 - x3 + x4)
+    angles_[0] = np.arctan2(q3*x0 - q1*x1, x2 - x3 + x4)
     angles_[1] = x5
-    angles_[2] = np.arctan2(q1*x0 - q3*x1, -x2 + x3 + x4)
+    angles_[2] = np.arctan2(q1*x0 - q3*x1, x3 - x2 + x4)
     g = np.flatnonzero(c1)
     if g.size:
         q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
@@ -1637,7 +1636,7 @@ def _quat_to_euler_zyx_fixed(q, angles, angles_buf):
     g = np.flatnonzero(c0)
     if g.size:
         q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
-        g0_0 = np.arctan2(-q1_ + q3_, q0_ - q2_)
+        g0_0 = np.arctan2(q3_ - q1_, q0_ - q2_)
         g0_1 = 2*g0_0
         angles_[0][g] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
         angles_[2][g] = 0.0
@@ -1824,7 +1823,7 @@ def _quat_to_complex_matrix(q, out, out_buf):
     y0 = 1j*q1
     y1 = 1j*q3
     np.add(q0, y1, out=out_[0])
-    np.add(-q2, y0, out=out_[1])
+    np.subtract(y0, q2, out=out_[1])
     np.add(q2, y0, out=out_[2])
     np.subtract(q0, y1, out=out_[3])
     out.reshape(len(out), 4)[...] = out_.T

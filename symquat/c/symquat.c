@@ -159,7 +159,7 @@ static void quat_rotate_kernel(const double *q, const double *v, double *out)
     const double t2 = 2.0*q3;
     const double x0 = t1*v2 - t2*v1;
     const double x1 = t0*v1 - t1*v0;
-    const double x2 = -t0*v2 + t2*v0;
+    const double x2 = t2*v0 - t0*v2;
     out[0] = q0*x0 + q2*x1 - q3*x2 + v0;
     out[1] = q0*x2 - q1*x1 + q3*x0 + v1;
     out[2] = q0*x1 + q1*x2 - q2*x0 + v2;
@@ -179,7 +179,7 @@ void symquat_quat_rotate_n(size_t n, const double *restrict q, const double *res
 
 /* quat_to_matrix: The rotation matrix A of v ↦ q∘v∘q̄ (v' = A v) for a unit quaternion q.
  * Catalog: quat-to-matrix (notebook 03_matrices); source: derive("quat-to-matrix").result.
- * Total ops: 25.
+ * Total ops: 24.
  * Arrays: q[4] -> out[9] per element.
  * diagonal 1 − 2(q_j² + q_k²): the lecture's 2(q0² + q_i²) − 1 with |q| = 1.
  */
@@ -201,16 +201,15 @@ static void quat_to_matrix_kernel(const double *q, double *out)
     const double y6 = q2*t1;
     const double y7 = q2*t2;
     const double y8 = q3*t2;
-    const double x0 = y8 - 1.0;
-    out[0] = -x0 - y6;
-    out[1] = -y2 + y4;
+    out[0] = 1.0 - y6 - y8;
+    out[1] = y4 - y2;
     out[2] = y1 + y5;
     out[3] = y2 + y4;
-    out[4] = -x0 - y3;
-    out[5] = -y0 + y7;
-    out[6] = -y1 + y5;
+    out[4] = 1.0 - y3 - y8;
+    out[5] = y7 - y0;
+    out[6] = y5 - y1;
     out[7] = y0 + y7;
-    out[8] = -y3 - y6 + 1.0;
+    out[8] = 1.0 - y3 - y6;
 }
 
 void symquat_quat_to_matrix(const double *q, double *out)
@@ -254,11 +253,11 @@ static void matrix_to_quat_kernel(const double *m, double *out)
         const double x0 = sqrt(d0);
         const double x1 = 0.5/x0;
         out[0] = 0.5*x0;
-        out[1] = x1*(-m12 + m21);
+        out[1] = x1*(m21 - m12);
         out[2] = x1*(m02 - m20);
-        out[3] = x1*(-m01 + m10);
+        out[3] = x1*(m10 - m01);
     } else if (d1 >= d2 && d1 >= d3) {
-        const double x0 = -m12 + m21;
+        const double x0 = m21 - m12;
         const double x1 = copysign(sqrt(d1), x0);
         const double x2 = 0.5/x1;
         out[0] = x0*x2;
@@ -274,7 +273,7 @@ static void matrix_to_quat_kernel(const double *m, double *out)
         out[2] = 0.5*x1;
         out[3] = x2*(m12 + m21);
     } else {
-        const double x0 = -m01 + m10;
+        const double x0 = m10 - m01;
         const double x1 = copysign(sqrt(d3), x0);
         const double x2 = 0.5/x1;
         out[0] = x0*x2;
@@ -384,9 +383,9 @@ static void euler_xyz_to_quat_kernel(const double *angles, double *out)
     const double y1 = x1*x4;
     const double y2 = x3*x5;
     const double y3 = x4*x5;
-    out[0] = -x7*y0 + x8*y3;
+    out[0] = x8*y3 - x7*y0;
     out[1] = x7*y2 + x8*y1;
-    out[2] = -x7*y1 + x8*y2;
+    out[2] = x8*y2 - x7*y1;
     out[3] = x7*y3 + x8*y0;
 }
 
@@ -426,7 +425,7 @@ static void euler_xzy_to_quat_kernel(const double *angles, double *out)
     const double y2 = x3*x5;
     const double y3 = x4*x5;
     out[0] = x7*y0 + x8*y3;
-    out[1] = -x7*y2 + x8*y1;
+    out[1] = x8*y1 - x7*y2;
     out[2] = x7*y3 - x8*y0;
     out[3] = x7*y1 + x8*y2;
 }
@@ -468,7 +467,7 @@ static void euler_yxz_to_quat_kernel(const double *angles, double *out)
     const double y3 = x4*x5;
     out[0] = x7*y0 + x8*y3;
     out[1] = x7*y1 + x8*y2;
-    out[2] = -x7*y2 + x8*y1;
+    out[2] = x8*y1 - x7*y2;
     out[3] = x7*y3 - x8*y0;
 }
 
@@ -507,10 +506,10 @@ static void euler_yzx_to_quat_kernel(const double *angles, double *out)
     const double y1 = x1*x4;
     const double y2 = x3*x5;
     const double y3 = x4*x5;
-    out[0] = -x7*y0 + x8*y3;
+    out[0] = x8*y3 - x7*y0;
     out[1] = x7*y3 + x8*y0;
     out[2] = x7*y2 + x8*y1;
-    out[3] = -x7*y1 + x8*y2;
+    out[3] = x8*y2 - x7*y1;
 }
 
 void symquat_euler_yzx_to_quat(const double *angles, double *out)
@@ -548,8 +547,8 @@ static void euler_zxy_to_quat_kernel(const double *angles, double *out)
     const double y1 = x1*x4;
     const double y2 = x3*x5;
     const double y3 = x4*x5;
-    out[0] = -x7*y0 + x8*y3;
-    out[1] = -x7*y1 + x8*y2;
+    out[0] = x8*y3 - x7*y0;
+    out[1] = x8*y2 - x7*y1;
     out[2] = x7*y3 + x8*y0;
     out[3] = x7*y2 + x8*y1;
 }
@@ -592,7 +591,7 @@ static void euler_zyx_to_quat_kernel(const double *angles, double *out)
     out[0] = x7*y0 + x8*y3;
     out[1] = x7*y3 - x8*y0;
     out[2] = x7*y1 + x8*y2;
-    out[3] = -x7*y2 + x8*y1;
+    out[3] = x8*y1 - x7*y2;
 }
 
 void symquat_euler_zyx_to_quat(const double *angles, double *out)
@@ -841,7 +840,7 @@ static void euler_xyz_fixed_to_quat_kernel(const double *angles, double *out)
     const double y2 = x3*x5;
     const double y3 = x4*x5;
     out[0] = x7*y0 + x8*y3;
-    out[1] = -x7*y2 + x8*y1;
+    out[1] = x8*y1 - x7*y2;
     out[2] = x7*y1 + x8*y2;
     out[3] = x7*y3 - x8*y0;
 }
@@ -881,10 +880,10 @@ static void euler_xzy_fixed_to_quat_kernel(const double *angles, double *out)
     const double y1 = x1*x4;
     const double y2 = x3*x5;
     const double y3 = x4*x5;
-    out[0] = -x7*y0 + x8*y3;
+    out[0] = x8*y3 - x7*y0;
     out[1] = x7*y2 + x8*y1;
     out[2] = x7*y3 + x8*y0;
-    out[3] = -x7*y1 + x8*y2;
+    out[3] = x8*y2 - x7*y1;
 }
 
 void symquat_euler_xzy_fixed_to_quat(const double *angles, double *out)
@@ -922,8 +921,8 @@ static void euler_yxz_fixed_to_quat_kernel(const double *angles, double *out)
     const double y1 = x1*x4;
     const double y2 = x3*x5;
     const double y3 = x4*x5;
-    out[0] = -x7*y0 + x8*y3;
-    out[1] = -x7*y1 + x8*y2;
+    out[0] = x8*y3 - x7*y0;
+    out[1] = x8*y2 - x7*y1;
     out[2] = x7*y2 + x8*y1;
     out[3] = x7*y3 + x8*y0;
 }
@@ -965,7 +964,7 @@ static void euler_yzx_fixed_to_quat_kernel(const double *angles, double *out)
     const double y3 = x4*x5;
     out[0] = x7*y0 + x8*y3;
     out[1] = x7*y3 - x8*y0;
-    out[2] = -x7*y2 + x8*y1;
+    out[2] = x8*y1 - x7*y2;
     out[3] = x7*y1 + x8*y2;
 }
 
@@ -1007,7 +1006,7 @@ static void euler_zxy_fixed_to_quat_kernel(const double *angles, double *out)
     out[0] = x7*y0 + x8*y3;
     out[1] = x7*y1 + x8*y2;
     out[2] = x7*y3 - x8*y0;
-    out[3] = -x7*y2 + x8*y1;
+    out[3] = x8*y1 - x7*y2;
 }
 
 void symquat_euler_zxy_fixed_to_quat(const double *angles, double *out)
@@ -1045,9 +1044,9 @@ static void euler_zyx_fixed_to_quat_kernel(const double *angles, double *out)
     const double y1 = x1*x4;
     const double y2 = x3*x5;
     const double y3 = x4*x5;
-    out[0] = -x7*y0 + x8*y3;
+    out[0] = x8*y3 - x7*y0;
     out[1] = x7*y3 + x8*y0;
-    out[2] = -x7*y1 + x8*y2;
+    out[2] = x8*y2 - x7*y1;
     out[3] = x7*y2 + x8*y1;
 }
 
@@ -1290,12 +1289,12 @@ static void quat_to_euler_xyz_kernel(const double *q, double *angles)
     const double x2 = (q3*q3);
     const double x3 = (q1*q1);
     const double x4 = (q0*q0) - (q2*q2);
-    const double x5 = 2.0*atan2(sqrt(((q0 + q2)*(q0 + q2)) + ((q1 + q3)*(q1 + q3))), sqrt(((q0 - q2)*(q0 - q2)) + ((-q1 + q3)*(-q1 + q3)))) - 1.5707963267948966;
+    const double x5 = 2.0*atan2(sqrt(((q0 + q2)*(q0 + q2)) + ((q1 + q3)*(q1 + q3))), sqrt(((q0 - q2)*(q0 - q2)) + ((q3 - q1)*(q3 - q1)))) - 1.5707963267948966;
     const int c0 = x5 <= -1.5707962267948967;
     const int c1 = x5 >= 1.5707962267948967;
     angles[0] = atan2(q1*x0 - q3*x1, x2 - x3 + x4);
     angles[1] = x5;
-    angles[2] = atan2(-q1*x1 + q3*x0, -x2 + x3 + x4);
+    angles[2] = atan2(q3*x0 - q1*x1, x3 - x2 + x4);
     if (c0) {
         const double g0_0 = atan2(q1 - q3, q0 - q2);
         const double g0_1 = 2.0*g0_0;
@@ -1343,7 +1342,7 @@ static void quat_to_euler_xzy_kernel(const double *q, double *angles)
     const int c1 = x5 >= 1.5707962267948967;
     angles[0] = atan2(q1*x0 + q2*x1, x2 - x3 + x4);
     angles[1] = x5;
-    angles[2] = atan2(q1*x1 + q2*x0, -x2 + x3 + x4);
+    angles[2] = atan2(q1*x1 + q2*x0, x3 - x2 + x4);
     if (c0) {
         const double g0_0 = atan2(q1 + q2, q0 - q3);
         const double g0_1 = 2.0*g0_0;
@@ -1391,7 +1390,7 @@ static void quat_to_euler_yxz_kernel(const double *q, double *angles)
     const int c1 = x5 >= 1.5707962267948967;
     angles[0] = atan2(q2*x0 + q3*x1, x2 - x3 + x4);
     angles[1] = x5;
-    angles[2] = atan2(q2*x1 + q3*x0, -x2 + x3 + x4);
+    angles[2] = atan2(q2*x1 + q3*x0, x3 - x2 + x4);
     if (c0) {
         const double g0_0 = atan2(q2 + q3, q0 - q1);
         const double g0_1 = 2.0*g0_0;
@@ -1437,11 +1436,11 @@ static void quat_to_euler_yzx_kernel(const double *q, double *angles)
     const double x5 = 2.0*atan2(sqrt(((q0 + q3)*(q0 + q3)) + ((q1 + q2)*(q1 + q2))), sqrt(((q0 - q3)*(q0 - q3)) + ((q1 - q2)*(q1 - q2)))) - 1.5707963267948966;
     const int c0 = x5 <= -1.5707962267948967;
     const int c1 = x5 >= 1.5707962267948967;
-    angles[0] = atan2(-q1*x1 + q2*x0, x2 - x3 + x4);
+    angles[0] = atan2(q2*x0 - q1*x1, x2 - x3 + x4);
     angles[1] = x5;
-    angles[2] = atan2(q1*x0 - q2*x1, -x2 + x3 + x4);
+    angles[2] = atan2(q1*x0 - q2*x1, x3 - x2 + x4);
     if (c0) {
-        const double g0_0 = atan2(-q1 + q2, q0 - q3);
+        const double g0_0 = atan2(q2 - q1, q0 - q3);
         const double g0_1 = 2.0*g0_0;
         angles[0] = ((g0_0 > 1.5707963267948966) ? (g0_1 - 6.283185307179586) : (((g0_0 < -1.5707963267948966) ? (g0_1 + 6.283185307179586) : (g0_1))));
         angles[2] = 0.0;
@@ -1485,11 +1484,11 @@ static void quat_to_euler_zxy_kernel(const double *q, double *angles)
     const double x5 = 2.0*atan2(sqrt(((q0 + q1)*(q0 + q1)) + ((q2 + q3)*(q2 + q3))), sqrt(((q0 - q1)*(q0 - q1)) + ((q2 - q3)*(q2 - q3)))) - 1.5707963267948966;
     const int c0 = x5 <= -1.5707962267948967;
     const int c1 = x5 >= 1.5707962267948967;
-    angles[0] = atan2(-q2*x1 + q3*x0, x2 - x3 + x4);
+    angles[0] = atan2(q3*x0 - q2*x1, x2 - x3 + x4);
     angles[1] = x5;
-    angles[2] = atan2(q2*x0 - q3*x1, -x2 + x3 + x4);
+    angles[2] = atan2(q2*x0 - q3*x1, x3 - x2 + x4);
     if (c0) {
-        const double g0_0 = atan2(-q2 + q3, q0 - q1);
+        const double g0_0 = atan2(q3 - q2, q0 - q1);
         const double g0_1 = 2.0*g0_0;
         angles[0] = ((g0_0 > 1.5707963267948966) ? (g0_1 - 6.283185307179586) : (((g0_0 < -1.5707963267948966) ? (g0_1 + 6.283185307179586) : (g0_1))));
         angles[2] = 0.0;
@@ -1530,19 +1529,19 @@ static void quat_to_euler_zyx_kernel(const double *q, double *angles)
     const double x2 = (q1*q1);
     const double x3 = (q3*q3);
     const double x4 = (q0*q0) - (q2*q2);
-    const double x5 = 2.0*atan2(sqrt(((q0 + q2)*(q0 + q2)) + ((-q1 + q3)*(-q1 + q3))), sqrt(((q0 - q2)*(q0 - q2)) + ((q1 + q3)*(q1 + q3)))) - 1.5707963267948966;
+    const double x5 = 2.0*atan2(sqrt(((q0 + q2)*(q0 + q2)) + ((q3 - q1)*(q3 - q1))), sqrt(((q0 - q2)*(q0 - q2)) + ((q1 + q3)*(q1 + q3)))) - 1.5707963267948966;
     const int c0 = x5 <= -1.5707962267948967;
     const int c1 = x5 >= 1.5707962267948967;
     angles[0] = atan2(q1*x1 + q3*x0, x2 - x3 + x4);
     angles[1] = x5;
-    angles[2] = atan2(q1*x0 + q3*x1, -x2 + x3 + x4);
+    angles[2] = atan2(q1*x0 + q3*x1, x3 - x2 + x4);
     if (c0) {
         const double g0_0 = atan2(q1 + q3, q0 - q2);
         const double g0_1 = 2.0*g0_0;
         angles[0] = ((g0_0 > 1.5707963267948966) ? (g0_1 - 6.283185307179586) : (((g0_0 < -1.5707963267948966) ? (g0_1 + 6.283185307179586) : (g0_1))));
         angles[2] = 0.0;
     } else if (c1) {
-        const double g1_0 = atan2(-q1 + q3, q0 + q2);
+        const double g1_0 = atan2(q3 - q1, q0 + q2);
         const double g1_1 = 2.0*g1_0;
         angles[0] = ((g1_0 > 1.5707963267948966) ? (g1_1 - 6.283185307179586) : (((g1_0 < -1.5707963267948966) ? (g1_1 + 6.283185307179586) : (g1_1))));
         angles[2] = 0.0;
@@ -1854,12 +1853,12 @@ static void quat_to_euler_xyz_fixed_kernel(const double *q, double *angles)
     const double x2 = (q3*q3);
     const double x3 = (q1*q1);
     const double x4 = (q0*q0) - (q2*q2);
-    const double x5 = 2.0*atan2(sqrt(((q0 + q2)*(q0 + q2)) + ((-q1 + q3)*(-q1 + q3))), sqrt(((q0 - q2)*(q0 - q2)) + ((q1 + q3)*(q1 + q3)))) - 1.5707963267948966;
+    const double x5 = 2.0*atan2(sqrt(((q0 + q2)*(q0 + q2)) + ((q3 - q1)*(q3 - q1))), sqrt(((q0 - q2)*(q0 - q2)) + ((q1 + q3)*(q1 + q3)))) - 1.5707963267948966;
     const int c0 = x5 <= -1.5707962267948967;
     const int c1 = x5 >= 1.5707962267948967;
     angles[0] = atan2(q1*x0 + q3*x1, x2 - x3 + x4);
     angles[1] = x5;
-    angles[2] = atan2(q1*x1 + q3*x0, -x2 + x3 + x4);
+    angles[2] = atan2(q1*x1 + q3*x0, x3 - x2 + x4);
     if (c0) {
         const double g0_0 = atan2(q1 + q3, q0 - q2);
         const double g0_1 = 2.0*g0_0;
@@ -1907,7 +1906,7 @@ static void quat_to_euler_xzy_fixed_kernel(const double *q, double *angles)
     const int c1 = x5 >= 1.5707962267948967;
     angles[0] = atan2(q1*x0 - q2*x1, x2 - x3 + x4);
     angles[1] = x5;
-    angles[2] = atan2(-q1*x1 + q2*x0, -x2 + x3 + x4);
+    angles[2] = atan2(q2*x0 - q1*x1, x3 - x2 + x4);
     if (c0) {
         const double g0_0 = atan2(q1 - q2, q0 - q3);
         const double g0_1 = 2.0*g0_0;
@@ -1955,7 +1954,7 @@ static void quat_to_euler_yxz_fixed_kernel(const double *q, double *angles)
     const int c1 = x5 >= 1.5707962267948967;
     angles[0] = atan2(q2*x0 - q3*x1, x2 - x3 + x4);
     angles[1] = x5;
-    angles[2] = atan2(-q2*x1 + q3*x0, -x2 + x3 + x4);
+    angles[2] = atan2(q3*x0 - q2*x1, x3 - x2 + x4);
     if (c0) {
         const double g0_0 = atan2(q2 - q3, q0 - q1);
         const double g0_1 = 2.0*g0_0;
@@ -2003,14 +2002,14 @@ static void quat_to_euler_yzx_fixed_kernel(const double *q, double *angles)
     const int c1 = x5 >= 1.5707962267948967;
     angles[0] = atan2(q1*x1 + q2*x0, x2 - x3 + x4);
     angles[1] = x5;
-    angles[2] = atan2(q1*x0 + q2*x1, -x2 + x3 + x4);
+    angles[2] = atan2(q1*x0 + q2*x1, x3 - x2 + x4);
     if (c0) {
         const double g0_0 = atan2(q1 + q2, q0 - q3);
         const double g0_1 = 2.0*g0_0;
         angles[0] = ((g0_0 > 1.5707963267948966) ? (g0_1 - 6.283185307179586) : (((g0_0 < -1.5707963267948966) ? (g0_1 + 6.283185307179586) : (g0_1))));
         angles[2] = 0.0;
     } else if (c1) {
-        const double g1_0 = atan2(-q1 + q2, q0 + q3);
+        const double g1_0 = atan2(q2 - q1, q0 + q3);
         const double g1_1 = 2.0*g1_0;
         angles[0] = ((g1_0 > 1.5707963267948966) ? (g1_1 - 6.283185307179586) : (((g1_0 < -1.5707963267948966) ? (g1_1 + 6.283185307179586) : (g1_1))));
         angles[2] = 0.0;
@@ -2051,14 +2050,14 @@ static void quat_to_euler_zxy_fixed_kernel(const double *q, double *angles)
     const int c1 = x5 >= 1.5707962267948967;
     angles[0] = atan2(q2*x1 + q3*x0, x2 - x3 + x4);
     angles[1] = x5;
-    angles[2] = atan2(q2*x0 + q3*x1, -x2 + x3 + x4);
+    angles[2] = atan2(q2*x0 + q3*x1, x3 - x2 + x4);
     if (c0) {
         const double g0_0 = atan2(q2 + q3, q0 - q1);
         const double g0_1 = 2.0*g0_0;
         angles[0] = ((g0_0 > 1.5707963267948966) ? (g0_1 - 6.283185307179586) : (((g0_0 < -1.5707963267948966) ? (g0_1 + 6.283185307179586) : (g0_1))));
         angles[2] = 0.0;
     } else if (c1) {
-        const double g1_0 = atan2(-q2 + q3, q0 + q1);
+        const double g1_0 = atan2(q3 - q2, q0 + q1);
         const double g1_1 = 2.0*g1_0;
         angles[0] = ((g1_0 > 1.5707963267948966) ? (g1_1 - 6.283185307179586) : (((g1_0 < -1.5707963267948966) ? (g1_1 + 6.283185307179586) : (g1_1))));
         angles[2] = 0.0;
@@ -2094,14 +2093,14 @@ static void quat_to_euler_zyx_fixed_kernel(const double *q, double *angles)
     const double x2 = (q1*q1);
     const double x3 = (q3*q3);
     const double x4 = (q0*q0) - (q2*q2);
-    const double x5 = 2.0*atan2(sqrt(((q0 + q2)*(q0 + q2)) + ((q1 + q3)*(q1 + q3))), sqrt(((q0 - q2)*(q0 - q2)) + ((-q1 + q3)*(-q1 + q3)))) - 1.5707963267948966;
+    const double x5 = 2.0*atan2(sqrt(((q0 + q2)*(q0 + q2)) + ((q1 + q3)*(q1 + q3))), sqrt(((q0 - q2)*(q0 - q2)) + ((q3 - q1)*(q3 - q1)))) - 1.5707963267948966;
     const int c0 = x5 <= -1.5707962267948967;
     const int c1 = x5 >= 1.5707962267948967;
-    angles[0] = atan2(-q1*x1 + q3*x0, x2 - x3 + x4);
+    angles[0] = atan2(q3*x0 - q1*x1, x2 - x3 + x4);
     angles[1] = x5;
-    angles[2] = atan2(q1*x0 - q3*x1, -x2 + x3 + x4);
+    angles[2] = atan2(q1*x0 - q3*x1, x3 - x2 + x4);
     if (c0) {
-        const double g0_0 = atan2(-q1 + q3, q0 - q2);
+        const double g0_0 = atan2(q3 - q1, q0 - q2);
         const double g0_1 = 2.0*g0_0;
         angles[0] = ((g0_0 > 1.5707963267948966) ? (g0_1 - 6.283185307179586) : (((g0_0 < -1.5707963267948966) ? (g0_1 + 6.283185307179586) : (g0_1))));
         angles[2] = 0.0;

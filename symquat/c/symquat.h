@@ -68,7 +68,7 @@ void symquat_quat_rotate_n(size_t n, const double *q, const double *v, double *o
 
 /* quat_to_matrix: The rotation matrix A of v ↦ q∘v∘q̄ (v' = A v) for a unit quaternion q.
  * Catalog: quat-to-matrix (notebook 03_matrices); source: derive("quat-to-matrix").result.
- * Total ops: 25.
+ * Total ops: 24.
  * Arrays: q[4] -> out[9] per element.
  * diagonal 1 − 2(q_j² + q_k²): the lecture's 2(q0² + q_i²) − 1 with |q| = 1.
  */

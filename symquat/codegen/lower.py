@@ -112,6 +112,15 @@ def _pair_products(exprs, prefix: str, taken: set):
     return assignments, rebuilt
 
 
+def _is_linear(expr) -> bool:
+    """A sum of terms ±c·atom (c a number): nothing for CSE to share."""
+    for term in sympy.Add.make_args(sympy.sympify(expr)):
+        coeff, rest = term.as_coeff_Mul()
+        if not (rest.is_Atom or rest == 1):
+            return False
+    return True
+
+
 def _split_guards(exprs):
     """Outputs with ``Piecewise`` of the same conditions ``c1 … ck`` (then True) → rare branches.
 
@@ -190,9 +199,14 @@ def lower(fn) -> Program:
         if split is not None:
             exprs, conditions, branches = split
         pairs, exprs = _pair_products(exprs, "y", taken)
-        # one CSE over the named pairs and the outputs, so that e.g. sin(a/2) is computed once
-        block = _cse([e for _, e in pairs] + exprs + list(conditions), "x",
+        # one CSE over the named pairs and the outputs, so that e.g. sin(a/2) is computed once;
+        # outputs that are sums of ±atoms are left alone (CSE would only pair up their terms:
+        # 1 − a − b, 1 − a − c → x = a − 1, −x − b, −x − c: no operation saved, negations added)
+        linear = not conditions and all(_is_linear(e) for e in exprs)
+        block = _cse([e for _, e in pairs] + ([] if linear else exprs + list(conditions)), "x",
                      taken | {s.name for s, _ in pairs})
+        if linear:
+            block = Block(block.assignments, tuple(block.outputs) + tuple(exprs))
         named = [(s, e) for (s, _), e in zip(pairs, block.outputs)]
         n = len(exprs)
         outs = block.outputs[len(pairs):len(pairs) + n]

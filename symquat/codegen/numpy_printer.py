@@ -18,7 +18,7 @@ import numpy as np
 import sympy
 
 from symquat.codegen.lower import lower
-from symquat.codegen.printers import NumpyPrinter
+from symquat.codegen.printers import NumpyPrinter, ordered_terms
 from symquat.codegen.spec import SEQUENCES, SHAPES, evaluate, functions
 
 __all__ = ["module_text", "REGENERATE"]
@@ -198,7 +198,7 @@ def _store(target: str, expr) -> str:
     if target.endswith("[:]") or expr.is_Atom or expr.is_Number:
         return f"{target} = {_value(expr)}"
     if expr.is_Add:
-        terms = expr.as_ordered_terms()
+        terms = ordered_terms(expr, _P)
         rest, last = sympy.Add(*terms[:-1]), terms[-1]
         if last.could_extract_minus_sign():
             return f"np.subtract({_p(rest)}, {_p(-last)}, out={target})"

@@ -22,8 +22,9 @@ import re
 import sympy
 from sympy.printing.c import C99CodePrinter
 from sympy.printing.numpy import NumPyPrinter
+from sympy.printing.precedence import precedence
 
-__all__ = ["NumpyPrinter", "CPrinter", "literal"]
+__all__ = ["NumpyPrinter", "CPrinter", "literal", "ordered_terms"]
 
 
 def literal(value) -> str:
@@ -43,11 +44,51 @@ def _unparen(text: str) -> str:
     return _PAREN_LITERAL.sub(r"\1", text)
 
 
+def ordered_terms(expr, printer=None, order=None) -> list:
+    """The terms of a sum in printing order, the first positive term moved to the front.
+
+    >>> from sympy import symbols
+    >>> a, b, c = symbols("a b c")
+    >>> ordered_terms(-a + b), ordered_terms(-a - b + 1), ordered_terms(-a - b)
+    ([b, -a], [1, -a, -b], [-a, -b])
+    """
+    terms = list(printer._as_ordered_terms(expr, order=order) if printer is not None else expr.as_ordered_terms())
+    for k, t in enumerate(terms):
+        if not t.could_extract_minus_sign():
+            return [t] + terms[:k] + terms[k + 1:]
+    return terms
+
+
+def _print_add(printer, expr, order=None) -> str:
+    """A sum with a positive term first: ``1 - a - b``, not ``-a - b + 1`` (a negation more).
+
+    Both printers order sums this way, so the numpy and the C code round alike, and a sum of
+    n terms is n − 1 operations, as :mod:`~symquat.codegen.opcount` counts it.
+    """
+    terms = ordered_terms(expr, printer, order)
+    prec = precedence(expr)
+    parts = []
+    for term in terms:
+        t = printer._print(term)
+        if t.startswith("-"):
+            sign, t = "-", t[1:]
+        else:
+            sign = "+"
+        if precedence(term) < prec:
+            t = f"({t})"
+        parts += [sign, t]
+    sign = parts.pop(0)
+    return ("" if sign == "+" else sign) + " ".join(parts)
+
+
 class NumpyPrinter(NumPyPrinter):
     """NumPy code for expressions of arrays (``np`` module prefix)."""
 
     def doprint(self, expr, *args, **kwargs):
         return _unparen(super().doprint(expr, *args, **kwargs))
+
+    def _print_Add(self, expr, order=None):
+        return _print_add(self, expr, order)
 
     def __init__(self, settings=None):
         super().__init__(settings or {})
@@ -81,6 +122,9 @@ class NumpyPrinter(NumPyPrinter):
 
 class CPrinter(C99CodePrinter):
     """C99 code for double expressions."""
+
+    def _print_Add(self, expr, order=None):
+        return _print_add(self, expr, order)
 
     def doprint(self, expr, *args, **kwargs):
         return _unparen(super().doprint(expr, *args, **kwargs))
