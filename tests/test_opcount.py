@@ -83,3 +83,35 @@ def test_generated_counts_at_or_below_symforce():
     source = (Path(__file__).resolve().parent.parent / "symquat" / "c" / "symquat.c").read_text()
     assert "quat_mul: The product p∘q (Hamilton: i1∘i2 = i3).\n * Catalog: eq9" in source
     assert f"Total ops: {ops['quat_mul']}." in source
+
+
+def _c_tokens_ops(text: str) -> int:
+    """Operations in C expressions, counted on the printed text (an independent count)."""
+    import re
+
+    text = re.sub(r"\d+\.\d*(e[-+]?\d+)?|\d+e[-+]?\d+", "1", text)  # literals, exponents included
+    ops = len(re.findall(r"[-+*/]", text))
+    ops += len(re.findall(r"\b(?:sqrt|sin|cos|atan2|copysign|fabs)\(", text))
+    ops += len(re.findall(r"<=|>=|<|>", text))
+    ops += text.count("?")  # one selection per ternary
+    ops += text.count("&&") + text.count("||")
+    return ops
+
+
+def test_total_ops_of_the_c_code_match_its_printed_text():
+    """For the straight-line functions, count the operators of symquat.c itself."""
+    import re
+    from pathlib import Path
+
+    source = (Path(__file__).resolve().parent.parent / "symquat" / "c" / "symquat.c").read_text()
+    checked = 0
+    for m in re.finditer(r"/\* (\w+): .*?Total ops: (\d+)\.\n.*?\*/\nstatic void \1_kernel\(.*?\)\n\{\n(.*?)\n\}\n",
+                         source, re.S):
+        name, claimed, body = m.group(1), int(m.group(2)), m.group(3)
+        if "if (" in body:
+            continue  # branched: counted as the selection plus the longest branch
+        rhs = [line.split(" = ", 1)[1] for line in body.splitlines()
+               if " = " in line and not re.search(r"= \w+\[\d+\];$", line)]
+        assert _c_tokens_ops("\n".join(rhs)) == claimed, name
+        checked += 1
+    assert checked >= 30
