@@ -19,8 +19,9 @@ Conventions (stated once, in ``docs/conventions.md``, and pinned by ``tests/test
 
 from __future__ import annotations
 
+import numbers
 import random
-from collections.abc import Iterable, Iterator
+from collections.abc import Iterable, Iterator, Mapping, Set
 
 import sympy
 from sympy import Add, Expr, Matrix, Rational, S, sqrt
@@ -67,6 +68,11 @@ def as_scalar(value, name: str = "value") -> Expr:
         raise TypeError(f"{name} must be a number or a SymPy expression, not a string ({value!r})")
     if value is None or isinstance(value, bool):
         raise TypeError(f"{name} must be a number or a SymPy expression, not {value!r}")
+    if isinstance(value, sympy.Quaternion):  # an Expr, but no scalar: it would nest
+        raise TypeError(
+            f"{name} must be a number or a SymPy expression, not a sympy.Quaternion "
+            f"(convert it with Quaternion.from_sympy)"
+        )
     if isinstance(value, (MatrixBase, Quaternion, list, tuple, dict, set)):
         raise TypeError(
             f"{name} must be a number or a SymPy expression, not {type(value).__name__}"
@@ -101,7 +107,12 @@ def quaternion_symbols(name: str, **assumptions) -> Quaternion:
 class Quaternion:
     r"""A quaternion Λ = λ0 i0 + λ1 i1 + λ2 i2 + λ3 i3 (eq3), components scalar-first.
 
-    Components are SymPy expressions (Python numbers are converted); strings are refused.
+    Components are SymPy expressions (Python and numpy numbers are converted); strings are
+    refused (TypeError), and so is a Python or numpy complex number with a nonzero imaginary
+    part (ValueError: the λk of eq3 are real numbers; a complex 2×2 matrix is read with
+    :meth:`from_complex_matrix`).  SymPy expressions are taken as given (a symbol without
+    ``real=True`` is treated as real by the algebra); :meth:`to_euler` and
+    :meth:`to_complex_matrix` refuse a component that is provably not real, such as ``I``.
     ``Quaternion(s)`` with a single argument is the real quaternion s·i0; any other number of
     components than one or four is a TypeError.  ``*`` is the lecture's product ∘, computed
     from :data:`BASIS_PRODUCTS` by bilinearity; a scalar multiplies on either side.
@@ -116,6 +127,10 @@ class Quaternion:
     (Quaternion(1, -2, -3, -4), 30, sqrt(30))
     >>> q * q.inverse()
     Quaternion(1, 0, 0, 0)
+    >>> Quaternion(1j, 0, 0, 0)
+    Traceback (most recent call last):
+    ...
+    ValueError: component l0 must be real, not the complex number 1j: the components of a quaternion are real numbers (for a complex 2×2 matrix use Quaternion.from_complex_matrix)
 
     Notes
     -----
@@ -148,7 +163,10 @@ class Quaternion:
                     f"numbers or SymPy expressions; use Quaternion.from_components(seq) for a "
                     f"sequence), not {type(value).__name__}"
                 )
-        self._c = tuple(as_scalar(v, f"component l{k}") for k, v in enumerate((l0, l1, l2, l3)))
+        self._c = tuple(
+            _real_component(v, f"component l{k}")
+            for k, v in enumerate((l0, l1, l2, l3))
+        )
 
     # -- construction ---------------------------------------------------------------------------
     @classmethod
@@ -166,6 +184,10 @@ class Quaternion:
             raise TypeError("components must be a sequence of 4 numbers, not a string")
         if isinstance(components, Quaternion):
             return components
+        if isinstance(components, (Mapping, Set)):  # no order: which entry would be λ0?
+            raise TypeError(
+                f"components must be an ordered sequence of 4 numbers, not {type(components).__name__}"
+            )
         if isinstance(components, MatrixBase):
             components = list(components)
         try:
@@ -303,7 +325,7 @@ class Quaternion:
         scalar = _scalar_or_none(other)
         if scalar is None:
             return NotImplemented
-        if scalar == 0:
+        if scalar.is_zero:  # also 0.0, which SymPy does not count == 0
             raise ZeroDivisionError("division of a quaternion by zero")
         return Quaternion(*(c / scalar for c in self._c))
 
@@ -336,9 +358,10 @@ class Quaternion:
         return self
 
     def __pow__(self, n):
-        if isinstance(n, bool) or not isinstance(n, (int, sympy.Integer)):
+        # any integer type (int, sympy.Integer, numpy.int64, …), not bool and not 2.0
+        if isinstance(n, bool) or not hasattr(n, "__index__"):
             raise TypeError(f"exponent n must be an integer, not {n!r}")
-        n = int(n)
+        n = n.__index__()
         if n < 0:
             return self.inverse() ** (-n)
         result, base = Quaternion(1), self
@@ -643,9 +666,30 @@ class Quaternion:
         return cayley_klein(self)
 
 
+def _real_component(value, name: str) -> Expr:
+    """``value`` as a SymPy scalar, refusing a Python or numpy complex number with an imaginary part.
+
+    The components λk are real numbers (eq3).  A SymPy expression is taken as given, even one
+    with I in it: intermediate results may be complex (the branches of eq29, eq30 for a float
+    matrix), and the functions that need real components (``to_euler``,
+    ``to_complex_matrix``) refuse non-real ones themselves.
+    """
+    if isinstance(value, numbers.Complex) and not isinstance(value, numbers.Real):
+        if value.imag != 0:
+            raise ValueError(
+                f"{name} must be real, not the complex number {value!r}: the components of a "
+                f"quaternion are real numbers (for a complex 2×2 matrix use "
+                f"Quaternion.from_complex_matrix)"
+            )
+        value = value.real
+    return as_scalar(value, name)
+
+
 def _scalar_or_none(value):
-    if isinstance(value, (str, bytes, bool, Quaternion, MatrixBase, list, tuple)) or value is None:
+    if isinstance(value, (str, bytes, bool, Quaternion, sympy.Quaternion, MatrixBase, list, tuple)) or value is None:
         return None
+    if isinstance(value, numbers.Complex) and not isinstance(value, numbers.Real) and value.imag != 0:
+        return None  # as for components: a complex number is not a scalar of this algebra
     try:
         result = sympy.sympify(value, strict=True)
     except (sympy.SympifyError, TypeError):
@@ -673,6 +717,11 @@ def _as_vector3(v, name: str) -> list[Expr]:
         if v.shape not in ((3, 1), (1, 3)):
             raise ValueError(f"{name} must be a 3-vector, got a matrix of shape {v.shape}")
         items = list(v)
+    elif getattr(v, "ndim", 1) != 1:  # a numpy array: a row or column of 3, or a clear error
+        shape = tuple(v.shape)
+        if shape not in ((3, 1), (1, 3)):
+            raise ValueError(f"{name} must be a 3-vector, got an array of shape {shape}")
+        items = list(v.reshape(-1))
     else:
         try:
             items = list(v)

@@ -286,3 +286,85 @@ def test_conventions_doc_pins_name_existing_tests():
     pins = re.findall(r"`(?:tests/test_algebra\.py)?::(test_\w+)`", text)
     assert len(pins) >= 4
     assert all(name in globals() for name in pins), pins
+
+
+# -- regressions (review) ----------------------------------------------------------------------
+
+def test_issue_python_complex_component_is_refused():
+    """Quaternion(1j, 0, 0, 0) used to give a quaternion with the component 1.0*I, which the
+    norm, to_euler and the matrix form then mishandled; the λk are real (eq3)."""
+    for bad in (1j, np.complex128(1 + 2j), complex(0, -3)):
+        with pytest.raises(ValueError, match="component l0 must be real"):
+            Quaternion(bad, 0, 0, 0)
+    # a complex number with a zero imaginary part is the real number it is
+    assert Quaternion(np.complex128(2 + 0j), 0, 0, 0) == Quaternion(2.0, 0, 0, 0)
+    with pytest.raises(TypeError):
+        Quaternion(1, 2, 3, 4) * 1j  # not a scalar of this algebra
+
+
+def test_issue_sympy_quaternion_is_not_a_scalar():
+    """sympy.Quaternion is an Expr: Quaternion(sympy.Quaternion(...)) used to nest it as a
+    component, and q * sympy.Quaternion(...) gave a quaternion of quaternions."""
+    sq = sympy.Quaternion(1, 2, 3, 4)
+    with pytest.raises(TypeError, match="from_sympy"):
+        Quaternion(sq)
+    with pytest.raises((TypeError, ValueError)):  # ValueError: SymPy's own SympifyError
+        Quaternion(1, 2, 3, 4) * sq
+    assert Quaternion.from_sympy(sq) == Quaternion(1, 2, 3, 4)
+
+
+def test_issue_division_by_float_zero_raises():
+    """q / 0.0 used to give zoo components: SymPy's Float(0.0) == 0 is False."""
+    with pytest.raises(ZeroDivisionError):
+        Quaternion(1, 2, 3, 4) / 0.0
+    with pytest.raises(ZeroDivisionError):
+        Quaternion(1, 2, 3, 4) / np.float64(0)
+
+
+def test_issue_numpy_integer_exponent():
+    """q ** numpy.int64(2) used to be refused as not an integer."""
+    q = Quaternion(1, 2, 3, 4)
+    assert q ** np.int64(2) == q * q
+    assert q ** np.int32(-1) == q.inverse()
+    assert q ** sympy.Integer(0) == Quaternion(1)
+    with pytest.raises(TypeError, match="exponent"):
+        q ** 2.0
+
+
+def test_issue_from_components_refuses_unordered_containers():
+    """from_components({...}) used to take a dict's keys (or a set's arbitrary order) as λ0…λ3."""
+    for bad in ({0: 1, 1: 2, 2: 3, 3: 4}, {1, 2, 3, 4}):
+        with pytest.raises(TypeError, match="ordered sequence"):
+            Quaternion.from_components(bad)
+
+
+def test_issue_from_vector_numpy_row_and_column():
+    """A numpy (1, 3) row used to be read as one entry ("got 1 entries")."""
+    for v in (np.array([[1.0, 2.0, 3.0]]), np.array([[1.0], [2.0], [3.0]])):
+        assert Quaternion.from_vector(v) == Quaternion(0, 1.0, 2.0, 3.0)
+    with pytest.raises(ValueError, match=r"shape \(2, 3\)"):
+        Quaternion.from_vector(np.zeros((2, 3)))
+
+
+def test_numpy_scalars_multiply_on_either_side():
+    q = Quaternion(1, 2, 3, 4)
+    assert q * np.float64(2) == np.float64(2) * q == Quaternion(2.0, 4.0, 6.0, 8.0)
+    assert np.int64(2) * q == 2 * q
+    assert sum([q, q]) == 2 * q
+
+
+def test_equality_and_hash_follow_sympy_numbers():
+    """q == x mirrors SymPy (Integer(2) == 2, Float(2.0) != Integer(2)); equal means equal hash."""
+    assert Quaternion(2) == 2 and hash(Quaternion(2)) == hash(2)
+    assert Quaternion(0.5) == 0.5 and hash(Quaternion(0.5)) == hash(0.5)
+    assert (Quaternion(1, 2, 3, 4) == "x") is False
+    assert (Quaternion(1, 2, 3, 4) == None) is False  # noqa: E711
+
+
+def test_pickle_and_copy_round_trip():
+    import copy
+    import pickle
+
+    q = Quaternion(Rational(1, 2), sqrt(2), -3, quaternion_symbols("b")[1])
+    assert pickle.loads(pickle.dumps(q)) == q
+    assert copy.deepcopy(q) == q and hash(copy.deepcopy(q)) == hash(q)
