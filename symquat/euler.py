@@ -40,6 +40,7 @@ Conventions: ``docs/conventions.md``, section «Angle sequences».
 from __future__ import annotations
 
 import math
+import numbers
 import warnings
 
 import sympy
@@ -99,6 +100,9 @@ def parse_sequence(seq) -> tuple[tuple[int, int, int], bool]:
         raise TypeError(f"seq must be a string of three axis letters such as 'ZXZ', not {type(seq).__name__}")
     if len(seq) != 3:
         raise ValueError(f"seq {seq!r} must have exactly 3 letters from 'XYZ' (or 'xyz'), got {len(seq)}")
+    bad = [ch for ch in seq.lower() if ch not in _AXIS]
+    if bad:  # before the case test: '123' has no case at all
+        raise ValueError(f"seq {seq!r} has letters other than X, Y, Z: {''.join(bad)!r}")
     if seq.isupper():
         intrinsic = True
     elif seq.islower():
@@ -108,9 +112,6 @@ def parse_sequence(seq) -> tuple[tuple[int, int, int], bool]:
             f"seq {seq!r} mixes cases: use all upper case (turns about the turned axes, 'ZXZ') "
             f"or all lower case (turns about the fixed axes, 'zxz')"
         )
-    bad = [ch for ch in seq.lower() if ch not in _AXIS]
-    if bad:
-        raise ValueError(f"seq {seq!r} has letters other than X, Y, Z: {''.join(bad)!r}")
     axes = tuple(_AXIS[ch] for ch in seq.lower())
     if axes[0] == axes[1] or axes[1] == axes[2]:
         raise ValueError(
@@ -134,7 +135,13 @@ def _angles3(angles) -> list:
         ) from None
     if len(items) != 3:
         raise ValueError(f"angles must have exactly 3 entries, one per axis of the sequence, got {len(items)}")
-    return [as_scalar(a, f"angles[{k}]") for k, a in enumerate(items)]
+    values = [as_scalar(a, f"angles[{k}]") for k, a in enumerate(items)]
+    for k, a in enumerate(values):
+        if a.has(sympy.I) and a.is_extended_real is False:
+            raise ValueError(f"angles[{k}] must be real (an angle in radians), not {sympy.sstr(a)}")
+        if a.is_number and a.is_finite is False:
+            raise ValueError(f"angles[{k}] must be finite, not {sympy.sstr(a)}")
+    return values
 
 
 def axis_quaternion(axis: int, angle) -> Quaternion:
@@ -289,7 +296,13 @@ def to_euler(q, seq: str, *, gimbal_tol: float = 1e-7):
         for :func:`from_euler`.
     gimbal_tol : float
         Float input only: a middle angle within ``gimbal_tol`` radians of a lock value counts as
-        gimbal lock.
+        gimbal lock; 0 ≤ ``gimbal_tol`` < π/2.
+
+    Raises
+    ------
+    ValueError
+        For the zero quaternion, for a component that is infinite or provably not real
+        (``I``), for a bad ``seq`` or ``gimbal_tol``.  A NaN component gives NaN angles.
 
     Returns
     -------
@@ -353,8 +366,26 @@ def to_euler(q, seq: str, *, gimbal_tol: float = 1e-7):
     if not isinstance(q, Quaternion):
         q = Quaternion.from_components(q)
     axes, intrinsic = parse_sequence(seq)
+    if isinstance(gimbal_tol, bool) or not isinstance(gimbal_tol, numbers.Real):
+        raise TypeError(f"gimbal_tol must be a real number of radians, not {gimbal_tol!r}")
+    if not 0 <= gimbal_tol < math.pi / 2:
+        raise ValueError(f"gimbal_tol must be in [0, π/2) radians, not {gimbal_tol!r}")
+    for k, c in enumerate(q):
+        if c.has(sympy.I) and c.is_extended_real is False:
+            raise ValueError(f"q must have real components, but λ{k} = {sympy.sstr(c)}")
+        if c.is_number and c.is_finite is False:
+            raise ValueError(f"q must have finite components, but λ{k} = {sympy.sstr(c)}")
     if all(_is_exact_zero(c) for c in q):
         raise ValueError("q must not be the zero quaternion: it is no rotation")
+    numeric = all(c.is_number for c in q) and any(c.has(Float) for c in q)
+    if numeric:
+        # only the direction matters: scale to max |λk| = 1, so that the products of components
+        # below neither overflow (1e300) nor underflow (1e-200) — NaN passes through
+        floats = [float(c) for c in q]
+        scale = max(abs(x) for x in floats)
+        if scale > 0:
+            floats = [x / scale for x in floats]
+        q = Quaternion(*floats)
     # fixed-axes form Λ = Λ_k(γ)∘Λ_j(β)∘Λ_i(α)
     i, j, k = axes if not intrinsic else axes[::-1]
     symmetric = i == k
@@ -371,9 +402,8 @@ def to_euler(q, seq: str, *, gimbal_tol: float = 1e-7):
     # the middle angle where the symmetric form's β' is 0 and π
     locks = ("0", "π") if symmetric else ("−π/2", "π/2")
 
-    numeric = all(c.is_number for c in q) and any(c.has(Float) for c in q)
     if numeric:
-        values = (complex(v).real for v in (l0, li, lj, lm))
+        values = (float(v) for v in (l0, li, lj, lm))
         alpha, beta, gamma = _angles_float(*values, gimbal_tol, third_is_gamma=not intrinsic, locks=locks)
         if not symmetric:
             beta -= math.pi / 2

@@ -301,3 +301,68 @@ def test_to_euler_named_cases(q, seq, expected):
     with warnings.catch_warnings():
         warnings.simplefilter("error")
         assert to_euler(q, seq) == pytest.approx(expected, abs=1e-12)
+
+
+# -- regressions (review) ----------------------------------------------------------------------
+
+@pytest.mark.parametrize("scale", [1e300, 1e-200, 1e-300])
+def test_issue_to_euler_extreme_scales(scale):
+    """to_euler of a float quaternion with huge components gave NaN (overflow of the products),
+    with tiny ones (0, 0, 0) (underflow); only the direction of q matters."""
+    q = Quaternion(scale, scale, 0.0, 0.0)  # a quarter turn about x
+    assert to_euler(q, "XYZ") == pytest.approx((math.pi / 2, 0.0, 0.0), abs=1e-15)
+    q = Quaternion(*(scale * c for c in (0.3, -0.5, 0.7, 0.4)))
+    expected = to_euler(Quaternion(0.3, -0.5, 0.7, 0.4), "zxz")
+    assert to_euler(q, "zxz") == pytest.approx(expected, abs=1e-14)
+
+
+def test_issue_to_euler_refuses_infinite_and_complex_components():
+    """float('inf') becomes SymPy's oo, which used to take the exact path and return
+    (0, -pi/2, 0); a component with I used to be silently replaced by its real part."""
+    with pytest.raises(ValueError, match="finite"):
+        to_euler(Quaternion(float("inf"), 0, 0, 0), "XYZ")
+    with pytest.raises(ValueError, match="real"):
+        to_euler(Quaternion(sympy.I, 0.5, 0, 0), "XYZ")
+
+
+def test_issue_from_euler_refuses_complex_and_infinite_angles():
+    """A complex angle gave a quaternion with complex components; an infinite one gave
+    AccumBounds(-1, 1) components."""
+    with pytest.raises(ValueError, match=r"angles\[0\] must be real"):
+        from_euler([1j, 0, 0], "ZXZ")
+    with pytest.raises(ValueError, match=r"angles\[2\] must be finite"):
+        from_euler([0, 0, float("inf")], "ZXZ")
+
+
+def test_issue_gimbal_tol_is_validated():
+    """gimbal_tol='x' used to fail with an unrelated comparison error, a negative one passed."""
+    q = Quaternion(1.0, 0.0, 0.0, 0.0)
+    with pytest.raises(TypeError, match="gimbal_tol"):
+        to_euler(q, "XYZ", gimbal_tol="x")
+    with pytest.raises(ValueError, match="gimbal_tol"):
+        to_euler(q, "XYZ", gimbal_tol=-1e-7)
+
+
+def test_issue_sequence_without_case_names_its_letters():
+    """'123' used to be reported as mixing cases."""
+    with pytest.raises(ValueError, match="letters other than X, Y, Z"):
+        parse_sequence("123")
+
+
+@pytest.mark.parametrize("seq", ALL)
+@pytest.mark.parametrize("offset", [1e-9, -1e-9])
+def test_to_euler_just_off_lock_matches_scipy_rotation(seq, offset):
+    """θ = lock ± 1e-9 (inside gimbal_tol): the angles still give the rotation, to 1e-8."""
+    lock = (0.0 if offset > 0 else math.pi) if seq[0].lower() == seq[2].lower() else math.copysign(math.pi / 2, -offset)
+    angles = [0.7, lock + offset, -0.4]
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", GimbalLockWarning)
+        back = to_euler(from_euler(angles, seq), seq)
+    ref = Rotation.from_euler(seq, angles).as_matrix()
+    assert np.abs(Rotation.from_euler(seq, back).as_matrix() - ref).max() < 1e-8
+
+
+def test_numpy_arrays_and_scalars_as_input():
+    q = from_euler(np.array([0.1, 0.2, 0.3]), "ZXZ")
+    assert to_euler(np.array(list(map(float, q))), "ZXZ") == pytest.approx((0.1, 0.2, 0.3), abs=1e-12)
+    assert to_euler(-2.5 * q, "ZXZ") == pytest.approx((0.1, 0.2, 0.3), abs=1e-12)
