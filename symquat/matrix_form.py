@@ -100,6 +100,10 @@ def to_complex_matrix(q) -> Matrix:
     """
     if not isinstance(q, Quaternion):
         raise TypeError(f"q must be a Quaternion, not {type(q).__name__}")
+    for k, c in enumerate(q):
+        # a complex λk would mix into the other entries: the matrix would not be [[a, −b̄], [b, ā]]
+        if c.has(I) and c.is_extended_real is False:
+            raise ValueError(f"q must have real components, but λ{k} = {sympy.sstr(c)}")
     total = sympy.zeros(2, 2)
     for c, M in zip(q, BASIS_MATRICES):
         if c != 0:
@@ -133,6 +137,8 @@ def _as_matrix2(M) -> Matrix:
         raise TypeError("M must be a 2×2 matrix, not a Quaternion (use q.to_complex_matrix())")
     if not isinstance(M, MatrixBase):
         if hasattr(M, "tolist"):  # numpy arrays
+            if getattr(M, "shape", (2, 2)) != (2, 2):
+                raise ValueError(f"M must be a 2×2 matrix, got an array of shape {tuple(M.shape)}")
             M = M.tolist()
         try:
             rows = [list(r) for r in M]
@@ -153,7 +159,8 @@ def _vanishes(expr, scale) -> bool:
     if expr.is_number:
         value = complex(sympy.N(expr))
         # float input: allow the rounding of the floats themselves
-        return abs(value) <= 1e-12 * max(1.0, float(scale)) and expr.has(sympy.Float)
+        # relative to the largest entry: 1e-20·(1, 2) is no more a quaternion than (1, 2)
+        return abs(value) <= 1e-12 * float(scale) and expr.has(sympy.Float)
     return False
 
 
@@ -181,15 +188,18 @@ def from_complex_matrix(M) -> Quaternion:
     """
     M = _as_matrix2(M)
     a, b = M[0, 0], M[1, 0]
-    scale = max((abs(complex(x)) for x in M if x.is_number), default=1.0)
+    scale = max((abs(complex(x)) for x in M if x.is_number), default=0.0)
     checks = (
         ("M[1,1] - conj(M[0,0])", M[1, 1] - conjugate(a)),
         ("M[0,1] + conj(M[1,0])", M[0, 1] + conjugate(b)),
     )
     for name, r in checks:
         if not _vanishes(r, scale):
+            hint = ""
+            if any(s.is_real is not True for s in r.free_symbols):
+                hint = " (declare the symbols real=True if the entries are built from real components)"
             raise ValueError(
                 "M is not the matrix of a quaternion: it must be [[a, -conj(b)], [b, conj(a)]], "
-                f"but {name} = {sympy.sstr(sympy.expand(r))}"
+                f"but {name} = {sympy.sstr(sympy.expand(r))}{hint}"
             )
     return Quaternion(re(a), im(b), re(b), im(a))

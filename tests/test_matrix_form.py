@@ -209,3 +209,35 @@ def test_quaternion_methods_delegate():
 def test_to_complex_matrix_refuses_non_quaternions():
     with pytest.raises(TypeError, match="must be a Quaternion"):
         to_complex_matrix([1, 2, 3, 4])
+
+
+# -- regressions (review) ----------------------------------------------------------------------
+
+def test_issue_from_complex_matrix_tolerance_is_relative():
+    """diag(1e-20, 2e-20) used to pass as a quaternion: the float tolerance was absolute
+    (1e-12) for small matrices."""
+    with pytest.raises(ValueError, match="not the matrix of a quaternion"):
+        from_complex_matrix(np.array([[1e-20, 0.0], [0.0, 2e-20]]))
+    # …while the rounding of large entries is still tolerated
+    q = from_complex_matrix(np.array([[1e20 + 4e20j, -3e20 + 2e20j], [3e20 + 2e20j, 1e20 - 4e20j + 1e5]]))
+    assert [float(c) for c in q] == [1e20, 2e20, 3e20, 4e20]
+
+
+def test_issue_from_complex_matrix_numpy_shape_is_named():
+    """A numpy array of shape (4,) used to be reported as "not list"."""
+    with pytest.raises(ValueError, match=r"shape \(4,\)"):
+        from_complex_matrix(np.zeros(4))
+    with pytest.raises(ValueError, match=r"shape \(2, 2, 2\)"):
+        from_complex_matrix(np.zeros((2, 2, 2)))
+
+
+def test_issue_complex_components_are_refused_by_the_matrix_form():
+    """Quaternion(I, 0, 0, 0) gave the matrix diag(I, I), which is no quaternion matrix."""
+    with pytest.raises(ValueError, match="real components"):
+        to_complex_matrix(Quaternion(I, 0, 0, 0))
+
+
+def test_non_real_symbols_get_a_hint():
+    a, b, c, d = sympy.symbols("a b c d")  # not real=True: conj(a) != a for SymPy
+    with pytest.raises(ValueError, match="real=True"):
+        from_complex_matrix(to_complex_matrix(Quaternion(a, b, c, d)))
