@@ -79,3 +79,43 @@ def test_zxz_rewrite_equals_the_product_it_rewrites():
 def test_elementary_turn_fixes_its_axis(id, axis):
     turned = derive(id).steps[2][1]
     assert turned[axis - 1] == Quaternion.basis(axis)
+
+
+def test_issue_a_wrong_elementary_turn_is_not_blamed_on_the_lecture(monkeypatch):
+    """eq31–eq33 only displayed q∘iₖ∘q̄: a broken axis_quaternion (full instead of half angles)
+    made the correct printed forms errata.  The derivation now proves the turn against Rodrigues'
+    formula, so the library's bug is `failed`."""
+    import symquat.derivations.angles as angles_derivations
+    from symquat.derivations import derive
+
+    def full_angle(axis, angle):
+        comps = [cos(angle), 0, 0, 0]
+        comps[axis] = sin(angle)
+        return Quaternion(*comps)
+
+    monkeypatch.setattr(angles_derivations, "axis_quaternion", full_angle)
+    derive.cache_clear()
+    try:
+        assert check("eq31").status == "failed"
+    finally:
+        derive.cache_clear()
+
+
+def test_issue_a_wrong_zxz_rewrite_is_not_blamed_on_the_lecture(monkeypatch):
+    """zxz-explicit took from_euler's sums and differences of half angles on trust: a sign slip
+    there made the correct printed form an erratum.  The rewrite is now proved equal to
+    Λψ∘Λθ∘Λφ inside the derivation, so the slip is `failed`."""
+    import symquat.derivations.angles as angles_derivations
+
+    real = angles_derivations.from_euler
+
+    def slipped(angles, seq):  # ψ and φ exchanged: the rewrite of another product
+        a, b, c = angles
+        return real([c, b, a], seq)
+
+    monkeypatch.setattr(angles_derivations, "from_euler", slipped)
+    derive.cache_clear()
+    try:
+        assert check("zxz-explicit").status == "failed"
+    finally:
+        derive.cache_clear()

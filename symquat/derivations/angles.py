@@ -9,9 +9,10 @@ of half angles (:func:`symquat.euler.from_euler`).
 """
 
 import sympy
-from sympy import cos, sin
+from sympy import Matrix, cos, sin
 from sympy.simplify.fu import TR8
 
+from symquat import checks
 from symquat.algebra import Quaternion, i1, i2, i3
 from symquat.derivations import derivation
 from symquat.euler import axis_quaternion, euler_product, from_euler
@@ -51,6 +52,12 @@ def _pythagoras(expr, angles):
     return sympy.expand(remainder.xreplace(back))
 
 
+def _rodrigues(e: Matrix, angle, v: Matrix) -> Matrix:
+    """v turned about the unit axis e by ``angle`` (right hand), without quaternions:
+    v cos α + (e × v) sin α + e (e·v)(1 − cos α)."""
+    return v * cos(angle) + e.cross(v) * sin(angle) + e * e.dot(v) * (1 - cos(angle))
+
+
 def _elementary(d, axis: int, angle, name: str, axis_tex: str):
     unit = Quaternion.basis(axis)
     d.step(f"the axis {axis_tex} is the unit i{axis} of the basis being turned", unit)
@@ -58,10 +65,17 @@ def _elementary(d, axis: int, angle, name: str, axis_tex: str):
         f"the turn by {name} about it, in trigonometric form: cos({name}/2) + {axis_tex} sin({name}/2)",
         axis_quaternion(axis, angle),
     )
-    d.step(
+    turned = d.step(
         f"check: it turns the basis i1, i2, i3 about {axis_tex} by {name} (q∘i∘q̄, double-angle formulas)",
         tuple(_turn(q, u) for u in (i1, i2, i3)),
     )
+    # the check is made, not only shown: each q∘iₖ∘q̄ against the turn of the ort iₖ by
+    # Rodrigues' formula (no quaternion in it), so a wrong trigonometric form cannot pass
+    e = unit.vector
+    for k, image in enumerate(turned, start=1):
+        expected = Quaternion.from_vector(_rodrigues(e, angle, Quaternion.basis(k).vector))
+        if not checks.is_zero(checks.residual(image, expected), "trig"):
+            raise AssertionError(f"cos({name}/2) + {axis_tex} sin({name}/2) does not turn i{k} by {name}")
     d.step(f"Λ_{name}", q)
 
 
@@ -117,10 +131,16 @@ def zxz_explicit(d):
         "e_x∘Λφ = Λ_{−φ}∘e_x, since i1 and i3 anticommute",
         (i1 * axis_quaternion(3, phi), axis_quaternion(3, -phi) * i1),
     )
+    product = euler_product(ANGLES, "ZXZ")
+    closed = from_euler(ANGLES, "ZXZ")
+    # the rewrite is proved here, not assumed: the closed form of from_euler must be the
+    # product of the three turns (trig identities in the half angles)
+    if not checks.is_zero(checks.residual(closed, product), "trig"):
+        raise AssertionError("the sums and differences of half angles are not Λψ∘Λθ∘Λφ")
     d.step(
         "so Λ = cos(θ/2) Λψ∘Λφ + sin(θ/2) Λψ∘Λ_{−φ}∘e_x, and turns about one axis add: "
         "Λ = cos(θ/2) Λ_{ψ+φ} + sin(θ/2) Λ_{ψ−φ}∘e_x",
-        from_euler(ANGLES, "ZXZ"),
+        closed,
     )
 
 
