@@ -1,4 +1,4 @@
-"""The ``symquat`` command: ``symquat verify`` and ``symquat codegen``.
+"""The ``symquat`` command (also ``python -m symquat``): ``symquat verify`` and ``symquat codegen``.
 
 Misuse gets one line on stderr and exit status 2, never a traceback.
 """
@@ -50,7 +50,7 @@ def _verify(args) -> int:
         unknown = [i for i in args.id if i not in IDS]
         if unknown:
             raise UsageError(f"unknown formula ID {unknown[0]!r} (see EQUATIONS.md; e.g. eq9, rules, cayley-klein)")
-        ids = args.id
+        ids = list(dict.fromkeys(args.id))  # each ID once, in the order given
     start = time.perf_counter()
     results = verify_all(ids)
     total = time.perf_counter() - start

@@ -77,3 +77,20 @@ def test_the_command_runs_as_a_module_without_a_traceback():
                           capture_output=True, text=True, cwd=ROOT, timeout=60)
     assert proc.returncode == 2
     assert proc.stderr.strip().splitlines() == ["symquat: error: unknown formula ID 'nope' (see EQUATIONS.md; e.g. eq9, rules, cayley-klein)"]
+
+
+def test_issue_python_dash_m_symquat():
+    """`python -m symquat` used to fail: the package had no __main__."""
+    proc = subprocess.run([sys.executable, "-m", "symquat", "verify", "--id", "eq11"],
+                          capture_output=True, text=True, cwd=ROOT, timeout=60)
+    assert proc.returncode == 0, proc.stderr
+    assert proc.stdout.splitlines()[1].split()[:2] == ["eq11", "verified"]
+    proc = subprocess.run([sys.executable, "-m", "symquat"], capture_output=True, text=True, cwd=ROOT, timeout=60)
+    assert proc.returncode == 2 and len(proc.stderr.strip().splitlines()) == 1
+
+
+def test_issue_repeated_id_is_checked_once(capsys):
+    """`--id eq9 --id eq9` used to check and list eq9 twice."""
+    code, out, err = _run(capsys, "verify", "--json", "--id", "eq9", "--id", "rules", "--id", "eq9")
+    assert code == 0
+    assert [r["id"] for r in json.loads(out)] == ["eq9", "rules"]
