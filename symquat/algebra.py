@@ -218,7 +218,7 @@ class Quaternion:
         Quaternion(1, 0, 0, 2)
         """
         vec = _as_vector3(vector, "vector")
-        return cls(as_scalar(scalar, "scalar"), *vec)
+        return cls(_real_component(scalar, "scalar"), *vec)
 
     @classmethod
     def basis(cls, k: int) -> Quaternion:
@@ -731,7 +731,7 @@ def _as_vector3(v, name: str) -> list[Expr]:
             ) from None
     if len(items) != 3:
         raise ValueError(f"{name} must be a 3-vector, got {len(items)} entries")
-    return [as_scalar(x, f"{name}[{k}]") for k, x in enumerate(items)]
+    return [_real_component(x, f"{name}[{k}]") for k, x in enumerate(items)]
 
 
 def _numerically_nonzero(exprs: Iterable[Expr], trials: int = 3, seed: int = 20251014) -> bool:

@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import os
 import sys
 import time
 
@@ -97,6 +98,12 @@ def main(argv=None) -> int:
     except UsageError as exc:
         print(f"symquat: error: {exc}", file=sys.stderr)
         return 2
+    except BrokenPipeError:  # `symquat verify | head`: the reader left; stop quietly, as cat does
+        try:
+            os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())  # no error at exit
+        except (OSError, ValueError):
+            pass
+        return 141  # 128 + SIGPIPE, what a shell reports for a program killed by the signal
     except OSError as exc:  # e.g. an --out folder that cannot be written
         print(f"symquat: error: {exc}", file=sys.stderr)
         return 2

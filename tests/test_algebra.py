@@ -300,6 +300,10 @@ def test_issue_python_complex_component_is_refused():
     assert Quaternion(np.complex128(2 + 0j), 0, 0, 0) == Quaternion(2.0, 0, 0, 0)
     with pytest.raises(TypeError):
         Quaternion(1, 2, 3, 4) * 1j  # not a scalar of this algebra
+    with pytest.raises(ValueError, match=r"v\[1\] must be real"):
+        Quaternion.from_vector([0, 1j, 0])
+    with pytest.raises(ValueError, match="scalar must be real"):
+        Quaternion.from_scalar_vector(1j, [0, 0, 0])
 
 
 def test_issue_sympy_quaternion_is_not_a_scalar():

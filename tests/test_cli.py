@@ -94,3 +94,15 @@ def test_issue_repeated_id_is_checked_once(capsys):
     code, out, err = _run(capsys, "verify", "--json", "--id", "eq9", "--id", "rules", "--id", "eq9")
     assert code == 0
     assert [r["id"] for r in json.loads(out)] == ["eq9", "rules"]
+
+
+def test_issue_broken_pipe_is_quiet():
+    """`symquat verify --json | head -c 5` used to print "symquat: error: [Errno 32] Broken pipe"
+    and exit 2, as for a real error."""
+    proc = subprocess.Popen([sys.executable, "-m", "symquat", "verify", "--json"],
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, cwd=ROOT)
+    proc.stdout.read(5)
+    proc.stdout.close()  # the reader leaves early
+    err = proc.stderr.read().decode()
+    assert proc.wait(timeout=60) in (0, 141)  # 0 if everything fitted in the pipe's buffer
+    assert err == ""
