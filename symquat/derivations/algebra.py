@@ -227,9 +227,20 @@ def noncommutative(d):
 
 @derivation("eq11")
 def eq11(d):
-    """The conjugate flips the vector part."""
+    """The conjugate, from the product alone: −½(Λ + i1∘Λ∘i1 + i2∘Λ∘i2 + i3∘Λ∘i3).
+
+    Not from ``Quaternion.conjugate`` (that is eq11 typed in): iₖ∘Λ∘iₖ keeps −λ0 and the
+    component along iₖ and flips the other two, so the sum leaves −2λ0 + 2λ.
+    """
     d.step("Λ", L)
-    d.step("Λ̄: the components of the vector part change sign", L.conjugate())
+    sandwiches = d.step("iₖ∘Λ∘iₖ for k = 1, 2, 3, from the table", tuple(u * L * u for u in (i1, i2, i3)))
+    d.step("Λ + i1∘Λ∘i1 + i2∘Λ∘i2 + i3∘Λ∘i3: the scalar parts add to −2λ0, the vector parts to 2λ",
+           sum(sandwiches, L).expand())
+    conjugate = (-sympy.Rational(1, 2) * sum(sandwiches, L)).expand()
+    if not (conjugate - L.conjugate()).is_zero():  # a broken table, or a broken conjugate()
+        raise AssertionError("the product does not give Quaternion.conjugate")
+    d.step("Λ̄ = −½(Λ + i1∘Λ∘i1 + i2∘Λ∘i2 + i3∘Λ∘i3): the scalar part stays, the vector part changes sign",
+           conjugate)
 
 
 @derivation("eq12")
