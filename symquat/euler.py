@@ -155,7 +155,10 @@ def axis_quaternion(axis: int, angle) -> Quaternion:
     -----
     The trigonometric form (eq28) with the unit axis :math:`\mathbf{e} = i_a`; eq31–eq33.
     """
-    if isinstance(axis, bool) or axis not in (1, 2, 3):
+    if isinstance(axis, bool) or not hasattr(axis, "__index__"):  # 3.0 is no axis number
+        raise TypeError(f"axis must be the integer 1, 2 or 3 (x, y, z), not {axis!r}")
+    axis = axis.__index__()
+    if axis not in (1, 2, 3):
         raise ValueError(f"axis must be 1, 2 or 3 (x, y, z), not {axis!r}")
     angle = as_scalar(angle, "angle")
     half = angle / 2

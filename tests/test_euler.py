@@ -366,3 +366,13 @@ def test_numpy_arrays_and_scalars_as_input():
     q = from_euler(np.array([0.1, 0.2, 0.3]), "ZXZ")
     assert to_euler(np.array(list(map(float, q))), "ZXZ") == pytest.approx((0.1, 0.2, 0.3), abs=1e-12)
     assert to_euler(-2.5 * q, "ZXZ") == pytest.approx((0.1, 0.2, 0.3), abs=1e-12)
+
+
+def test_issue_axis_quaternion_float_axis():
+    """axis_quaternion(3.0, ψ) used to pass the axis test (3.0 in (1, 2, 3)) and then fail with
+    "list indices must be integers"."""
+    with pytest.raises(TypeError, match="axis must be the integer"):
+        axis_quaternion(3.0, psi)
+    with pytest.raises(ValueError, match="axis must be 1, 2 or 3"):
+        axis_quaternion(0, psi)
+    assert axis_quaternion(np.int64(3), psi) == axis_quaternion(3, psi)
