@@ -48,3 +48,12 @@ def test_cayley_klein_needs_unit_norm():
     d_free = type(d)(d.id, list(d.steps), [])
     status, _ = _decide(form, d_free, "expand")
     assert status == "erratum"
+
+
+def test_issue_realness_of_the_components_is_an_explicit_assumption():
+    """matrix-conjugate and cayley-klein use conj(λk) = λk (the Hermitian conjugate) but listed
+    no assumption (cayley-klein only |Λ| = 1): the realness was hidden in the symbols."""
+    from symquat.catalog import check
+
+    assert check("matrix-conjugate").assumptions == ["λ0, …, λ3 real"]
+    assert check("cayley-klein").assumptions == ["λ0, …, λ3 real", "|Λ| = 1"]

@@ -8,7 +8,7 @@ plane pair: X = z1 + i2∘z2, with z1, z2 in span(i0, i3) ≅ ℂ (i3 ↦ i) act
 import sympy
 
 from symquat.algebra import Quaternion
-from symquat.derivations import derivation, unit_norm
+from symquat.derivations import Assumption, derivation, unit_norm
 from symquat.matrix_form import (
     BASIS_MATRICES,
     cayley_klein,
@@ -48,9 +48,16 @@ def matrix_product(d):
     d.step("its matrix", to_complex_matrix(A * B))
 
 
+def _real_components():
+    # the Hermitian conjugate conjugates the entries: λk = conj(λk) is used (the symbols of Λ
+    # are declared real, so SymPy applies it silently; stated here so that the reader sees it)
+    return Assumption("λ0, …, λ3 real", r"\lambda_0, \dots, \lambda_3 \in \mathbb{R}")
+
+
 @derivation("matrix-conjugate")
 def matrix_conjugate(d):
     """The matrix of the conjugate quaternion."""
+    d.assume(_real_components())
     d.step("Λ̄ = λ0 − λ (eq11)", L.conjugate())
     d.step("its matrix", to_complex_matrix(L.conjugate()))
 
@@ -65,6 +72,7 @@ def matrix_det(d):
 @derivation("cayley-klein")
 def cayley_klein_(d):
     """The matrix of a unit quaternion and its Cayley–Klein parameters."""
+    d.assume(_real_components())
     d.assume(unit_norm(L))
     M = d.step("the matrix of Λ", to_complex_matrix(L))
     d.step("(a, b): its first column", cayley_klein(L))
