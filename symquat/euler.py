@@ -380,7 +380,8 @@ def to_euler(q, seq: str, *, gimbal_tol: float = 1e-7):
             raise ValueError(f"q must have finite components, but λ{k} = {sympy.sstr(c)}")
     if all(_is_exact_zero(c) for c in q):
         raise ValueError("q must not be the zero quaternion: it is no rotation")
-    numeric = all(c.is_number for c in q) and any(c.has(Float) for c in q)
+    # float input: some Float, or a NaN (float('nan') becomes SymPy's nan, which is no Float)
+    numeric = all(c.is_number for c in q) and any(c.has(Float, sympy.nan) for c in q)
     if numeric:
         # only the direction matters: scale to max |λk| = 1, so that the products of components
         # below neither overflow (1e300) nor underflow (1e-200) — NaN passes through

@@ -376,3 +376,12 @@ def test_issue_axis_quaternion_float_axis():
     with pytest.raises(ValueError, match="axis must be 1, 2 or 3"):
         axis_quaternion(0, psi)
     assert axis_quaternion(np.int64(3), psi) == axis_quaternion(3, psi)
+
+
+def test_issue_nan_with_integer_components():
+    """Quaternion(nan, 0, 0, 1) took the exact path (float('nan') is SymPy's nan, no Float) and
+    failed with "Invalid NaN comparison"; it gives NaN angles like the all-float case."""
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        for seq in ("ZXZ", "xyz"):
+            assert all(math.isnan(a) for a in to_euler(Quaternion(float("nan"), 0, 0, 1), seq))
