@@ -107,7 +107,7 @@ def to_complex_matrix(q) -> Matrix:
     total = sympy.zeros(2, 2)
     for c, M in zip(q, BASIS_MATRICES):
         if c != 0:
-            total += c * M
+            total += M * c  # not c * M: nan * Matrix is nan, a scalar
     return total.applyfunc(sympy.expand)
 
 

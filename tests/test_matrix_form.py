@@ -241,3 +241,10 @@ def test_non_real_symbols_get_a_hint():
     a, b, c, d = sympy.symbols("a b c d")  # not real=True: conj(a) != a for SymPy
     with pytest.raises(ValueError, match="real=True"):
         from_complex_matrix(to_complex_matrix(Quaternion(a, b, c, d)))
+
+
+def test_issue_to_complex_matrix_of_nan():
+    """to_complex_matrix(Quaternion(nan, 0, 0, 0)) failed with a TypeError: SymPy's nan * Matrix
+    is the scalar nan."""
+    M = to_complex_matrix(Quaternion(float("nan"), 0, 0, 0))
+    assert M.shape == (2, 2) and M[0, 0] is sympy.nan and M[1, 0] == 0
