@@ -1,6 +1,7 @@
 """The transcriptions of «Четырёхмерный вектор» … «Свойства» stand apart from the derivations."""
 
 import ast
+import os
 from pathlib import Path
 
 import pytest
@@ -53,3 +54,43 @@ def test_eq9_has_the_five_printed_lines():
 
 def test_noncommutative_is_an_inequality():
     assert printed_form("noncommutative").relation == "!="
+
+
+# -- the displayed LaTeX is the lecture's (review) ----------------------------------------------
+
+LECTURE = Path(os.environ.get("SYMQUAT_LECTURE", "/work/shared/lecture/quaternions-lecture.ru.txt"))
+# members whose LaTeX is a deliberate restructuring of a printed line, said so in the module:
+# eq9's sixteen-term line is split at its underbrace (the six terms, and the brace as λ × b)
+RESTRUCTURED = {("eq9", 2), ("eq9", 3)}
+
+
+def _normal_tex(s: str) -> str:
+    """LaTeX reduced to what a reader sees: no fonts, spacing, alignment, braces or punctuation."""
+    import re
+
+    s = s.replace("\\\\", " ")
+    for env in (r"\begin{aligned}", r"\end{aligned}", r"\left\{", r"\right."):
+        s = s.replace(env, "")
+    for _ in range(2):
+        s = re.sub(r"\\(mathbf|boldsymbol|mathsf|text|overline|bar)\{([^{}]*)\}", r"\2", s)
+    s = re.sub(r"\\(quad|,|;|\ |left|right|displaystyle)", "", s)
+    s = re.sub(r"[\s{}&$.,]", "", s)
+    return re.sub(r"\++", "+", s)
+
+
+@pytest.mark.skipif(not LECTURE.exists(), reason="the lecture text is not in this checkout")
+@pytest.mark.parametrize("part", ["algebra", "angles", "matrix_form"])
+def test_displayed_latex_is_the_lectures(part):
+    """Every Written member's LaTeX (what `printed` shows) occurs in the lecture text: the value
+    is checked by the catalog, the LaTeX beside it only by this test."""
+    from symquat.lecture import INDEX, Written
+
+    lecture = _normal_tex(LECTURE.read_text(encoding="utf-8"))
+    missing = []
+    for id in [i for i, row in INDEX.items() if row.part == part]:
+        form = printed_form(id)
+        for k, member in enumerate(getattr(form, "members", ())):
+            for w in member if isinstance(member, tuple) else (member,):
+                if isinstance(w, Written) and (id, k) not in RESTRUCTURED and _normal_tex(w.tex) not in lecture:
+                    missing.append((id, k, w.tex))
+    assert not missing
