@@ -119,3 +119,20 @@ def test_issue_a_wrong_zxz_rewrite_is_not_blamed_on_the_lecture(monkeypatch):
         assert check("zxz-explicit").status == "failed"
     finally:
         derive.cache_clear()
+
+
+def test_issue_xyz_explicit_does_not_rest_on_from_euler(monkeypatch):
+    """xyz-explicit's result used to be from_euler(…, "XYZ"), i.e. the direct-order rule that
+    eq34 proves for Z-X-Z only; it is now the turns composed in the fixed basis with carried
+    axes, so a from_euler in the wrong order is `failed`, not an erratum of the lecture."""
+    import symquat.derivations.angles as angles_derivations
+
+    real = angles_derivations.from_euler
+    monkeypatch.setattr(angles_derivations, "from_euler", lambda angles, seq: real(angles, seq.lower()))
+    derive.cache_clear()
+    try:
+        assert check("xyz-explicit").status == "failed"
+    finally:
+        monkeypatch.undo()
+        derive.cache_clear()
+    assert derive("xyz-explicit").result == real(ANGLES, "XYZ")

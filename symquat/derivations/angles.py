@@ -144,6 +144,17 @@ def zxz_explicit(d):
     )
 
 
+def _fixed_basis_composition(axes, angles) -> Quaternion:
+    """Three turns about the axes of the turned bases, composed in the fixed basis as in eq34:
+    each axis carried along by the turns before it, the later turn on the left (active view),
+    reduced with sin² + cos² = 1 of each half angle."""
+    P = Quaternion(1)
+    for a, t in zip(axes, angles):
+        axis = P * Quaternion.basis(a) * P.conjugate()  # the turned basis's axis, in the fixed one
+        P = ((cos(t / 2) + sin(t / 2) * axis) * P).applyfunc(lambda c: _pythagoras(c, ANGLES))
+    return P
+
+
 @derivation("xyz-explicit")
 def xyz_explicit(d):
     """Λψ∘Λθ∘Λφ for X-Y-Z: ψ about x, θ about the turned y, φ about the twice-turned z."""
@@ -151,4 +162,14 @@ def xyz_explicit(d):
         "Λψ, Λθ, Λφ in their own bases: about x, the turned y, the twice-turned z",
         tuple(axis_quaternion(a, t) for a, t in zip((1, 2, 3), ANGLES)),
     )
-    d.step("Λ = Λψ∘Λθ∘Λφ (eq34), from the table", from_euler(ANGLES, "XYZ"))
+    direct = d.step("Λ = Λψ∘Λθ∘Λφ (eq34), from the table", from_euler(ANGLES, "XYZ"))
+    # eq34 proves the direct-order rule for Z-X-Z only: for X-Y-Z the turns are composed in the
+    # fixed basis again, so that the result does not rest on that rule (nor on from_euler)
+    composed = _fixed_basis_composition((1, 2, 3), ANGLES)
+    if not checks.is_zero(checks.residual(composed, direct), "expand"):
+        raise AssertionError("the turns composed in the fixed basis are not Λψ∘Λθ∘Λφ")
+    d.step(
+        "the same turns composed in the fixed basis, each axis carried along by the turns before "
+        "it (as in eq34), with sin² + cos² = 1: the same quaternion (the result)",
+        composed,
+    )
