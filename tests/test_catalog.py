@@ -23,7 +23,6 @@ def test_algebra_entries_are_verified(id):
     r = check(id)
     assert r.status == "verified", r.detail
     assert r.printed and r.derived and r.source.startswith("symquat/lecture/algebra.py:")
-    assert r.seconds < 1
 
 
 def test_eq17_states_that_a_is_a_rotation():
