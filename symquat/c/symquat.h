@@ -3,6 +3,9 @@
  * (run in the repository root; tests/test_codegen.py fails when this file is stale)
  *
  * Declarations; the definitions are in symquat.c.
+ * The _n functions' arrays must not overlap (their definitions take restrict pointers;
+ * the header omits restrict so that C++ can include it); the one-element functions
+ * read all their inputs before they write, so out may be an input.
  * Conventions (docs/conventions.md): quaternions scalar first (l0, l1, l2, l3), Hamilton's
  * product (i1 i2 = i3), rotation v' = q v q* (active view), v' = A v with A row-major.
  * Euler angles: symquat_euler_<seq>_to_quat turns about the axes of the turned bases (the

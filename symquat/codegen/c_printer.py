@@ -54,7 +54,7 @@ def _banner(what: str) -> str:
         f" * Regenerate with:  {REGENERATE}\n"
         f" * (run in the repository root; tests/test_codegen.py fails when this file is stale)\n"
         f" *\n"
-        f" * {what}\n"
+        f" * {what.replace(chr(10), chr(10) + ' * ')}\n"
         f" * Conventions (docs/conventions.md): quaternions scalar first (l0, l1, l2, l3), Hamilton's\n"
         f" * product (i1 i2 = i3), rotation v' = q v q* (active view), v' = A v with A row-major.\n"
         f" * Euler angles: symquat_euler_<seq>_to_quat turns about the axes of the turned bases (the\n"
@@ -101,7 +101,10 @@ def _prototypes(fn) -> list[str]:
 
 def header_text() -> str:
     """The text of ``symquat/c/symquat.h``."""
-    parts = [_banner("Declarations; the definitions are in symquat.c."),
+    parts = [_banner("Declarations; the definitions are in symquat.c.\n"
+                     "The _n functions' arrays must not overlap (their definitions take restrict pointers;\n"
+                     "the header omits restrict so that C++ can include it); the one-element functions\n"
+                     "read all their inputs before they write, so out may be an input."),
              "#ifndef SYMQUAT_H\n#define SYMQUAT_H\n\n#include <stddef.h>\n\n"
              "#ifdef __cplusplus\nextern \"C\" {\n#endif\n"]
     for fn, prog in c_functions():
