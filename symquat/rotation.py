@@ -20,6 +20,8 @@ a turn by φ about e, counter-clockwise seen from the tip of e; the turn B after
 
 from __future__ import annotations
 
+import math
+
 import sympy
 from sympy import Float, Matrix, S, atan2, sqrt
 from sympy.matrices import MatrixBase
@@ -93,7 +95,7 @@ def from_axis_angle(axis, angle, *, normalize: bool = True) -> Quaternion:
                 comps = comps / sqrt(length_sq)
         elif length_sq != 1:
             comps = comps / sqrt(length_sq)
-    from symquat.symbols import e, ex, ey, ez, phi
+    from symquat.symbols import ex, ey, ez, phi
 
     template = _derived("eq28")
     sub = {phi: angle, ex: comps[0], ey: comps[1], ez: comps[2]}
@@ -297,6 +299,8 @@ def from_rotation_matrix(A, *, branch: int | None = None) -> Quaternion:
     squares = [1 + t] + [1 + 2 * M[i, i] - t for i in range(3)]
     if numeric:
         Mf = M.evalf(30)
+        if not all(a.is_real and math.isfinite(float(a)) for a in Mf):
+            raise ValueError("A must be a rotation matrix: its entries must be finite real numbers")
         det = Mf.det()
         if det <= 0:
             shown = M.det() if not _has_float(M) else sympy.N(det, 6)
@@ -316,6 +320,8 @@ def from_rotation_matrix(A, *, branch: int | None = None) -> Quaternion:
     if numeric:
         if _has_float(M):
             q = q / abs(q)
-        else:
+        elif not any(a.atoms(sympy.Function) for a in M):
+            # exact algebraic entries: rationalise denominators (1/sqrt(2) → sqrt(2)/2);
+            # skipped for entries with cos, sin, … where radsimp only costs time
             q = q.applyfunc(sympy.radsimp)
     return q

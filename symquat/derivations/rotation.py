@@ -15,10 +15,10 @@ left, :math:`C = B \circ A`; passive view (eq25–eq27): the basis turns,
 from __future__ import annotations
 
 import sympy
-from sympy import Matrix, Poly, cos, pi, sin, sqrt
+from sympy import Matrix, cos, pi, sin
 
 from symquat.algebra import Quaternion, i1, i2, i3
-from symquat.derivations import Assumption, derivation, derive, unit_norm, unit_vector
+from symquat.derivations import derivation, derive, unit_norm, unit_vector
 from symquat.symbols import A, B, L, R, e, ex, ey, ez, phi, r0, x, xp, y, yp, z, zp
 
 __all__ = ["half_to_full", "poly_expand", "reduce_unit", "vector_product", "adjoint_vector", "trig_quaternion"]
@@ -47,10 +47,12 @@ def half_to_full(expr, angle=phi):
     if expr.has(angle):
         raise ValueError("half_to_full: the angle occurs other than in sin(φ/2), cos(φ/2)")
     out = []
-    for (a, b), coeff in Poly(expr, s, c).terms():
+    for term in sympy.Add.make_args(expr):  # expanded: each term is a monomial
+        powers = term.as_powers_dict()
+        a, b = int(powers.get(s, 0)), int(powers.get(c, 0))
         if (a, b) not in full:
             raise ValueError(f"half_to_full: a monomial s^{a} c^{b} is not quadratic in the half angle")
-        out.append(coeff * full[(a, b)])
+        out.append(term.xreplace({s: 1, c: 1}) * full[(a, b)])
     return sympy.expand(sympy.Add(*out))
 
 
@@ -87,8 +89,18 @@ def reduce_unit(obj, q=L):
     relation = sympy.expand(q.norm() - 1)
 
     def red(a):
-        a = poly_expand(a)
-        return a if a == 0 else sympy.expand(sympy.rem(a, relation, q[0]))
+        a = sympy.sympify(a)
+        if a == 0:
+            return a
+        from sympy.polys.rings import ring
+
+        # division by the relation in a lex order with q[0] first: every q[0]**k, k ≥ 2, goes
+        rest = sorted((a.free_symbols | relation.free_symbols) - {q[0]}, key=sympy.default_sort_key)
+        try:
+            ring_, *_ = ring([q[0], *rest], sympy.QQ, sympy.lex)
+            return ring_.from_expr(a).rem(ring_.from_expr(relation)).as_expr()
+        except (sympy.PolynomialError, ValueError, TypeError, sympy.CoercionFailed):
+            return sympy.expand(sympy.rem(sympy.expand(a), relation, q[0]))
 
     if isinstance(obj, (Quaternion, Matrix)):
         return obj.applyfunc(red)
@@ -165,7 +177,6 @@ def eq19(d):
     d.assume(unit_norm(L))
     rp = derive("adjoint-scalar").result
     n = d.step("|R'| = r0'² + x'² + y'² + z'², expanded", poly_expand(rp.norm()))
-    d.step("factored", sympy.factor(n))
     d.step("|R'|, reduced by |Λ| = 1", reduce_unit(n))
 
 
@@ -281,7 +292,8 @@ def eq26(d):
     """Ā∘e¹_k∘A with e¹_k of eq25: |A|² e⁰_k, hence e⁰_k for |A| = 1."""
     d.assume(unit_norm(A, "A"))
     back = tuple(poly_expand(A.conjugate() * u * A) for u in derive("eq25").result)
-    d.step("Ā∘e¹_k∘A with e¹_k from eq25, factored", tuple(b.applyfunc(sympy.factor) for b in back))
+    # the scalar part vanishes and each vector part is |A|² e⁰_k: shown for k = 1, factored
+    d.step("Ā∘e¹₁∘A with e¹₁ from eq25, factored", back[0].applyfunc(sympy.factor))
     d.step("reduced by |A| = 1", reduce_unit(back, A))
 
 
@@ -293,7 +305,7 @@ def eq27(d):
     rnew = Quaternion(0, xp, yp, zp)
     old = d.step("R = A∘R'∘Ā, R' = x' e⁰₁ + y' e⁰₂ + z' e⁰₃", poly_expand(A * rnew * A.conjugate()))
     d.step("Ā∘R∘A = Ā∘A∘R'∘Ā∘A, reduced by |A| = 1: R' itself", reduce_unit(poly_expand(A.conjugate() * old * A), A))
-    d.corrected = r"\bar{A} \circ R \circ A"
+    d.corrected = r"R' = \bar{A} \circ R \circ A"
     d.step("R' = Ā∘R∘A, R = x e⁰₁ + y e⁰₂ + z e⁰₃", poly_expand(A.conjugate() * rv * A))
 
 
