@@ -101,7 +101,7 @@ class Function:
     outputs: tuple
     ids: tuple  # catalog IDs of the derived results used
     notebook: str
-    source: str  # how the expressions were obtained (library call, or a marked fallback)
+    source: str  # how the expressions were obtained from the catalog or the library
     notes: tuple = ()
     pre: tuple = ()  # assignments (symbol, expr) printed before the CSE'd body
     # branched functions: the selectors (branch k is taken where selector k is the largest,
@@ -139,15 +139,13 @@ def _mat_arg(name):
 
 # -- sources ------------------------------------------------------------------------------------
 def _derived(id: str):
-    """The catalog's derivation of ``id``, or None while it is not derived on this branch."""
+    """The catalog's derivation of ``id``: code is printed from derived results only, so a
+    missing derivation stops the generator instead of falling back to a typed formula."""
     from symquat.derivations import derive, spec
 
-    try:
-        if spec(id) is None:
-            return None
-        return derive(id)
-    except LookupError:
-        return None
+    if spec(id) is None:
+        raise LookupError(f"code generation needs the catalog's derivation of {id!r}, which is missing")
+    return derive(id)
 
 
 def _components(obj) -> tuple | None:
@@ -197,14 +195,7 @@ def _algebra_functions():
     on_pq = {**on_p, **dict(zip(B, q.symbols))}
     out = []
 
-    d = _derived("eq9")
-    comps = _components(d.result) if d is not None else None
-    if comps is not None:
-        src = 'derive("eq9").result'
-    else:
-        # FALLBACK until eq9 is derived on main: Λ∘B computed by the algebra from the basis
-        # table (what the derivation of eq9 expands).  Switches to derive("eq9") by itself.
-        comps, src = tuple(L * B), "FALLBACK: L*B by the algebra (eq9 not derived on this branch)"
+    comps, src = _components(_derived("eq9").result), 'derive("eq9").result'
     prove(comps, tuple(L * B), what="eq9 = Λ∘B")
     out.append(Function(
         "quat_mul", "The product p∘q (Hamilton: i1∘i2 = i3).",
@@ -213,11 +204,7 @@ def _algebra_functions():
         notes=(r"(p∘q)_0 = p_0 q_0 − p·q,  vec(p∘q) = p_0 q + q_0 p + p × q",),
     ))
 
-    d = _derived("eq11")
-    comps = _components(d.result) if d is not None else None
-    src = 'derive("eq11").result'
-    if comps is None:
-        comps, src = tuple(L.conjugate()), "FALLBACK: L.conjugate() (eq11 not derived)"
+    comps, src = _components(_derived("eq11").result), 'derive("eq11").result'
     qa = _quat_arg("q")
     on_q = dict(zip(L, qa.symbols))
     out.append(Function(
@@ -226,11 +213,7 @@ def _algebra_functions():
         ("eq11",), "01_algebra", src, notes=("q̄ = (q0, −q1, −q2, −q3)",),
     ))
 
-    d = _derived("eq12")
-    src = 'derive("eq12").result'
-    norm = d.result if d is not None else None
-    if norm is None or _components(norm) is not None:
-        norm, src = L.norm(), "FALLBACK: L.norm() (eq12 not derived)"
+    norm, src = _derived("eq12").result, 'derive("eq12").result'
     prove([norm], [L.norm()], what="eq12")
     out.append(Function(
         "quat_norm", "The lecture's norm |q| = q∘q̄ = q0² + q1² + q2² + q3² (the sum of squares).",
@@ -238,11 +221,7 @@ def _algebra_functions():
         ("eq12",), "01_algebra", src, notes=("|q| is the sum of squares, not its square root",),
     ))
 
-    d = _derived("eq13")
-    comps = _components(d.result) if d is not None else None
-    src = 'derive("eq13").result'
-    if comps is None:
-        comps, src = tuple(L.inverse()), "FALLBACK: L.inverse() (eq13 not derived)"
+    comps, src = _components(_derived("eq13").result), 'derive("eq13").result'
     prove([sympy.cancel(c) for c in comps], [sympy.cancel(c) for c in L.inverse()], what="eq13")
     # one reciprocal r = 1/|q| (and −r), then products instead of four divisions
     fractions = [sympy.fraction(sympy.together(c)) for c in comps]
@@ -278,15 +257,10 @@ def _rotation_functions():
     out = []
 
     # --- rotate: R' = Λ∘R∘Λ̄ (eq18), printed in the cross-product form ------------------------
-    d = _derived("eq18")
-    comps = _components(d.result) if d is not None else None
+    comps = _components(_derived("eq18").result)
     r0, x, y, z = S.r0, S.x, S.y, S.z
-    if comps is not None:
-        reference = [sympy.expand(c).subs(r0, 0) for c in comps[1:]]
-        src = 'derive("eq18").result, vector part, r0 = 0'
-    else:
-        reference = list((L * S.R * L.conjugate()).vector.subs(r0, 0))
-        src = "FALLBACK: vec(Λ∘R∘Λ̄) by the algebra (eq18 not derived on this branch)"
+    reference = [sympy.expand(c).subs(r0, 0) for c in comps[1:]]
+    src = 'derive("eq18").result, vector part, r0 = 0'
     # The faster form, computed with the algebra: with t = vec((0 + 2λ)∘(0 + r)) = 2 λ×r (eq10),
     # r' = r + λ0 t + vec((0 + λ)∘(0 + t)).  `T` stands for 2λ (a pre-assignment of the code).
     T = _syms("t", 3)
@@ -308,17 +282,9 @@ def _rotation_functions():
     ))
 
     # --- quaternion → matrix (quat-to-matrix), diagonal reduced by |Λ| = 1 --------------------
-    d = _derived("quat-to-matrix")
-    if d is not None and isinstance(d.result, sympy.MatrixBase):
-        A = d.result
-        src = 'derive("quat-to-matrix").result'
-        ids = ("quat-to-matrix",)
-    else:
-        # FALLBACK: column k is the image of the basis vector k under R ↦ Λ∘R∘Λ̄
-        basis = [Quaternion.basis(k) for k in (1, 2, 3)]
-        A = Matrix.hstack(*[(L * b * L.conjugate()).vector for b in basis])
-        src = "FALLBACK: columns vec(Λ∘i_k∘Λ̄) (quat-to-matrix not derived on this branch)"
-        ids = ("rotation-coordinates",)
+    A = _derived("quat-to-matrix").result
+    src = 'derive("quat-to-matrix").result'
+    ids = ("quat-to-matrix",)
     A = A.applyfunc(sympy.expand)
     reduced = A.applyfunc(lambda a: sympy.expand(sympy.rem(a, unit.relation, L[0])))
     prove(list(reduced), list(A), [unit], what="quat-to-matrix reduced by |Λ| = 1")
@@ -374,24 +340,17 @@ def _matrix_to_quat(A, L, unit):
 
     four = {(i, j): combination(4 * L[i] * L[j]) for i in range(4) for j in range(i, 4)}
     # the library's branches and the catalog's eq29/eq30, when present, in the code's symbols
-    theirs = squares = None
-    src = "solved here from the entries of quat-to-matrix: 4 q_j q_k as combinations of the entries"
-    try:
-        from symquat.rotation import matrix_to_quat_branches
+    from symquat.rotation import matrix_to_quat_branches
+    from symquat.symbols import Amat
 
-        theirs = [tuple(b) for b in matrix_to_quat_branches(a)]
-        src = ("symquat.rotation.matrix_to_quat_branches (eq29, eq30), each proved equal to the "
-               "branch solved here from quat-to-matrix; sign chosen for q0 ≥ 0")
-    except ImportError:
-        pass
+    theirs = [tuple(b) for b in matrix_to_quat_branches(a)]
+    src = ("symquat.rotation.matrix_to_quat_branches (eq29, eq30), each proved equal to the "
+           "branch solved here from quat-to-matrix; sign chosen for q0 ≥ 0")
     d29, d30 = _derived("eq29"), _derived("eq30")
-    if d29 is not None and d30 is not None:
-        from symquat.symbols import Amat
-
-        on_m = dict(zip(Amat, ma.symbols))
-        r29 = d29.result.rhs if isinstance(d29.result, sympy.Eq) else d29.result
-        r30 = [r.rhs if isinstance(r, sympy.Eq) else r for r in d30.result]
-        squares = [sympy.sympify(r).xreplace(on_m) for r in [r29, *r30]]
+    on_m = dict(zip(Amat, ma.symbols))
+    r29 = d29.result.rhs if isinstance(d29.result, sympy.Eq) else d29.result
+    r30 = [r.rhs if isinstance(r, sympy.Eq) else r for r in d30.result]
+    squares = [sympy.sympify(r).xreplace(on_m) for r in [r29, *r30]]
     assert len(monos) == len(four)
     selectors, cases = [], []
     for k in range(4):
@@ -408,13 +367,11 @@ def _matrix_to_quat(A, L, unit):
         prove([sympy.numer(sympy.together(g - l)) for g, l in zip(generic, L)], [0] * 4, [unit],
               what=f"matrix → quaternion branch {k}")
         prove([sympy.expand(dk.xreplace(on_A))], [4 * L[k] ** 2], [unit], what=f"selector {k}")
-        if theirs is not None:
-            # the library's branch (positive root) is this one with σ = +sqrt(4λk²)
-            prove([sympy.numer(sympy.together(c.xreplace({s: sqrt(dk)}) - t))
-                   for c, t in zip(with_s, theirs[k])], [0] * 4,
-                  what=f"branch {k} = symquat.rotation.matrix_to_quat_branches()[{k}]")
-        if squares is not None:
-            prove([dk], [4 * squares[k]], what=f"selector {k} = 4 × (eq29, eq30)[{k}]")
+        # the library's branch (positive root) is this one with σ = +sqrt(4λk²)
+        prove([sympy.numer(sympy.together(c.xreplace({s: sqrt(dk)}) - t))
+               for c, t in zip(with_s, theirs[k])], [0] * 4,
+              what=f"branch {k} = symquat.rotation.matrix_to_quat_branches()[{k}]")
+        prove([dk], [4 * squares[k]], what=f"selector {k} = 4 × (eq29, eq30)[{k}]")
         comps = [c.xreplace({s: sigma}) for c in with_s]
         cases.append(tuple(comps))
     return Function(
@@ -435,16 +392,7 @@ def _axis_angle_functions():
     ea, ang = _vec_arg("axis"), Arg("angle", "scalar", (Symbol("angle0", real=True),))
     on = {S.ex: ea.symbols[0], S.ey: ea.symbols[1], S.ez: ea.symbols[2], S.phi: ang.symbols[0]}
     out = []
-    d = _derived("trig-form")
-    comps = _components(d.result) if d is not None else None
-    if comps is not None and comps[0].has(S.phi):
-        src = 'derive("trig-form").result'
-    else:
-        from sympy import cos, sin
-
-        # FALLBACK: the trig form Λ = cos(φ/2) + e sin(φ/2) (the definition of eq28)
-        comps = (cos(S.phi / 2), *(c * sin(S.phi / 2) for c in S.e))
-        src = "FALLBACK: cos(φ/2) + e sin(φ/2) (trig-form not derived on this branch)"
+    comps, src = _components(_derived("trig-form").result), 'derive("trig-form").result'
     out.append(Function(
         "axis_angle_to_quat", "The quaternion cos(φ/2) + e sin(φ/2) of a turn by φ about the unit axis e.",
         (ea, ang), (Output("out", "quat", tuple(sympy.sympify(c).xreplace(on) for c in comps)),),
@@ -475,24 +423,16 @@ def _axis_angle_functions():
 
 
 def _euler_functions():
+    from symquat.euler import from_euler
 
     angles = _syms("a", 3)
     aa = Arg("angles", "angles", angles)
-    qa = _quat_arg("q")
-    try:
-        from symquat.euler import from_euler
-        src = 'symquat.euler.from_euler(angles, seq)'
-    except ImportError:
-        from_euler = None
-        src = "FALLBACK: products of cos(α/2) + e_k sin(α/2) (symquat.euler not on this branch)"
-    to_quat, to_angles = [], []
+    src = 'symquat.euler.from_euler(angles, seq)'
+    to_quat = []
     for case in ("upper", "lower"):
         for seq in SEQUENCES:
             s = seq if case == "upper" else seq.lower()
-            if from_euler is not None:
-                q = from_euler(list(angles), s)
-            else:
-                q = _euler_fallback(angles, s)
+            q = from_euler(list(angles), s)
             tag = seq.lower() + ("" if case == "upper" else "_fixed")
             what = "turns about the turned axes (intrinsic)" if case == "upper" else "turns about the fixed axes (extrinsic)"
             to_quat.append(Function(
@@ -608,28 +548,13 @@ def _radicands_as_squares(expr, L):
     return expr.xreplace(replace)
 
 
-def _euler_fallback(angles, s):
-    from sympy import cos, sin
-
-    from symquat.algebra import Quaternion
-
-    axes = ["XYZ".index(c.upper()) + 1 for c in s]
-    factors = [Quaternion(cos(a / 2), *[sin(a / 2) if k == ax else 0 for k in (1, 2, 3)])
-               for ax, a in zip(axes, angles)]
-    if s.islower():
-        factors = factors[::-1]
-    return factors[0] * factors[1] * factors[2]
-
-
 def _matrix_form_functions():
     S = _lecture_symbols()
     qa = _quat_arg("q")
-    try:
-        from symquat.matrix_form import to_complex_matrix
-        M = to_complex_matrix(S.L)
-        src = "symquat.matrix_form.to_complex_matrix(L)"
-    except ImportError:
-        return []
+    from symquat.matrix_form import to_complex_matrix
+
+    M = to_complex_matrix(S.L)
+    src = "symquat.matrix_form.to_complex_matrix(L)"
     on_q = dict(zip(S.L, qa.symbols))
     return [Function(
         "quat_to_complex_matrix", "The 2×2 complex matrix of q (the slide «Матричная интерпретация»).",
