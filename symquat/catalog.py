@@ -78,13 +78,14 @@ def _decide(form, d, strategy: str):
         return "failed", f"could not decide: the residual does not reduce to 0 ({strategy})"
     if form.relation == "!=":
         diff = checks.residual(*form.values)
+        # the printed claim is that the members differ: identically equal members refute it
+        if checks.is_zero(diff, strategy, assumptions):
+            return "erratum", "the two printed sides are identically equal"
         witness = checks.flatten(d.result)
         if not checks.is_zero([a - b for a, b in zip(diff, witness)], strategy, assumptions):
             return "failed", "the derived difference is not the difference of the printed members"
         if checks.probe_nonzero(witness, assumptions, key=d.id):
             return "verified", "the two sides differ: the derived difference is not identically 0"
-        if checks.is_zero(witness, strategy, assumptions):
-            return "erratum", "the two sides are identically equal"
         return "failed", "could not decide whether the difference vanishes"
     bad = []
     for k, member in enumerate(form.values):
@@ -126,7 +127,9 @@ def check(id: str) -> Result:
         result.derived = latex(d.result)
         result.assumptions = [a.text for a in d.assumptions]
         result.status, result.detail = _decide(form, d, s.check)
-        if result.status == "erratum":
+        if result.status == "erratum" and isinstance(form, Formula) and form.relation == "!=":
+            result.corrected = form.latex().replace(r" \neq ", " = ")
+        elif result.status == "erratum":
             fixed = d.corrected if d.corrected is not None else d.result
             lhs = getattr(form, "lhs", None)
             result.corrected = (f"{lhs} = " if lhs else "") + latex(fixed)

@@ -85,9 +85,11 @@ def test_a_transcription_that_raises_is_failed(monkeypatch):
 
 
 def test_inequality_that_holds_identically_is_caught(monkeypatch):
-    # "Λ∘B ≠ B∘Λ" with both members the same product: the derived difference no longer matches
+    """A printed "Λ∘B ≠ Λ∘B" is false: an erratum, whose corrected form is the equality."""
     _inject(monkeypatch, "noncommutative", lambda: Formula(L * B, L * B, relation="!="))
-    assert check("noncommutative").status == "failed"
+    r = check("noncommutative")
+    assert r.status == "erratum"
+    assert r.corrected is not None and r"\neq" not in r.corrected and " = " in r.corrected
 
 
 def test_missing_entries_say_what_is_missing(monkeypatch):
