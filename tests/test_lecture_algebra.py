@@ -1,7 +1,6 @@
 """The transcriptions of «Четырёхмерный вектор» … «Свойства» stand apart from the derivations."""
 
 import ast
-import os
 from pathlib import Path
 
 import pytest
@@ -58,7 +57,8 @@ def test_noncommutative_is_an_inequality():
 
 # -- the displayed LaTeX is the lecture's (review) ----------------------------------------------
 
-LECTURE = Path(os.environ.get("SYMQUAT_LECTURE", "/work/shared/lecture/quaternions-lecture.ru.txt"))
+# the specification, kept in the repository (docs/lecture/) so that this test runs everywhere
+LECTURE = Path(__file__).resolve().parent.parent / "docs" / "lecture" / "quaternions-lecture.ru.txt"
 # members whose LaTeX is a deliberate restructuring of a printed line, said so in the module:
 # eq9's sixteen-term line is split at its underbrace (the six terms, and the brace as λ × b)
 RESTRUCTURED = {("eq9", 2), ("eq9", 3)}
@@ -78,7 +78,6 @@ def _normal_tex(s: str) -> str:
     return re.sub(r"\++", "+", s)
 
 
-@pytest.mark.skipif(not LECTURE.exists(), reason="the lecture text is not in this checkout")
 @pytest.mark.parametrize("part", ["algebra", "angles", "matrix_form"])
 def test_displayed_latex_is_the_lectures(part):
     """Every Written member's LaTeX (what `printed` shows) occurs in the lecture text: the value
