@@ -5,3 +5,14 @@ import os
 # SymPy's printing and the notebooks' outputs must not depend on the hash seed; the tests that
 # check this run subprocesses with other seeds explicitly.
 os.environ.setdefault("PYTHONHASHSEED", "0")
+
+# On CI the property tests draw the same examples on every run (a failure there is then a
+# regression, reproducible by anyone); locally they keep exploring new ones.
+try:
+    from hypothesis import settings
+
+    settings.register_profile("ci", derandomize=True, print_blob=True)
+    if os.environ.get("CI"):
+        settings.load_profile("ci")
+except ImportError:  # the package itself does not need hypothesis
+    pass
