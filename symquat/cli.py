@@ -1,4 +1,4 @@
-"""The ``symquat`` command: ``symquat verify`` and ``symquat codegen``.
+"""The ``symquat`` command (also ``python -m symquat``): ``symquat verify`` and ``symquat codegen``.
 
 Misuse gets one line on stderr and exit status 2, never a traceback.
 """
@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import os
 import sys
 import time
 
@@ -50,7 +51,7 @@ def _verify(args) -> int:
         unknown = [i for i in args.id if i not in IDS]
         if unknown:
             raise UsageError(f"unknown formula ID {unknown[0]!r} (see EQUATIONS.md; e.g. eq9, rules, cayley-klein)")
-        ids = args.id
+        ids = list(dict.fromkeys(args.id))  # each ID once, in the order given
     start = time.perf_counter()
     results = verify_all(ids)
     total = time.perf_counter() - start
@@ -97,6 +98,12 @@ def main(argv=None) -> int:
     except UsageError as exc:
         print(f"symquat: error: {exc}", file=sys.stderr)
         return 2
+    except BrokenPipeError:  # `symquat verify | head`: the reader left; stop quietly, as cat does
+        try:
+            os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())  # no error at exit
+        except (OSError, ValueError):
+            pass
+        return 141  # 128 + SIGPIPE, what a shell reports for a program killed by the signal
     except OSError as exc:  # e.g. an --out folder that cannot be written
         print(f"symquat: error: {exc}", file=sys.stderr)
         return 2
