@@ -83,7 +83,7 @@ def machine(peers: dict) -> str:
     m = peers["machine"]
     return (f"**Run of {m['date']}** on {m['cpu']}, {m['cores']} cores (a KVM guest), one thread "
             f"({peers['pinned']}); load average before/after the timing run: {peers['load_before']} / "
-            f"{peers['load_after']} (the other cores were not idle). Python {m['python']}, "
+            f"{peers['load_after']}. Python {m['python']}, "
             f"numpy {m['numpy']}, scipy {m.get('scipy', '—')}, numpy-quaternion "
             f"{m.get('quaternion', '—')}, quaternionic {m.get('quaternionic', '—')}, mpmath; "
             f"C: {m['cc']}, `{m['cflags']}`. N = {peers['n']:,} elements per call, median of "
