@@ -69,11 +69,12 @@ def _input(value, name, kind, fname):
     return a.astype(_F64, copy=False)
 
 
-def _run(kernel, fname, inputs, outputs, out, quiet=False, buffered=True):
+def _run(kernel, fname, inputs, outputs, out, quiet=False):
     """Check, broadcast and flatten the inputs; run ``kernel`` block by block into ``out``.
 
-    A buffered kernel computes the components of a block into the rows of a contiguous
-    buffer and then writes them to the (strided) output at once: cheaper than strided writes.
+    The kernel gets (n, size) views of the inputs and outputs and writes each component of a
+    block straight into its (strided) column: a contiguous buffer and a transposed copy at
+    the end would cost more than the strided writes themselves.
     """
     arrays = [_input(v, name, kind, fname) for v, name, kind in inputs]
     trailing = [_SHAPES[kind] for _, _, kind in inputs]
@@ -112,17 +113,16 @@ def _run(kernel, fname, inputs, outputs, out, quiet=False, buffered=True):
     targets, copies = [], []
     for r, (kind, _) in zip(results, outputs):
         direct = out is None or (r.flags.c_contiguous and not any(np.may_share_memory(r, a) for a in flat))
-        targets.append(r.reshape((n,) + _SHAPES[kind]) if direct else np.empty((n,) + _SHAPES[kind], r.dtype))
+        shape = (n, math.prod(_SHAPES[kind])) if _SHAPES[kind] else (n,)
+        targets.append(r.reshape(shape) if direct else np.empty(shape, r.dtype))
         copies.append(not direct)
-    buffers = [np.empty((math.prod(_SHAPES[kind]), min(n, _BLOCK)), dtype)
-               for kind, dtype in outputs if buffered and _SHAPES[kind]]
     with np.errstate(divide="ignore", invalid="ignore") if quiet else nullcontext():
         if n <= _BLOCK:
-            kernel(*flat, *targets, *buffers)
+            kernel(*flat, *targets)
         else:
             for i in range(0, n, _BLOCK):
                 j = min(i + _BLOCK, n)
-                kernel(*[a[i:j] for a in flat], *[t[i:j] for t in targets], *buffers)
+                kernel(*[a[i:j] for a in flat], *[t[i:j] for t in targets])
     for r, t, copy in zip(results, targets, copies):
         if copy:
             r[...] = t.reshape(r.shape)
@@ -150,15 +150,13 @@ _SHAPES = {'quat': (4,), 'vec': (3,), 'mat': (3, 3), 'angles': (3,), 'scalar': (
 _SEQUENCES = ('XYZ', 'XZY', 'YXZ', 'YZX', 'ZXY', 'ZYX', 'XYX', 'XZX', 'YXY', 'YZY', 'ZXZ', 'ZYZ')
 
 
-def _quat_mul(p, q, out, out_buf):
+def _quat_mul(p, q, out):
     p0, p1, p2, p3 = p.T
     q0, q1, q2, q3 = q.T
-    out_ = out_buf[:, :len(out)]
-    np.subtract(p0*q0 - p1*q1 - p2*q2, p3*q3, out=out_[0])
-    np.subtract(p0*q1 + p1*q0 + p2*q3, p3*q2, out=out_[1])
-    np.add(p0*q2 - p1*q3 + p2*q0, p3*q1, out=out_[2])
-    np.add(p0*q3 + p1*q2 - p2*q1, p3*q0, out=out_[3])
-    out.reshape(len(out), 4)[...] = out_.T
+    np.subtract(p0*q0 - p1*q1 - p2*q2, p3*q3, out=out[:, 0])
+    np.subtract(p0*q1 + p1*q0 + p2*q3, p3*q2, out=out[:, 1])
+    np.add(p0*q2 - p1*q3 + p2*q0, p3*q1, out=out[:, 2])
+    np.add(p0*q3 + p1*q2 - p2*q1, p3*q0, out=out[:, 3])
 
 
 def quat_mul(p, q, out=None):
@@ -194,14 +192,12 @@ def quat_mul(p, q, out=None):
     return _run(_quat_mul, 'quat_mul', ((p, 'p', 'quat'), (q, 'q', 'quat'), ), (('quat', _F64), ), out)
 
 
-def _quat_conj(q, out, out_buf):
-    q0, q1, q2, q3 = q.T
-    out_ = out_buf[:, :len(out)]
-    out_[0] = q0
-    out_[1] = -q1
-    out_[2] = -q2
-    out_[3] = -q3
-    out.reshape(len(out), 4)[...] = out_.T
+#: the constant factor of each component, repeated over a block: quat_conj is one product
+_QUAT_CONJ_ROW = np.tile([1.0, -1.0, -1.0, -1.0], _BLOCK)
+
+
+def _quat_conj(q, out):
+    np.multiply(q.reshape(-1), _QUAT_CONJ_ROW[:q.size], out=out.reshape(-1))
 
 
 def quat_conj(q, out=None):
@@ -271,16 +267,14 @@ def quat_norm(q, out=None):
     return _run(_quat_norm, 'quat_norm', ((q, 'q', 'quat'), ), (('scalar', _F64), ), out)
 
 
-def _quat_inv(q, out, out_buf):
+def _quat_inv(q, out):
     q0, q1, q2, q3 = q.T
-    out_ = out_buf[:, :len(out)]
     r = (q0**2 + q1**2 + q2**2 + q3**2)**(-1.0)
     nr = -r
-    np.multiply(q0, r, out=out_[0])
-    np.multiply(nr, q1, out=out_[1])
-    np.multiply(nr, q2, out=out_[2])
-    np.multiply(nr, q3, out=out_[3])
-    out.reshape(len(out), 4)[...] = out_.T
+    np.multiply(q0, r, out=out[:, 0])
+    np.multiply(nr, q1, out=out[:, 1])
+    np.multiply(nr, q2, out=out[:, 2])
+    np.multiply(nr, q3, out=out[:, 3])
 
 
 def quat_inv(q, out=None):
@@ -314,20 +308,18 @@ def quat_inv(q, out=None):
     return _run(_quat_inv, 'quat_inv', ((q, 'q', 'quat'), ), (('quat', _F64), ), out)
 
 
-def _quat_rotate(q, v, out, out_buf):
+def _quat_rotate(q, v, out):
     q0, q1, q2, q3 = q.T
     v0, v1, v2 = v.T
-    out_ = out_buf[:, :len(out)]
     t0 = 2*q1
     t1 = 2*q2
     t2 = 2*q3
     x0 = t1*v2 - t2*v1
     x1 = t0*v1 - t1*v0
     x2 = t2*v0 - t0*v2
-    np.add(q0*x0 + q2*x1 - q3*x2, v0, out=out_[0])
-    np.add(q0*x2 - q1*x1 + q3*x0, v1, out=out_[1])
-    np.add(q0*x1 + q1*x2 - q2*x0, v2, out=out_[2])
-    out.reshape(len(out), 3)[...] = out_.T
+    np.add(q0*x0 + q2*x1 - q3*x2, v0, out=out[:, 0])
+    np.add(q0*x2 - q1*x1 + q3*x0, v1, out=out[:, 1])
+    np.add(q0*x1 + q1*x2 - q2*x0, v2, out=out[:, 2])
 
 
 def quat_rotate(q, v, out=None):
@@ -363,9 +355,8 @@ def quat_rotate(q, v, out=None):
     return _run(_quat_rotate, 'quat_rotate', ((q, 'q', 'quat'), (v, 'v', 'vec'), ), (('vec', _F64), ), out)
 
 
-def _quat_to_matrix(q, out, out_buf):
+def _quat_to_matrix(q, out):
     q0, q1, q2, q3 = q.T
-    out_ = out_buf[:, :len(out)]
     t0 = 2*q1
     t1 = 2*q2
     t2 = 2*q3
@@ -378,16 +369,15 @@ def _quat_to_matrix(q, out, out_buf):
     y6 = q2*t1
     y7 = q2*t2
     y8 = q3*t2
-    np.subtract(1 - y6, y8, out=out_[0])
-    np.subtract(y4, y2, out=out_[1])
-    np.add(y1, y5, out=out_[2])
-    np.add(y2, y4, out=out_[3])
-    np.subtract(1 - y3, y8, out=out_[4])
-    np.subtract(y7, y0, out=out_[5])
-    np.subtract(y5, y1, out=out_[6])
-    np.add(y0, y7, out=out_[7])
-    np.subtract(1 - y3, y6, out=out_[8])
-    out.reshape(len(out), 9)[...] = out_.T
+    np.subtract(1 - y6, y8, out=out[:, 0])
+    np.subtract(y4, y2, out=out[:, 1])
+    np.add(y1, y5, out=out[:, 2])
+    np.add(y2, y4, out=out[:, 3])
+    np.subtract(1 - y3, y8, out=out[:, 4])
+    np.subtract(y7, y0, out=out[:, 5])
+    np.subtract(y5, y1, out=out[:, 6])
+    np.add(y0, y7, out=out[:, 7])
+    np.subtract(1 - y3, y6, out=out[:, 8])
 
 
 def quat_to_matrix(q, out=None):
@@ -519,20 +509,18 @@ def matrix_to_quat(m, out=None):
     >>> np.round(matrix_to_quat([[0, 0, 1], [1, 0, 0], [0, 1, 0]]), 12) + 0.0
     array([0.5, 0.5, 0.5, 0.5])
     """
-    return _run(_matrix_to_quat, 'matrix_to_quat', ((m, 'm', 'mat'), ), (('quat', _F64), ), out, buffered=False)
+    return _run(_matrix_to_quat, 'matrix_to_quat', ((m, 'm', 'mat'), ), (('quat', _F64), ), out)
 
 
-def _axis_angle_to_quat(axis, angle, out, out_buf):
+def _axis_angle_to_quat(axis, angle, out):
     axis0, axis1, axis2 = axis.T
     angle0 = angle
-    out_ = out_buf[:, :len(out)]
     x0 = 0.5*angle0
     x1 = np.sin(x0)
-    out_[0] = np.cos(x0)
-    np.multiply(axis0, x1, out=out_[1])
-    np.multiply(axis1, x1, out=out_[2])
-    np.multiply(axis2, x1, out=out_[3])
-    out.reshape(len(out), 4)[...] = out_.T
+    out[:, 0] = np.cos(x0)
+    np.multiply(axis0, x1, out=out[:, 1])
+    np.multiply(axis1, x1, out=out[:, 2])
+    np.multiply(axis2, x1, out=out[:, 3])
 
 
 def axis_angle_to_quat(axis, angle, out=None):
@@ -568,17 +556,15 @@ def axis_angle_to_quat(axis, angle, out=None):
     return _run(_axis_angle_to_quat, 'axis_angle_to_quat', ((axis, 'axis', 'vec'), (angle, 'angle', 'scalar'), ), (('quat', _F64), ), out)
 
 
-def _quat_to_axis_angle(q, axis, angle, axis_buf):
+def _quat_to_axis_angle(q, axis, angle):
     q0, q1, q2, q3 = q.T
-    axis_ = axis_buf[:, :len(axis)]
     x0 = np.sqrt(q1**2 + q2**2 + q3**2)
     x1 = np.copysign(1, q0)/x0
     x2 = np.greater(x0, 0)
-    axis_[0] = np.where(x2, q1*x1, 1)
-    axis_[1] = np.where(x2, q2*x1, 0)
-    axis_[2] = np.where(x2, q3*x1, 0)
+    axis[:, 0] = np.where(x2, q1*x1, 1)
+    axis[:, 1] = np.where(x2, q2*x1, 0)
+    axis[:, 2] = np.where(x2, q3*x1, 0)
     angle[:] = 2*np.arctan2(x0, np.abs(q0))
-    axis.reshape(len(axis), 3)[...] = axis_.T
 
 
 def quat_to_axis_angle(q, out=None):
@@ -617,9 +603,8 @@ def quat_to_axis_angle(q, out=None):
     return _run(_quat_to_axis_angle, 'quat_to_axis_angle', ((q, 'q', 'quat'), ), (('vec', _F64), ('scalar', _F64), ), out, quiet=True)
 
 
-def _euler_xyz_to_quat(angles, out, out_buf):
+def _euler_xyz_to_quat(angles, out):
     a0, a1, a2 = angles.T
-    out_ = out_buf[:, :len(out)]
     x0 = 0.5*a0
     x1 = np.sin(x0)
     x2 = 0.5*a1
@@ -633,16 +618,14 @@ def _euler_xyz_to_quat(angles, out, out_buf):
     y1 = x1*x4
     y2 = x3*x5
     y3 = x4*x5
-    np.subtract(x8*y3, x7*y0, out=out_[0])
-    np.add(x7*y2, x8*y1, out=out_[1])
-    np.subtract(x8*y2, x7*y1, out=out_[2])
-    np.add(x7*y3, x8*y0, out=out_[3])
-    out.reshape(len(out), 4)[...] = out_.T
+    np.subtract(x8*y3, x7*y0, out=out[:, 0])
+    np.add(x7*y2, x8*y1, out=out[:, 1])
+    np.subtract(x8*y2, x7*y1, out=out[:, 2])
+    np.add(x7*y3, x8*y0, out=out[:, 3])
 
 
-def _euler_xzy_to_quat(angles, out, out_buf):
+def _euler_xzy_to_quat(angles, out):
     a0, a1, a2 = angles.T
-    out_ = out_buf[:, :len(out)]
     x0 = 0.5*a0
     x1 = np.sin(x0)
     x2 = 0.5*a1
@@ -656,16 +639,14 @@ def _euler_xzy_to_quat(angles, out, out_buf):
     y1 = x1*x4
     y2 = x3*x5
     y3 = x4*x5
-    np.add(x7*y0, x8*y3, out=out_[0])
-    np.subtract(x8*y1, x7*y2, out=out_[1])
-    np.subtract(x7*y3, x8*y0, out=out_[2])
-    np.add(x7*y1, x8*y2, out=out_[3])
-    out.reshape(len(out), 4)[...] = out_.T
+    np.add(x7*y0, x8*y3, out=out[:, 0])
+    np.subtract(x8*y1, x7*y2, out=out[:, 1])
+    np.subtract(x7*y3, x8*y0, out=out[:, 2])
+    np.add(x7*y1, x8*y2, out=out[:, 3])
 
 
-def _euler_yxz_to_quat(angles, out, out_buf):
+def _euler_yxz_to_quat(angles, out):
     a0, a1, a2 = angles.T
-    out_ = out_buf[:, :len(out)]
     x0 = 0.5*a0
     x1 = np.sin(x0)
     x2 = 0.5*a1
@@ -679,16 +660,14 @@ def _euler_yxz_to_quat(angles, out, out_buf):
     y1 = x1*x4
     y2 = x3*x5
     y3 = x4*x5
-    np.add(x7*y0, x8*y3, out=out_[0])
-    np.add(x7*y1, x8*y2, out=out_[1])
-    np.subtract(x8*y1, x7*y2, out=out_[2])
-    np.subtract(x7*y3, x8*y0, out=out_[3])
-    out.reshape(len(out), 4)[...] = out_.T
+    np.add(x7*y0, x8*y3, out=out[:, 0])
+    np.add(x7*y1, x8*y2, out=out[:, 1])
+    np.subtract(x8*y1, x7*y2, out=out[:, 2])
+    np.subtract(x7*y3, x8*y0, out=out[:, 3])
 
 
-def _euler_yzx_to_quat(angles, out, out_buf):
+def _euler_yzx_to_quat(angles, out):
     a0, a1, a2 = angles.T
-    out_ = out_buf[:, :len(out)]
     x0 = 0.5*a0
     x1 = np.sin(x0)
     x2 = 0.5*a1
@@ -702,16 +681,14 @@ def _euler_yzx_to_quat(angles, out, out_buf):
     y1 = x1*x4
     y2 = x3*x5
     y3 = x4*x5
-    np.subtract(x8*y3, x7*y0, out=out_[0])
-    np.add(x7*y3, x8*y0, out=out_[1])
-    np.add(x7*y2, x8*y1, out=out_[2])
-    np.subtract(x8*y2, x7*y1, out=out_[3])
-    out.reshape(len(out), 4)[...] = out_.T
+    np.subtract(x8*y3, x7*y0, out=out[:, 0])
+    np.add(x7*y3, x8*y0, out=out[:, 1])
+    np.add(x7*y2, x8*y1, out=out[:, 2])
+    np.subtract(x8*y2, x7*y1, out=out[:, 3])
 
 
-def _euler_zxy_to_quat(angles, out, out_buf):
+def _euler_zxy_to_quat(angles, out):
     a0, a1, a2 = angles.T
-    out_ = out_buf[:, :len(out)]
     x0 = 0.5*a0
     x1 = np.sin(x0)
     x2 = 0.5*a1
@@ -725,16 +702,14 @@ def _euler_zxy_to_quat(angles, out, out_buf):
     y1 = x1*x4
     y2 = x3*x5
     y3 = x4*x5
-    np.subtract(x8*y3, x7*y0, out=out_[0])
-    np.subtract(x8*y2, x7*y1, out=out_[1])
-    np.add(x7*y3, x8*y0, out=out_[2])
-    np.add(x7*y2, x8*y1, out=out_[3])
-    out.reshape(len(out), 4)[...] = out_.T
+    np.subtract(x8*y3, x7*y0, out=out[:, 0])
+    np.subtract(x8*y2, x7*y1, out=out[:, 1])
+    np.add(x7*y3, x8*y0, out=out[:, 2])
+    np.add(x7*y2, x8*y1, out=out[:, 3])
 
 
-def _euler_zyx_to_quat(angles, out, out_buf):
+def _euler_zyx_to_quat(angles, out):
     a0, a1, a2 = angles.T
-    out_ = out_buf[:, :len(out)]
     x0 = 0.5*a0
     x1 = np.sin(x0)
     x2 = 0.5*a1
@@ -748,16 +723,14 @@ def _euler_zyx_to_quat(angles, out, out_buf):
     y1 = x1*x4
     y2 = x3*x5
     y3 = x4*x5
-    np.add(x7*y0, x8*y3, out=out_[0])
-    np.subtract(x7*y3, x8*y0, out=out_[1])
-    np.add(x7*y1, x8*y2, out=out_[2])
-    np.subtract(x8*y1, x7*y2, out=out_[3])
-    out.reshape(len(out), 4)[...] = out_.T
+    np.add(x7*y0, x8*y3, out=out[:, 0])
+    np.subtract(x7*y3, x8*y0, out=out[:, 1])
+    np.add(x7*y1, x8*y2, out=out[:, 2])
+    np.subtract(x8*y1, x7*y2, out=out[:, 3])
 
 
-def _euler_xyx_to_quat(angles, out, out_buf):
+def _euler_xyx_to_quat(angles, out):
     a0, a1, a2 = angles.T
-    out_ = out_buf[:, :len(out)]
     x0 = 0.5*a1
     x1 = np.cos(x0)
     x2 = 0.5*a0
@@ -765,16 +738,14 @@ def _euler_xyx_to_quat(angles, out, out_buf):
     x4 = x2 + x3
     x5 = np.sin(x0)
     x6 = x2 - x3
-    np.multiply(x1, np.cos(x4), out=out_[0])
-    np.multiply(x1, np.sin(x4), out=out_[1])
-    np.multiply(x5, np.cos(x6), out=out_[2])
-    np.multiply(x5, np.sin(x6), out=out_[3])
-    out.reshape(len(out), 4)[...] = out_.T
+    np.multiply(x1, np.cos(x4), out=out[:, 0])
+    np.multiply(x1, np.sin(x4), out=out[:, 1])
+    np.multiply(x5, np.cos(x6), out=out[:, 2])
+    np.multiply(x5, np.sin(x6), out=out[:, 3])
 
 
-def _euler_xzx_to_quat(angles, out, out_buf):
+def _euler_xzx_to_quat(angles, out):
     a0, a1, a2 = angles.T
-    out_ = out_buf[:, :len(out)]
     x0 = 0.5*a1
     x1 = np.cos(x0)
     x2 = 0.5*a0
@@ -782,16 +753,14 @@ def _euler_xzx_to_quat(angles, out, out_buf):
     x4 = x2 + x3
     x5 = np.sin(x0)
     x6 = x2 - x3
-    np.multiply(x1, np.cos(x4), out=out_[0])
-    np.multiply(x1, np.sin(x4), out=out_[1])
-    out_[2] = -x5*np.sin(x6)
-    np.multiply(x5, np.cos(x6), out=out_[3])
-    out.reshape(len(out), 4)[...] = out_.T
+    np.multiply(x1, np.cos(x4), out=out[:, 0])
+    np.multiply(x1, np.sin(x4), out=out[:, 1])
+    out[:, 2] = -x5*np.sin(x6)
+    np.multiply(x5, np.cos(x6), out=out[:, 3])
 
 
-def _euler_yxy_to_quat(angles, out, out_buf):
+def _euler_yxy_to_quat(angles, out):
     a0, a1, a2 = angles.T
-    out_ = out_buf[:, :len(out)]
     x0 = 0.5*a1
     x1 = np.cos(x0)
     x2 = 0.5*a0
@@ -799,16 +768,14 @@ def _euler_yxy_to_quat(angles, out, out_buf):
     x4 = x2 + x3
     x5 = np.sin(x0)
     x6 = x2 - x3
-    np.multiply(x1, np.cos(x4), out=out_[0])
-    np.multiply(x5, np.cos(x6), out=out_[1])
-    np.multiply(x1, np.sin(x4), out=out_[2])
-    out_[3] = -x5*np.sin(x6)
-    out.reshape(len(out), 4)[...] = out_.T
+    np.multiply(x1, np.cos(x4), out=out[:, 0])
+    np.multiply(x5, np.cos(x6), out=out[:, 1])
+    np.multiply(x1, np.sin(x4), out=out[:, 2])
+    out[:, 3] = -x5*np.sin(x6)
 
 
-def _euler_yzy_to_quat(angles, out, out_buf):
+def _euler_yzy_to_quat(angles, out):
     a0, a1, a2 = angles.T
-    out_ = out_buf[:, :len(out)]
     x0 = 0.5*a1
     x1 = np.cos(x0)
     x2 = 0.5*a0
@@ -816,16 +783,14 @@ def _euler_yzy_to_quat(angles, out, out_buf):
     x4 = x2 + x3
     x5 = np.sin(x0)
     x6 = x2 - x3
-    np.multiply(x1, np.cos(x4), out=out_[0])
-    np.multiply(x5, np.sin(x6), out=out_[1])
-    np.multiply(x1, np.sin(x4), out=out_[2])
-    np.multiply(x5, np.cos(x6), out=out_[3])
-    out.reshape(len(out), 4)[...] = out_.T
+    np.multiply(x1, np.cos(x4), out=out[:, 0])
+    np.multiply(x5, np.sin(x6), out=out[:, 1])
+    np.multiply(x1, np.sin(x4), out=out[:, 2])
+    np.multiply(x5, np.cos(x6), out=out[:, 3])
 
 
-def _euler_zxz_to_quat(angles, out, out_buf):
+def _euler_zxz_to_quat(angles, out):
     a0, a1, a2 = angles.T
-    out_ = out_buf[:, :len(out)]
     x0 = 0.5*a1
     x1 = np.cos(x0)
     x2 = 0.5*a0
@@ -833,16 +798,14 @@ def _euler_zxz_to_quat(angles, out, out_buf):
     x4 = x2 + x3
     x5 = np.sin(x0)
     x6 = x2 - x3
-    np.multiply(x1, np.cos(x4), out=out_[0])
-    np.multiply(x5, np.cos(x6), out=out_[1])
-    np.multiply(x5, np.sin(x6), out=out_[2])
-    np.multiply(x1, np.sin(x4), out=out_[3])
-    out.reshape(len(out), 4)[...] = out_.T
+    np.multiply(x1, np.cos(x4), out=out[:, 0])
+    np.multiply(x5, np.cos(x6), out=out[:, 1])
+    np.multiply(x5, np.sin(x6), out=out[:, 2])
+    np.multiply(x1, np.sin(x4), out=out[:, 3])
 
 
-def _euler_zyz_to_quat(angles, out, out_buf):
+def _euler_zyz_to_quat(angles, out):
     a0, a1, a2 = angles.T
-    out_ = out_buf[:, :len(out)]
     x0 = 0.5*a1
     x1 = np.cos(x0)
     x2 = 0.5*a0
@@ -850,16 +813,14 @@ def _euler_zyz_to_quat(angles, out, out_buf):
     x4 = x2 + x3
     x5 = np.sin(x0)
     x6 = x2 - x3
-    np.multiply(x1, np.cos(x4), out=out_[0])
-    out_[1] = -x5*np.sin(x6)
-    np.multiply(x5, np.cos(x6), out=out_[2])
-    np.multiply(x1, np.sin(x4), out=out_[3])
-    out.reshape(len(out), 4)[...] = out_.T
+    np.multiply(x1, np.cos(x4), out=out[:, 0])
+    out[:, 1] = -x5*np.sin(x6)
+    np.multiply(x5, np.cos(x6), out=out[:, 2])
+    np.multiply(x1, np.sin(x4), out=out[:, 3])
 
 
-def _euler_xyz_fixed_to_quat(angles, out, out_buf):
+def _euler_xyz_fixed_to_quat(angles, out):
     a0, a1, a2 = angles.T
-    out_ = out_buf[:, :len(out)]
     x0 = 0.5*a0
     x1 = np.sin(x0)
     x2 = 0.5*a1
@@ -873,16 +834,14 @@ def _euler_xyz_fixed_to_quat(angles, out, out_buf):
     y1 = x1*x4
     y2 = x3*x5
     y3 = x4*x5
-    np.add(x7*y0, x8*y3, out=out_[0])
-    np.subtract(x8*y1, x7*y2, out=out_[1])
-    np.add(x7*y1, x8*y2, out=out_[2])
-    np.subtract(x7*y3, x8*y0, out=out_[3])
-    out.reshape(len(out), 4)[...] = out_.T
+    np.add(x7*y0, x8*y3, out=out[:, 0])
+    np.subtract(x8*y1, x7*y2, out=out[:, 1])
+    np.add(x7*y1, x8*y2, out=out[:, 2])
+    np.subtract(x7*y3, x8*y0, out=out[:, 3])
 
 
-def _euler_xzy_fixed_to_quat(angles, out, out_buf):
+def _euler_xzy_fixed_to_quat(angles, out):
     a0, a1, a2 = angles.T
-    out_ = out_buf[:, :len(out)]
     x0 = 0.5*a0
     x1 = np.sin(x0)
     x2 = 0.5*a1
@@ -896,16 +855,14 @@ def _euler_xzy_fixed_to_quat(angles, out, out_buf):
     y1 = x1*x4
     y2 = x3*x5
     y3 = x4*x5
-    np.subtract(x8*y3, x7*y0, out=out_[0])
-    np.add(x7*y2, x8*y1, out=out_[1])
-    np.add(x7*y3, x8*y0, out=out_[2])
-    np.subtract(x8*y2, x7*y1, out=out_[3])
-    out.reshape(len(out), 4)[...] = out_.T
+    np.subtract(x8*y3, x7*y0, out=out[:, 0])
+    np.add(x7*y2, x8*y1, out=out[:, 1])
+    np.add(x7*y3, x8*y0, out=out[:, 2])
+    np.subtract(x8*y2, x7*y1, out=out[:, 3])
 
 
-def _euler_yxz_fixed_to_quat(angles, out, out_buf):
+def _euler_yxz_fixed_to_quat(angles, out):
     a0, a1, a2 = angles.T
-    out_ = out_buf[:, :len(out)]
     x0 = 0.5*a0
     x1 = np.sin(x0)
     x2 = 0.5*a1
@@ -919,16 +876,14 @@ def _euler_yxz_fixed_to_quat(angles, out, out_buf):
     y1 = x1*x4
     y2 = x3*x5
     y3 = x4*x5
-    np.subtract(x8*y3, x7*y0, out=out_[0])
-    np.subtract(x8*y2, x7*y1, out=out_[1])
-    np.add(x7*y2, x8*y1, out=out_[2])
-    np.add(x7*y3, x8*y0, out=out_[3])
-    out.reshape(len(out), 4)[...] = out_.T
+    np.subtract(x8*y3, x7*y0, out=out[:, 0])
+    np.subtract(x8*y2, x7*y1, out=out[:, 1])
+    np.add(x7*y2, x8*y1, out=out[:, 2])
+    np.add(x7*y3, x8*y0, out=out[:, 3])
 
 
-def _euler_yzx_fixed_to_quat(angles, out, out_buf):
+def _euler_yzx_fixed_to_quat(angles, out):
     a0, a1, a2 = angles.T
-    out_ = out_buf[:, :len(out)]
     x0 = 0.5*a0
     x1 = np.sin(x0)
     x2 = 0.5*a1
@@ -942,16 +897,14 @@ def _euler_yzx_fixed_to_quat(angles, out, out_buf):
     y1 = x1*x4
     y2 = x3*x5
     y3 = x4*x5
-    np.add(x7*y0, x8*y3, out=out_[0])
-    np.subtract(x7*y3, x8*y0, out=out_[1])
-    np.subtract(x8*y1, x7*y2, out=out_[2])
-    np.add(x7*y1, x8*y2, out=out_[3])
-    out.reshape(len(out), 4)[...] = out_.T
+    np.add(x7*y0, x8*y3, out=out[:, 0])
+    np.subtract(x7*y3, x8*y0, out=out[:, 1])
+    np.subtract(x8*y1, x7*y2, out=out[:, 2])
+    np.add(x7*y1, x8*y2, out=out[:, 3])
 
 
-def _euler_zxy_fixed_to_quat(angles, out, out_buf):
+def _euler_zxy_fixed_to_quat(angles, out):
     a0, a1, a2 = angles.T
-    out_ = out_buf[:, :len(out)]
     x0 = 0.5*a0
     x1 = np.sin(x0)
     x2 = 0.5*a1
@@ -965,16 +918,14 @@ def _euler_zxy_fixed_to_quat(angles, out, out_buf):
     y1 = x1*x4
     y2 = x3*x5
     y3 = x4*x5
-    np.add(x7*y0, x8*y3, out=out_[0])
-    np.add(x7*y1, x8*y2, out=out_[1])
-    np.subtract(x7*y3, x8*y0, out=out_[2])
-    np.subtract(x8*y1, x7*y2, out=out_[3])
-    out.reshape(len(out), 4)[...] = out_.T
+    np.add(x7*y0, x8*y3, out=out[:, 0])
+    np.add(x7*y1, x8*y2, out=out[:, 1])
+    np.subtract(x7*y3, x8*y0, out=out[:, 2])
+    np.subtract(x8*y1, x7*y2, out=out[:, 3])
 
 
-def _euler_zyx_fixed_to_quat(angles, out, out_buf):
+def _euler_zyx_fixed_to_quat(angles, out):
     a0, a1, a2 = angles.T
-    out_ = out_buf[:, :len(out)]
     x0 = 0.5*a0
     x1 = np.sin(x0)
     x2 = 0.5*a1
@@ -988,16 +939,14 @@ def _euler_zyx_fixed_to_quat(angles, out, out_buf):
     y1 = x1*x4
     y2 = x3*x5
     y3 = x4*x5
-    np.subtract(x8*y3, x7*y0, out=out_[0])
-    np.add(x7*y3, x8*y0, out=out_[1])
-    np.subtract(x8*y2, x7*y1, out=out_[2])
-    np.add(x7*y2, x8*y1, out=out_[3])
-    out.reshape(len(out), 4)[...] = out_.T
+    np.subtract(x8*y3, x7*y0, out=out[:, 0])
+    np.add(x7*y3, x8*y0, out=out[:, 1])
+    np.subtract(x8*y2, x7*y1, out=out[:, 2])
+    np.add(x7*y2, x8*y1, out=out[:, 3])
 
 
-def _euler_xyx_fixed_to_quat(angles, out, out_buf):
+def _euler_xyx_fixed_to_quat(angles, out):
     a0, a1, a2 = angles.T
-    out_ = out_buf[:, :len(out)]
     x0 = 0.5*a1
     x1 = np.cos(x0)
     x2 = 0.5*a0
@@ -1005,16 +954,14 @@ def _euler_xyx_fixed_to_quat(angles, out, out_buf):
     x4 = x2 + x3
     x5 = np.sin(x0)
     x6 = x2 - x3
-    np.multiply(x1, np.cos(x4), out=out_[0])
-    np.multiply(x1, np.sin(x4), out=out_[1])
-    np.multiply(x5, np.cos(x6), out=out_[2])
-    out_[3] = -x5*np.sin(x6)
-    out.reshape(len(out), 4)[...] = out_.T
+    np.multiply(x1, np.cos(x4), out=out[:, 0])
+    np.multiply(x1, np.sin(x4), out=out[:, 1])
+    np.multiply(x5, np.cos(x6), out=out[:, 2])
+    out[:, 3] = -x5*np.sin(x6)
 
 
-def _euler_xzx_fixed_to_quat(angles, out, out_buf):
+def _euler_xzx_fixed_to_quat(angles, out):
     a0, a1, a2 = angles.T
-    out_ = out_buf[:, :len(out)]
     x0 = 0.5*a1
     x1 = np.cos(x0)
     x2 = 0.5*a0
@@ -1022,16 +969,14 @@ def _euler_xzx_fixed_to_quat(angles, out, out_buf):
     x4 = x2 + x3
     x5 = np.sin(x0)
     x6 = x2 - x3
-    np.multiply(x1, np.cos(x4), out=out_[0])
-    np.multiply(x1, np.sin(x4), out=out_[1])
-    np.multiply(x5, np.sin(x6), out=out_[2])
-    np.multiply(x5, np.cos(x6), out=out_[3])
-    out.reshape(len(out), 4)[...] = out_.T
+    np.multiply(x1, np.cos(x4), out=out[:, 0])
+    np.multiply(x1, np.sin(x4), out=out[:, 1])
+    np.multiply(x5, np.sin(x6), out=out[:, 2])
+    np.multiply(x5, np.cos(x6), out=out[:, 3])
 
 
-def _euler_yxy_fixed_to_quat(angles, out, out_buf):
+def _euler_yxy_fixed_to_quat(angles, out):
     a0, a1, a2 = angles.T
-    out_ = out_buf[:, :len(out)]
     x0 = 0.5*a1
     x1 = np.cos(x0)
     x2 = 0.5*a0
@@ -1039,16 +984,14 @@ def _euler_yxy_fixed_to_quat(angles, out, out_buf):
     x4 = x2 + x3
     x5 = np.sin(x0)
     x6 = x2 - x3
-    np.multiply(x1, np.cos(x4), out=out_[0])
-    np.multiply(x5, np.cos(x6), out=out_[1])
-    np.multiply(x1, np.sin(x4), out=out_[2])
-    np.multiply(x5, np.sin(x6), out=out_[3])
-    out.reshape(len(out), 4)[...] = out_.T
+    np.multiply(x1, np.cos(x4), out=out[:, 0])
+    np.multiply(x5, np.cos(x6), out=out[:, 1])
+    np.multiply(x1, np.sin(x4), out=out[:, 2])
+    np.multiply(x5, np.sin(x6), out=out[:, 3])
 
 
-def _euler_yzy_fixed_to_quat(angles, out, out_buf):
+def _euler_yzy_fixed_to_quat(angles, out):
     a0, a1, a2 = angles.T
-    out_ = out_buf[:, :len(out)]
     x0 = 0.5*a1
     x1 = np.cos(x0)
     x2 = 0.5*a0
@@ -1056,16 +999,14 @@ def _euler_yzy_fixed_to_quat(angles, out, out_buf):
     x4 = x2 + x3
     x5 = np.sin(x0)
     x6 = x2 - x3
-    np.multiply(x1, np.cos(x4), out=out_[0])
-    out_[1] = -x5*np.sin(x6)
-    np.multiply(x1, np.sin(x4), out=out_[2])
-    np.multiply(x5, np.cos(x6), out=out_[3])
-    out.reshape(len(out), 4)[...] = out_.T
+    np.multiply(x1, np.cos(x4), out=out[:, 0])
+    out[:, 1] = -x5*np.sin(x6)
+    np.multiply(x1, np.sin(x4), out=out[:, 2])
+    np.multiply(x5, np.cos(x6), out=out[:, 3])
 
 
-def _euler_zxz_fixed_to_quat(angles, out, out_buf):
+def _euler_zxz_fixed_to_quat(angles, out):
     a0, a1, a2 = angles.T
-    out_ = out_buf[:, :len(out)]
     x0 = 0.5*a1
     x1 = np.cos(x0)
     x2 = 0.5*a0
@@ -1073,16 +1014,14 @@ def _euler_zxz_fixed_to_quat(angles, out, out_buf):
     x4 = x2 + x3
     x5 = np.sin(x0)
     x6 = x2 - x3
-    np.multiply(x1, np.cos(x4), out=out_[0])
-    np.multiply(x5, np.cos(x6), out=out_[1])
-    out_[2] = -x5*np.sin(x6)
-    np.multiply(x1, np.sin(x4), out=out_[3])
-    out.reshape(len(out), 4)[...] = out_.T
+    np.multiply(x1, np.cos(x4), out=out[:, 0])
+    np.multiply(x5, np.cos(x6), out=out[:, 1])
+    out[:, 2] = -x5*np.sin(x6)
+    np.multiply(x1, np.sin(x4), out=out[:, 3])
 
 
-def _euler_zyz_fixed_to_quat(angles, out, out_buf):
+def _euler_zyz_fixed_to_quat(angles, out):
     a0, a1, a2 = angles.T
-    out_ = out_buf[:, :len(out)]
     x0 = 0.5*a1
     x1 = np.cos(x0)
     x2 = 0.5*a0
@@ -1090,16 +1029,14 @@ def _euler_zyz_fixed_to_quat(angles, out, out_buf):
     x4 = x2 + x3
     x5 = np.sin(x0)
     x6 = x2 - x3
-    np.multiply(x1, np.cos(x4), out=out_[0])
-    np.multiply(x5, np.sin(x6), out=out_[1])
-    np.multiply(x5, np.cos(x6), out=out_[2])
-    np.multiply(x1, np.sin(x4), out=out_[3])
-    out.reshape(len(out), 4)[...] = out_.T
+    np.multiply(x1, np.cos(x4), out=out[:, 0])
+    np.multiply(x5, np.sin(x6), out=out[:, 1])
+    np.multiply(x5, np.cos(x6), out=out[:, 2])
+    np.multiply(x1, np.sin(x4), out=out[:, 3])
 
 
-def _quat_to_euler_xyz(q, angles, angles_buf):
+def _quat_to_euler_xyz(q, angles):
     q0, q1, q2, q3 = q.T
-    angles_ = angles_buf[:, :len(angles)]
     x0 = 2*q0
     x1 = 2*q2
     x2 = q3**2
@@ -1108,29 +1045,27 @@ def _quat_to_euler_xyz(q, angles, angles_buf):
     x5 = 2*np.arctan2(np.sqrt((q0 + q2)**2 + (q1 + q3)**2), np.sqrt((q0 - q2)**2 + (q3 - q1)**2)) - 1.5707963267948966
     c0 = np.less_equal(x5, -1.5707962267948967)
     c1 = np.greater_equal(x5, 1.5707962267948967)
-    angles_[0] = np.arctan2(q1*x0 - q3*x1, x2 - x3 + x4)
-    angles_[1] = x5
-    angles_[2] = np.arctan2(q3*x0 - q1*x1, x3 - x2 + x4)
+    angles[:, 0] = np.arctan2(q1*x0 - q3*x1, x2 - x3 + x4)
+    angles[:, 1] = x5
+    angles[:, 2] = np.arctan2(q3*x0 - q1*x1, x3 - x2 + x4)
     g = np.flatnonzero(c1)
     if g.size:
         q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
         g1_0 = np.arctan2(q1_ + q3_, q0_ + q2_)
         g1_1 = 2*g1_0
-        angles_[0][g] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
-        angles_[2][g] = 0.0
+        angles[g, 0] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
+        angles[g, 2] = 0.0
     g = np.flatnonzero(c0)
     if g.size:
         q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
         g0_0 = np.arctan2(q1_ - q3_, q0_ - q2_)
         g0_1 = 2*g0_0
-        angles_[0][g] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
-        angles_[2][g] = 0.0
-    angles.reshape(len(angles), 3)[...] = angles_.T
+        angles[g, 0] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
+        angles[g, 2] = 0.0
 
 
-def _quat_to_euler_xzy(q, angles, angles_buf):
+def _quat_to_euler_xzy(q, angles):
     q0, q1, q2, q3 = q.T
-    angles_ = angles_buf[:, :len(angles)]
     x0 = 2*q0
     x1 = 2*q3
     x2 = q2**2
@@ -1139,29 +1074,27 @@ def _quat_to_euler_xzy(q, angles, angles_buf):
     x5 = 2*np.arctan2(np.sqrt((q0 + q3)**2 + (q1 - q2)**2), np.sqrt((q0 - q3)**2 + (q1 + q2)**2)) - 1.5707963267948966
     c0 = np.less_equal(x5, -1.5707962267948967)
     c1 = np.greater_equal(x5, 1.5707962267948967)
-    angles_[0] = np.arctan2(q1*x0 + q2*x1, x2 - x3 + x4)
-    angles_[1] = x5
-    angles_[2] = np.arctan2(q1*x1 + q2*x0, x3 - x2 + x4)
+    angles[:, 0] = np.arctan2(q1*x0 + q2*x1, x2 - x3 + x4)
+    angles[:, 1] = x5
+    angles[:, 2] = np.arctan2(q1*x1 + q2*x0, x3 - x2 + x4)
     g = np.flatnonzero(c1)
     if g.size:
         q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
         g1_0 = np.arctan2(q1_ - q2_, q0_ + q3_)
         g1_1 = 2*g1_0
-        angles_[0][g] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
-        angles_[2][g] = 0.0
+        angles[g, 0] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
+        angles[g, 2] = 0.0
     g = np.flatnonzero(c0)
     if g.size:
         q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
         g0_0 = np.arctan2(q1_ + q2_, q0_ - q3_)
         g0_1 = 2*g0_0
-        angles_[0][g] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
-        angles_[2][g] = 0.0
-    angles.reshape(len(angles), 3)[...] = angles_.T
+        angles[g, 0] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
+        angles[g, 2] = 0.0
 
 
-def _quat_to_euler_yxz(q, angles, angles_buf):
+def _quat_to_euler_yxz(q, angles):
     q0, q1, q2, q3 = q.T
-    angles_ = angles_buf[:, :len(angles)]
     x0 = 2*q0
     x1 = 2*q1
     x2 = q3**2
@@ -1170,29 +1103,27 @@ def _quat_to_euler_yxz(q, angles, angles_buf):
     x5 = 2*np.arctan2(np.sqrt((q0 + q1)**2 + (q2 - q3)**2), np.sqrt((q0 - q1)**2 + (q2 + q3)**2)) - 1.5707963267948966
     c0 = np.less_equal(x5, -1.5707962267948967)
     c1 = np.greater_equal(x5, 1.5707962267948967)
-    angles_[0] = np.arctan2(q2*x0 + q3*x1, x2 - x3 + x4)
-    angles_[1] = x5
-    angles_[2] = np.arctan2(q2*x1 + q3*x0, x3 - x2 + x4)
+    angles[:, 0] = np.arctan2(q2*x0 + q3*x1, x2 - x3 + x4)
+    angles[:, 1] = x5
+    angles[:, 2] = np.arctan2(q2*x1 + q3*x0, x3 - x2 + x4)
     g = np.flatnonzero(c1)
     if g.size:
         q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
         g1_0 = np.arctan2(q2_ - q3_, q0_ + q1_)
         g1_1 = 2*g1_0
-        angles_[0][g] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
-        angles_[2][g] = 0.0
+        angles[g, 0] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
+        angles[g, 2] = 0.0
     g = np.flatnonzero(c0)
     if g.size:
         q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
         g0_0 = np.arctan2(q2_ + q3_, q0_ - q1_)
         g0_1 = 2*g0_0
-        angles_[0][g] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
-        angles_[2][g] = 0.0
-    angles.reshape(len(angles), 3)[...] = angles_.T
+        angles[g, 0] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
+        angles[g, 2] = 0.0
 
 
-def _quat_to_euler_yzx(q, angles, angles_buf):
+def _quat_to_euler_yzx(q, angles):
     q0, q1, q2, q3 = q.T
-    angles_ = angles_buf[:, :len(angles)]
     x0 = 2*q0
     x1 = 2*q3
     x2 = q1**2
@@ -1201,29 +1132,27 @@ def _quat_to_euler_yzx(q, angles, angles_buf):
     x5 = 2*np.arctan2(np.sqrt((q0 + q3)**2 + (q1 + q2)**2), np.sqrt((q0 - q3)**2 + (q1 - q2)**2)) - 1.5707963267948966
     c0 = np.less_equal(x5, -1.5707962267948967)
     c1 = np.greater_equal(x5, 1.5707962267948967)
-    angles_[0] = np.arctan2(q2*x0 - q1*x1, x2 - x3 + x4)
-    angles_[1] = x5
-    angles_[2] = np.arctan2(q1*x0 - q2*x1, x3 - x2 + x4)
+    angles[:, 0] = np.arctan2(q2*x0 - q1*x1, x2 - x3 + x4)
+    angles[:, 1] = x5
+    angles[:, 2] = np.arctan2(q1*x0 - q2*x1, x3 - x2 + x4)
     g = np.flatnonzero(c1)
     if g.size:
         q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
         g1_0 = np.arctan2(q1_ + q2_, q0_ + q3_)
         g1_1 = 2*g1_0
-        angles_[0][g] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
-        angles_[2][g] = 0.0
+        angles[g, 0] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
+        angles[g, 2] = 0.0
     g = np.flatnonzero(c0)
     if g.size:
         q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
         g0_0 = np.arctan2(q2_ - q1_, q0_ - q3_)
         g0_1 = 2*g0_0
-        angles_[0][g] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
-        angles_[2][g] = 0.0
-    angles.reshape(len(angles), 3)[...] = angles_.T
+        angles[g, 0] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
+        angles[g, 2] = 0.0
 
 
-def _quat_to_euler_zxy(q, angles, angles_buf):
+def _quat_to_euler_zxy(q, angles):
     q0, q1, q2, q3 = q.T
-    angles_ = angles_buf[:, :len(angles)]
     x0 = 2*q0
     x1 = 2*q1
     x2 = q2**2
@@ -1232,29 +1161,27 @@ def _quat_to_euler_zxy(q, angles, angles_buf):
     x5 = 2*np.arctan2(np.sqrt((q0 + q1)**2 + (q2 + q3)**2), np.sqrt((q0 - q1)**2 + (q2 - q3)**2)) - 1.5707963267948966
     c0 = np.less_equal(x5, -1.5707962267948967)
     c1 = np.greater_equal(x5, 1.5707962267948967)
-    angles_[0] = np.arctan2(q3*x0 - q2*x1, x2 - x3 + x4)
-    angles_[1] = x5
-    angles_[2] = np.arctan2(q2*x0 - q3*x1, x3 - x2 + x4)
+    angles[:, 0] = np.arctan2(q3*x0 - q2*x1, x2 - x3 + x4)
+    angles[:, 1] = x5
+    angles[:, 2] = np.arctan2(q2*x0 - q3*x1, x3 - x2 + x4)
     g = np.flatnonzero(c1)
     if g.size:
         q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
         g1_0 = np.arctan2(q2_ + q3_, q0_ + q1_)
         g1_1 = 2*g1_0
-        angles_[0][g] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
-        angles_[2][g] = 0.0
+        angles[g, 0] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
+        angles[g, 2] = 0.0
     g = np.flatnonzero(c0)
     if g.size:
         q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
         g0_0 = np.arctan2(q3_ - q2_, q0_ - q1_)
         g0_1 = 2*g0_0
-        angles_[0][g] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
-        angles_[2][g] = 0.0
-    angles.reshape(len(angles), 3)[...] = angles_.T
+        angles[g, 0] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
+        angles[g, 2] = 0.0
 
 
-def _quat_to_euler_zyx(q, angles, angles_buf):
+def _quat_to_euler_zyx(q, angles):
     q0, q1, q2, q3 = q.T
-    angles_ = angles_buf[:, :len(angles)]
     x0 = 2*q0
     x1 = 2*q2
     x2 = q1**2
@@ -1263,203 +1190,189 @@ def _quat_to_euler_zyx(q, angles, angles_buf):
     x5 = 2*np.arctan2(np.sqrt((q0 + q2)**2 + (q3 - q1)**2), np.sqrt((q0 - q2)**2 + (q1 + q3)**2)) - 1.5707963267948966
     c0 = np.less_equal(x5, -1.5707962267948967)
     c1 = np.greater_equal(x5, 1.5707962267948967)
-    angles_[0] = np.arctan2(q1*x1 + q3*x0, x2 - x3 + x4)
-    angles_[1] = x5
-    angles_[2] = np.arctan2(q1*x0 + q3*x1, x3 - x2 + x4)
+    angles[:, 0] = np.arctan2(q1*x1 + q3*x0, x2 - x3 + x4)
+    angles[:, 1] = x5
+    angles[:, 2] = np.arctan2(q1*x0 + q3*x1, x3 - x2 + x4)
     g = np.flatnonzero(c1)
     if g.size:
         q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
         g1_0 = np.arctan2(q3_ - q1_, q0_ + q2_)
         g1_1 = 2*g1_0
-        angles_[0][g] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
-        angles_[2][g] = 0.0
+        angles[g, 0] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
+        angles[g, 2] = 0.0
     g = np.flatnonzero(c0)
     if g.size:
         q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
         g0_0 = np.arctan2(q1_ + q3_, q0_ - q2_)
         g0_1 = 2*g0_0
-        angles_[0][g] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
-        angles_[2][g] = 0.0
-    angles.reshape(len(angles), 3)[...] = angles_.T
+        angles[g, 0] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
+        angles[g, 2] = 0.0
 
 
-def _quat_to_euler_xyx(q, angles, angles_buf):
+def _quat_to_euler_xyx(q, angles):
     q0, q1, q2, q3 = q.T
-    angles_ = angles_buf[:, :len(angles)]
     x0 = q0*q3
     x1 = q0*q2
     x2 = q1*q3
     x3 = np.arctan2(np.sqrt(q2**2 + q3**2), np.sqrt(q0**2 + q1**2))
     c0 = np.less_equal(x3, 5e-08)
     c1 = np.greater_equal(x3, 1.5707962767948966)
-    angles_[0] = np.arctan2(q1*q2 + x0, x1 - x2)
-    angles_[1] = 2*x3
-    angles_[2] = np.arctan2(q1*q2 - x0, x1 + x2)
+    angles[:, 0] = np.arctan2(q1*q2 + x0, x1 - x2)
+    angles[:, 1] = 2*x3
+    angles[:, 2] = np.arctan2(q1*q2 - x0, x1 + x2)
     g = np.flatnonzero(c1)
     if g.size:
         q2_, q3_ = q2[g], q3[g]
         g1_0 = np.arctan2(q3_, q2_)
         g1_1 = 2*g1_0
-        angles_[0][g] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
-        angles_[2][g] = 0.0
+        angles[g, 0] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
+        angles[g, 2] = 0.0
     g = np.flatnonzero(c0)
     if g.size:
         q0_, q1_ = q0[g], q1[g]
         g0_0 = np.arctan2(q1_, q0_)
         g0_1 = 2*g0_0
-        angles_[0][g] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
-        angles_[2][g] = 0.0
-    angles.reshape(len(angles), 3)[...] = angles_.T
+        angles[g, 0] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
+        angles[g, 2] = 0.0
 
 
-def _quat_to_euler_xzx(q, angles, angles_buf):
+def _quat_to_euler_xzx(q, angles):
     q0, q1, q2, q3 = q.T
-    angles_ = angles_buf[:, :len(angles)]
     x0 = q0*q2
     x1 = q0*q3
     x2 = q1*q2
     x3 = np.arctan2(np.sqrt(q2**2 + q3**2), np.sqrt(q0**2 + q1**2))
     c0 = np.less_equal(x3, 5e-08)
     c1 = np.greater_equal(x3, 1.5707962767948966)
-    angles_[0] = np.arctan2(q1*q3 - x0, x1 + x2)
-    angles_[1] = 2*x3
-    angles_[2] = np.arctan2(q1*q3 + x0, x1 - x2)
+    angles[:, 0] = np.arctan2(q1*q3 - x0, x1 + x2)
+    angles[:, 1] = 2*x3
+    angles[:, 2] = np.arctan2(q1*q3 + x0, x1 - x2)
     g = np.flatnonzero(c1)
     if g.size:
         q2_, q3_ = q2[g], q3[g]
         g1_0 = np.arctan2(-q2_, q3_)
         g1_1 = 2*g1_0
-        angles_[0][g] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
-        angles_[2][g] = 0.0
+        angles[g, 0] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
+        angles[g, 2] = 0.0
     g = np.flatnonzero(c0)
     if g.size:
         q0_, q1_ = q0[g], q1[g]
         g0_0 = np.arctan2(q1_, q0_)
         g0_1 = 2*g0_0
-        angles_[0][g] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
-        angles_[2][g] = 0.0
-    angles.reshape(len(angles), 3)[...] = angles_.T
+        angles[g, 0] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
+        angles[g, 2] = 0.0
 
 
-def _quat_to_euler_yxy(q, angles, angles_buf):
+def _quat_to_euler_yxy(q, angles):
     q0, q1, q2, q3 = q.T
-    angles_ = angles_buf[:, :len(angles)]
     x0 = q0*q3
     x1 = q0*q1
     x2 = q2*q3
     x3 = np.arctan2(np.sqrt(q1**2 + q3**2), np.sqrt(q0**2 + q2**2))
     c0 = np.less_equal(x3, 5e-08)
     c1 = np.greater_equal(x3, 1.5707962767948966)
-    angles_[0] = np.arctan2(q1*q2 - x0, x1 + x2)
-    angles_[1] = 2*x3
-    angles_[2] = np.arctan2(q1*q2 + x0, x1 - x2)
+    angles[:, 0] = np.arctan2(q1*q2 - x0, x1 + x2)
+    angles[:, 1] = 2*x3
+    angles[:, 2] = np.arctan2(q1*q2 + x0, x1 - x2)
     g = np.flatnonzero(c1)
     if g.size:
         q1_, q3_ = q1[g], q3[g]
         g1_0 = np.arctan2(-q3_, q1_)
         g1_1 = 2*g1_0
-        angles_[0][g] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
-        angles_[2][g] = 0.0
+        angles[g, 0] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
+        angles[g, 2] = 0.0
     g = np.flatnonzero(c0)
     if g.size:
         q0_, q2_ = q0[g], q2[g]
         g0_0 = np.arctan2(q2_, q0_)
         g0_1 = 2*g0_0
-        angles_[0][g] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
-        angles_[2][g] = 0.0
-    angles.reshape(len(angles), 3)[...] = angles_.T
+        angles[g, 0] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
+        angles[g, 2] = 0.0
 
 
-def _quat_to_euler_yzy(q, angles, angles_buf):
+def _quat_to_euler_yzy(q, angles):
     q0, q1, q2, q3 = q.T
-    angles_ = angles_buf[:, :len(angles)]
     x0 = q0*q1
     x1 = q0*q3
     x2 = q1*q2
     x3 = np.arctan2(np.sqrt(q1**2 + q3**2), np.sqrt(q0**2 + q2**2))
     c0 = np.less_equal(x3, 5e-08)
     c1 = np.greater_equal(x3, 1.5707962767948966)
-    angles_[0] = np.arctan2(q2*q3 + x0, x1 - x2)
-    angles_[1] = 2*x3
-    angles_[2] = np.arctan2(q2*q3 - x0, x1 + x2)
+    angles[:, 0] = np.arctan2(q2*q3 + x0, x1 - x2)
+    angles[:, 1] = 2*x3
+    angles[:, 2] = np.arctan2(q2*q3 - x0, x1 + x2)
     g = np.flatnonzero(c1)
     if g.size:
         q1_, q3_ = q1[g], q3[g]
         g1_0 = np.arctan2(q1_, q3_)
         g1_1 = 2*g1_0
-        angles_[0][g] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
-        angles_[2][g] = 0.0
+        angles[g, 0] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
+        angles[g, 2] = 0.0
     g = np.flatnonzero(c0)
     if g.size:
         q0_, q2_ = q0[g], q2[g]
         g0_0 = np.arctan2(q2_, q0_)
         g0_1 = 2*g0_0
-        angles_[0][g] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
-        angles_[2][g] = 0.0
-    angles.reshape(len(angles), 3)[...] = angles_.T
+        angles[g, 0] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
+        angles[g, 2] = 0.0
 
 
-def _quat_to_euler_zxz(q, angles, angles_buf):
+def _quat_to_euler_zxz(q, angles):
     q0, q1, q2, q3 = q.T
-    angles_ = angles_buf[:, :len(angles)]
     x0 = q0*q2
     x1 = q0*q1
     x2 = q2*q3
     x3 = np.arctan2(np.sqrt(q1**2 + q2**2), np.sqrt(q0**2 + q3**2))
     c0 = np.less_equal(x3, 5e-08)
     c1 = np.greater_equal(x3, 1.5707962767948966)
-    angles_[0] = np.arctan2(q1*q3 + x0, x1 - x2)
-    angles_[1] = 2*x3
-    angles_[2] = np.arctan2(q1*q3 - x0, x1 + x2)
+    angles[:, 0] = np.arctan2(q1*q3 + x0, x1 - x2)
+    angles[:, 1] = 2*x3
+    angles[:, 2] = np.arctan2(q1*q3 - x0, x1 + x2)
     g = np.flatnonzero(c1)
     if g.size:
         q1_, q2_ = q1[g], q2[g]
         g1_0 = np.arctan2(q2_, q1_)
         g1_1 = 2*g1_0
-        angles_[0][g] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
-        angles_[2][g] = 0.0
+        angles[g, 0] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
+        angles[g, 2] = 0.0
     g = np.flatnonzero(c0)
     if g.size:
         q0_, q3_ = q0[g], q3[g]
         g0_0 = np.arctan2(q3_, q0_)
         g0_1 = 2*g0_0
-        angles_[0][g] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
-        angles_[2][g] = 0.0
-    angles.reshape(len(angles), 3)[...] = angles_.T
+        angles[g, 0] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
+        angles[g, 2] = 0.0
 
 
-def _quat_to_euler_zyz(q, angles, angles_buf):
+def _quat_to_euler_zyz(q, angles):
     q0, q1, q2, q3 = q.T
-    angles_ = angles_buf[:, :len(angles)]
     x0 = q0*q1
     x1 = q0*q2
     x2 = q1*q3
     x3 = np.arctan2(np.sqrt(q1**2 + q2**2), np.sqrt(q0**2 + q3**2))
     c0 = np.less_equal(x3, 5e-08)
     c1 = np.greater_equal(x3, 1.5707962767948966)
-    angles_[0] = np.arctan2(q2*q3 - x0, x1 + x2)
-    angles_[1] = 2*x3
-    angles_[2] = np.arctan2(q2*q3 + x0, x1 - x2)
+    angles[:, 0] = np.arctan2(q2*q3 - x0, x1 + x2)
+    angles[:, 1] = 2*x3
+    angles[:, 2] = np.arctan2(q2*q3 + x0, x1 - x2)
     g = np.flatnonzero(c1)
     if g.size:
         q1_, q2_ = q1[g], q2[g]
         g1_0 = np.arctan2(-q1_, q2_)
         g1_1 = 2*g1_0
-        angles_[0][g] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
-        angles_[2][g] = 0.0
+        angles[g, 0] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
+        angles[g, 2] = 0.0
     g = np.flatnonzero(c0)
     if g.size:
         q0_, q3_ = q0[g], q3[g]
         g0_0 = np.arctan2(q3_, q0_)
         g0_1 = 2*g0_0
-        angles_[0][g] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
-        angles_[2][g] = 0.0
-    angles.reshape(len(angles), 3)[...] = angles_.T
+        angles[g, 0] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
+        angles[g, 2] = 0.0
 
 
-def _quat_to_euler_xyz_fixed(q, angles, angles_buf):
+def _quat_to_euler_xyz_fixed(q, angles):
     q0, q1, q2, q3 = q.T
-    angles_ = angles_buf[:, :len(angles)]
     x0 = 2*q0
     x1 = 2*q2
     x2 = q3**2
@@ -1468,29 +1381,27 @@ def _quat_to_euler_xyz_fixed(q, angles, angles_buf):
     x5 = 2*np.arctan2(np.sqrt((q0 + q2)**2 + (q3 - q1)**2), np.sqrt((q0 - q2)**2 + (q1 + q3)**2)) - 1.5707963267948966
     c0 = np.less_equal(x5, -1.5707962267948967)
     c1 = np.greater_equal(x5, 1.5707962267948967)
-    angles_[0] = np.arctan2(q1*x0 + q3*x1, x2 - x3 + x4)
-    angles_[1] = x5
-    angles_[2] = np.arctan2(q1*x1 + q3*x0, x3 - x2 + x4)
+    angles[:, 0] = np.arctan2(q1*x0 + q3*x1, x2 - x3 + x4)
+    angles[:, 1] = x5
+    angles[:, 2] = np.arctan2(q1*x1 + q3*x0, x3 - x2 + x4)
     g = np.flatnonzero(c1)
     if g.size:
         q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
         g1_0 = np.arctan2(q1_ - q3_, q0_ + q2_)
         g1_1 = 2*g1_0
-        angles_[0][g] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
-        angles_[2][g] = 0.0
+        angles[g, 0] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
+        angles[g, 2] = 0.0
     g = np.flatnonzero(c0)
     if g.size:
         q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
         g0_0 = np.arctan2(q1_ + q3_, q0_ - q2_)
         g0_1 = 2*g0_0
-        angles_[0][g] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
-        angles_[2][g] = 0.0
-    angles.reshape(len(angles), 3)[...] = angles_.T
+        angles[g, 0] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
+        angles[g, 2] = 0.0
 
 
-def _quat_to_euler_xzy_fixed(q, angles, angles_buf):
+def _quat_to_euler_xzy_fixed(q, angles):
     q0, q1, q2, q3 = q.T
-    angles_ = angles_buf[:, :len(angles)]
     x0 = 2*q0
     x1 = 2*q3
     x2 = q2**2
@@ -1499,29 +1410,27 @@ def _quat_to_euler_xzy_fixed(q, angles, angles_buf):
     x5 = 2*np.arctan2(np.sqrt((q0 + q3)**2 + (q1 + q2)**2), np.sqrt((q0 - q3)**2 + (q1 - q2)**2)) - 1.5707963267948966
     c0 = np.less_equal(x5, -1.5707962267948967)
     c1 = np.greater_equal(x5, 1.5707962267948967)
-    angles_[0] = np.arctan2(q1*x0 - q2*x1, x2 - x3 + x4)
-    angles_[1] = x5
-    angles_[2] = np.arctan2(q2*x0 - q1*x1, x3 - x2 + x4)
+    angles[:, 0] = np.arctan2(q1*x0 - q2*x1, x2 - x3 + x4)
+    angles[:, 1] = x5
+    angles[:, 2] = np.arctan2(q2*x0 - q1*x1, x3 - x2 + x4)
     g = np.flatnonzero(c1)
     if g.size:
         q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
         g1_0 = np.arctan2(q1_ + q2_, q0_ + q3_)
         g1_1 = 2*g1_0
-        angles_[0][g] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
-        angles_[2][g] = 0.0
+        angles[g, 0] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
+        angles[g, 2] = 0.0
     g = np.flatnonzero(c0)
     if g.size:
         q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
         g0_0 = np.arctan2(q1_ - q2_, q0_ - q3_)
         g0_1 = 2*g0_0
-        angles_[0][g] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
-        angles_[2][g] = 0.0
-    angles.reshape(len(angles), 3)[...] = angles_.T
+        angles[g, 0] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
+        angles[g, 2] = 0.0
 
 
-def _quat_to_euler_yxz_fixed(q, angles, angles_buf):
+def _quat_to_euler_yxz_fixed(q, angles):
     q0, q1, q2, q3 = q.T
-    angles_ = angles_buf[:, :len(angles)]
     x0 = 2*q0
     x1 = 2*q1
     x2 = q3**2
@@ -1530,29 +1439,27 @@ def _quat_to_euler_yxz_fixed(q, angles, angles_buf):
     x5 = 2*np.arctan2(np.sqrt((q0 + q1)**2 + (q2 + q3)**2), np.sqrt((q0 - q1)**2 + (q2 - q3)**2)) - 1.5707963267948966
     c0 = np.less_equal(x5, -1.5707962267948967)
     c1 = np.greater_equal(x5, 1.5707962267948967)
-    angles_[0] = np.arctan2(q2*x0 - q3*x1, x2 - x3 + x4)
-    angles_[1] = x5
-    angles_[2] = np.arctan2(q3*x0 - q2*x1, x3 - x2 + x4)
+    angles[:, 0] = np.arctan2(q2*x0 - q3*x1, x2 - x3 + x4)
+    angles[:, 1] = x5
+    angles[:, 2] = np.arctan2(q3*x0 - q2*x1, x3 - x2 + x4)
     g = np.flatnonzero(c1)
     if g.size:
         q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
         g1_0 = np.arctan2(q2_ + q3_, q0_ + q1_)
         g1_1 = 2*g1_0
-        angles_[0][g] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
-        angles_[2][g] = 0.0
+        angles[g, 0] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
+        angles[g, 2] = 0.0
     g = np.flatnonzero(c0)
     if g.size:
         q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
         g0_0 = np.arctan2(q2_ - q3_, q0_ - q1_)
         g0_1 = 2*g0_0
-        angles_[0][g] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
-        angles_[2][g] = 0.0
-    angles.reshape(len(angles), 3)[...] = angles_.T
+        angles[g, 0] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
+        angles[g, 2] = 0.0
 
 
-def _quat_to_euler_yzx_fixed(q, angles, angles_buf):
+def _quat_to_euler_yzx_fixed(q, angles):
     q0, q1, q2, q3 = q.T
-    angles_ = angles_buf[:, :len(angles)]
     x0 = 2*q0
     x1 = 2*q3
     x2 = q1**2
@@ -1561,29 +1468,27 @@ def _quat_to_euler_yzx_fixed(q, angles, angles_buf):
     x5 = 2*np.arctan2(np.sqrt((q0 + q3)**2 + (q1 - q2)**2), np.sqrt((q0 - q3)**2 + (q1 + q2)**2)) - 1.5707963267948966
     c0 = np.less_equal(x5, -1.5707962267948967)
     c1 = np.greater_equal(x5, 1.5707962267948967)
-    angles_[0] = np.arctan2(q1*x1 + q2*x0, x2 - x3 + x4)
-    angles_[1] = x5
-    angles_[2] = np.arctan2(q1*x0 + q2*x1, x3 - x2 + x4)
+    angles[:, 0] = np.arctan2(q1*x1 + q2*x0, x2 - x3 + x4)
+    angles[:, 1] = x5
+    angles[:, 2] = np.arctan2(q1*x0 + q2*x1, x3 - x2 + x4)
     g = np.flatnonzero(c1)
     if g.size:
         q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
         g1_0 = np.arctan2(q2_ - q1_, q0_ + q3_)
         g1_1 = 2*g1_0
-        angles_[0][g] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
-        angles_[2][g] = 0.0
+        angles[g, 0] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
+        angles[g, 2] = 0.0
     g = np.flatnonzero(c0)
     if g.size:
         q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
         g0_0 = np.arctan2(q1_ + q2_, q0_ - q3_)
         g0_1 = 2*g0_0
-        angles_[0][g] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
-        angles_[2][g] = 0.0
-    angles.reshape(len(angles), 3)[...] = angles_.T
+        angles[g, 0] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
+        angles[g, 2] = 0.0
 
 
-def _quat_to_euler_zxy_fixed(q, angles, angles_buf):
+def _quat_to_euler_zxy_fixed(q, angles):
     q0, q1, q2, q3 = q.T
-    angles_ = angles_buf[:, :len(angles)]
     x0 = 2*q0
     x1 = 2*q1
     x2 = q2**2
@@ -1592,29 +1497,27 @@ def _quat_to_euler_zxy_fixed(q, angles, angles_buf):
     x5 = 2*np.arctan2(np.sqrt((q0 + q1)**2 + (q2 - q3)**2), np.sqrt((q0 - q1)**2 + (q2 + q3)**2)) - 1.5707963267948966
     c0 = np.less_equal(x5, -1.5707962267948967)
     c1 = np.greater_equal(x5, 1.5707962267948967)
-    angles_[0] = np.arctan2(q2*x1 + q3*x0, x2 - x3 + x4)
-    angles_[1] = x5
-    angles_[2] = np.arctan2(q2*x0 + q3*x1, x3 - x2 + x4)
+    angles[:, 0] = np.arctan2(q2*x1 + q3*x0, x2 - x3 + x4)
+    angles[:, 1] = x5
+    angles[:, 2] = np.arctan2(q2*x0 + q3*x1, x3 - x2 + x4)
     g = np.flatnonzero(c1)
     if g.size:
         q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
         g1_0 = np.arctan2(q3_ - q2_, q0_ + q1_)
         g1_1 = 2*g1_0
-        angles_[0][g] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
-        angles_[2][g] = 0.0
+        angles[g, 0] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
+        angles[g, 2] = 0.0
     g = np.flatnonzero(c0)
     if g.size:
         q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
         g0_0 = np.arctan2(q2_ + q3_, q0_ - q1_)
         g0_1 = 2*g0_0
-        angles_[0][g] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
-        angles_[2][g] = 0.0
-    angles.reshape(len(angles), 3)[...] = angles_.T
+        angles[g, 0] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
+        angles[g, 2] = 0.0
 
 
-def _quat_to_euler_zyx_fixed(q, angles, angles_buf):
+def _quat_to_euler_zyx_fixed(q, angles):
     q0, q1, q2, q3 = q.T
-    angles_ = angles_buf[:, :len(angles)]
     x0 = 2*q0
     x1 = 2*q2
     x2 = q1**2
@@ -1623,210 +1526,195 @@ def _quat_to_euler_zyx_fixed(q, angles, angles_buf):
     x5 = 2*np.arctan2(np.sqrt((q0 + q2)**2 + (q1 + q3)**2), np.sqrt((q0 - q2)**2 + (q3 - q1)**2)) - 1.5707963267948966
     c0 = np.less_equal(x5, -1.5707962267948967)
     c1 = np.greater_equal(x5, 1.5707962267948967)
-    angles_[0] = np.arctan2(q3*x0 - q1*x1, x2 - x3 + x4)
-    angles_[1] = x5
-    angles_[2] = np.arctan2(q1*x0 - q3*x1, x3 - x2 + x4)
+    angles[:, 0] = np.arctan2(q3*x0 - q1*x1, x2 - x3 + x4)
+    angles[:, 1] = x5
+    angles[:, 2] = np.arctan2(q1*x0 - q3*x1, x3 - x2 + x4)
     g = np.flatnonzero(c1)
     if g.size:
         q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
         g1_0 = np.arctan2(q1_ + q3_, q0_ + q2_)
         g1_1 = 2*g1_0
-        angles_[0][g] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
-        angles_[2][g] = 0.0
+        angles[g, 0] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
+        angles[g, 2] = 0.0
     g = np.flatnonzero(c0)
     if g.size:
         q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
         g0_0 = np.arctan2(q3_ - q1_, q0_ - q2_)
         g0_1 = 2*g0_0
-        angles_[0][g] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
-        angles_[2][g] = 0.0
-    angles.reshape(len(angles), 3)[...] = angles_.T
+        angles[g, 0] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
+        angles[g, 2] = 0.0
 
 
-def _quat_to_euler_xyx_fixed(q, angles, angles_buf):
+def _quat_to_euler_xyx_fixed(q, angles):
     q0, q1, q2, q3 = q.T
-    angles_ = angles_buf[:, :len(angles)]
     x0 = q0*q3
     x1 = q0*q2
     x2 = q1*q3
     x3 = np.arctan2(np.sqrt(q2**2 + q3**2), np.sqrt(q0**2 + q1**2))
     c0 = np.less_equal(x3, 5e-08)
     c1 = np.greater_equal(x3, 1.5707962767948966)
-    angles_[0] = np.arctan2(q1*q2 - x0, x1 + x2)
-    angles_[1] = 2*x3
-    angles_[2] = np.arctan2(q1*q2 + x0, x1 - x2)
+    angles[:, 0] = np.arctan2(q1*q2 - x0, x1 + x2)
+    angles[:, 1] = 2*x3
+    angles[:, 2] = np.arctan2(q1*q2 + x0, x1 - x2)
     g = np.flatnonzero(c1)
     if g.size:
         q2_, q3_ = q2[g], q3[g]
         g1_0 = np.arctan2(-q3_, q2_)
         g1_1 = 2*g1_0
-        angles_[0][g] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
-        angles_[2][g] = 0.0
+        angles[g, 0] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
+        angles[g, 2] = 0.0
     g = np.flatnonzero(c0)
     if g.size:
         q0_, q1_ = q0[g], q1[g]
         g0_0 = np.arctan2(q1_, q0_)
         g0_1 = 2*g0_0
-        angles_[0][g] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
-        angles_[2][g] = 0.0
-    angles.reshape(len(angles), 3)[...] = angles_.T
+        angles[g, 0] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
+        angles[g, 2] = 0.0
 
 
-def _quat_to_euler_xzx_fixed(q, angles, angles_buf):
+def _quat_to_euler_xzx_fixed(q, angles):
     q0, q1, q2, q3 = q.T
-    angles_ = angles_buf[:, :len(angles)]
     x0 = q0*q2
     x1 = q0*q3
     x2 = q1*q2
     x3 = np.arctan2(np.sqrt(q2**2 + q3**2), np.sqrt(q0**2 + q1**2))
     c0 = np.less_equal(x3, 5e-08)
     c1 = np.greater_equal(x3, 1.5707962767948966)
-    angles_[0] = np.arctan2(q1*q3 + x0, x1 - x2)
-    angles_[1] = 2*x3
-    angles_[2] = np.arctan2(q1*q3 - x0, x1 + x2)
+    angles[:, 0] = np.arctan2(q1*q3 + x0, x1 - x2)
+    angles[:, 1] = 2*x3
+    angles[:, 2] = np.arctan2(q1*q3 - x0, x1 + x2)
     g = np.flatnonzero(c1)
     if g.size:
         q2_, q3_ = q2[g], q3[g]
         g1_0 = np.arctan2(q2_, q3_)
         g1_1 = 2*g1_0
-        angles_[0][g] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
-        angles_[2][g] = 0.0
+        angles[g, 0] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
+        angles[g, 2] = 0.0
     g = np.flatnonzero(c0)
     if g.size:
         q0_, q1_ = q0[g], q1[g]
         g0_0 = np.arctan2(q1_, q0_)
         g0_1 = 2*g0_0
-        angles_[0][g] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
-        angles_[2][g] = 0.0
-    angles.reshape(len(angles), 3)[...] = angles_.T
+        angles[g, 0] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
+        angles[g, 2] = 0.0
 
 
-def _quat_to_euler_yxy_fixed(q, angles, angles_buf):
+def _quat_to_euler_yxy_fixed(q, angles):
     q0, q1, q2, q3 = q.T
-    angles_ = angles_buf[:, :len(angles)]
     x0 = q0*q3
     x1 = q0*q1
     x2 = q2*q3
     x3 = np.arctan2(np.sqrt(q1**2 + q3**2), np.sqrt(q0**2 + q2**2))
     c0 = np.less_equal(x3, 5e-08)
     c1 = np.greater_equal(x3, 1.5707962767948966)
-    angles_[0] = np.arctan2(q1*q2 + x0, x1 - x2)
-    angles_[1] = 2*x3
-    angles_[2] = np.arctan2(q1*q2 - x0, x1 + x2)
+    angles[:, 0] = np.arctan2(q1*q2 + x0, x1 - x2)
+    angles[:, 1] = 2*x3
+    angles[:, 2] = np.arctan2(q1*q2 - x0, x1 + x2)
     g = np.flatnonzero(c1)
     if g.size:
         q1_, q3_ = q1[g], q3[g]
         g1_0 = np.arctan2(q3_, q1_)
         g1_1 = 2*g1_0
-        angles_[0][g] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
-        angles_[2][g] = 0.0
+        angles[g, 0] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
+        angles[g, 2] = 0.0
     g = np.flatnonzero(c0)
     if g.size:
         q0_, q2_ = q0[g], q2[g]
         g0_0 = np.arctan2(q2_, q0_)
         g0_1 = 2*g0_0
-        angles_[0][g] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
-        angles_[2][g] = 0.0
-    angles.reshape(len(angles), 3)[...] = angles_.T
+        angles[g, 0] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
+        angles[g, 2] = 0.0
 
 
-def _quat_to_euler_yzy_fixed(q, angles, angles_buf):
+def _quat_to_euler_yzy_fixed(q, angles):
     q0, q1, q2, q3 = q.T
-    angles_ = angles_buf[:, :len(angles)]
     x0 = q0*q1
     x1 = q0*q3
     x2 = q1*q2
     x3 = np.arctan2(np.sqrt(q1**2 + q3**2), np.sqrt(q0**2 + q2**2))
     c0 = np.less_equal(x3, 5e-08)
     c1 = np.greater_equal(x3, 1.5707962767948966)
-    angles_[0] = np.arctan2(q2*q3 - x0, x1 + x2)
-    angles_[1] = 2*x3
-    angles_[2] = np.arctan2(q2*q3 + x0, x1 - x2)
+    angles[:, 0] = np.arctan2(q2*q3 - x0, x1 + x2)
+    angles[:, 1] = 2*x3
+    angles[:, 2] = np.arctan2(q2*q3 + x0, x1 - x2)
     g = np.flatnonzero(c1)
     if g.size:
         q1_, q3_ = q1[g], q3[g]
         g1_0 = np.arctan2(-q1_, q3_)
         g1_1 = 2*g1_0
-        angles_[0][g] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
-        angles_[2][g] = 0.0
+        angles[g, 0] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
+        angles[g, 2] = 0.0
     g = np.flatnonzero(c0)
     if g.size:
         q0_, q2_ = q0[g], q2[g]
         g0_0 = np.arctan2(q2_, q0_)
         g0_1 = 2*g0_0
-        angles_[0][g] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
-        angles_[2][g] = 0.0
-    angles.reshape(len(angles), 3)[...] = angles_.T
+        angles[g, 0] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
+        angles[g, 2] = 0.0
 
 
-def _quat_to_euler_zxz_fixed(q, angles, angles_buf):
+def _quat_to_euler_zxz_fixed(q, angles):
     q0, q1, q2, q3 = q.T
-    angles_ = angles_buf[:, :len(angles)]
     x0 = q0*q2
     x1 = q0*q1
     x2 = q2*q3
     x3 = np.arctan2(np.sqrt(q1**2 + q2**2), np.sqrt(q0**2 + q3**2))
     c0 = np.less_equal(x3, 5e-08)
     c1 = np.greater_equal(x3, 1.5707962767948966)
-    angles_[0] = np.arctan2(q1*q3 - x0, x1 + x2)
-    angles_[1] = 2*x3
-    angles_[2] = np.arctan2(q1*q3 + x0, x1 - x2)
+    angles[:, 0] = np.arctan2(q1*q3 - x0, x1 + x2)
+    angles[:, 1] = 2*x3
+    angles[:, 2] = np.arctan2(q1*q3 + x0, x1 - x2)
     g = np.flatnonzero(c1)
     if g.size:
         q1_, q2_ = q1[g], q2[g]
         g1_0 = np.arctan2(-q2_, q1_)
         g1_1 = 2*g1_0
-        angles_[0][g] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
-        angles_[2][g] = 0.0
+        angles[g, 0] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
+        angles[g, 2] = 0.0
     g = np.flatnonzero(c0)
     if g.size:
         q0_, q3_ = q0[g], q3[g]
         g0_0 = np.arctan2(q3_, q0_)
         g0_1 = 2*g0_0
-        angles_[0][g] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
-        angles_[2][g] = 0.0
-    angles.reshape(len(angles), 3)[...] = angles_.T
+        angles[g, 0] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
+        angles[g, 2] = 0.0
 
 
-def _quat_to_euler_zyz_fixed(q, angles, angles_buf):
+def _quat_to_euler_zyz_fixed(q, angles):
     q0, q1, q2, q3 = q.T
-    angles_ = angles_buf[:, :len(angles)]
     x0 = q0*q1
     x1 = q0*q2
     x2 = q1*q3
     x3 = np.arctan2(np.sqrt(q1**2 + q2**2), np.sqrt(q0**2 + q3**2))
     c0 = np.less_equal(x3, 5e-08)
     c1 = np.greater_equal(x3, 1.5707962767948966)
-    angles_[0] = np.arctan2(q2*q3 + x0, x1 - x2)
-    angles_[1] = 2*x3
-    angles_[2] = np.arctan2(q2*q3 - x0, x1 + x2)
+    angles[:, 0] = np.arctan2(q2*q3 + x0, x1 - x2)
+    angles[:, 1] = 2*x3
+    angles[:, 2] = np.arctan2(q2*q3 - x0, x1 + x2)
     g = np.flatnonzero(c1)
     if g.size:
         q1_, q2_ = q1[g], q2[g]
         g1_0 = np.arctan2(q1_, q2_)
         g1_1 = 2*g1_0
-        angles_[0][g] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
-        angles_[2][g] = 0.0
+        angles[g, 0] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
+        angles[g, 2] = 0.0
     g = np.flatnonzero(c0)
     if g.size:
         q0_, q3_ = q0[g], q3[g]
         g0_0 = np.arctan2(q3_, q0_)
         g0_1 = 2*g0_0
-        angles_[0][g] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
-        angles_[2][g] = 0.0
-    angles.reshape(len(angles), 3)[...] = angles_.T
+        angles[g, 0] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
+        angles[g, 2] = 0.0
 
 
-def _quat_to_complex_matrix(q, out, out_buf):
+def _quat_to_complex_matrix(q, out):
     q0, q1, q2, q3 = q.T
-    out_ = out_buf[:, :len(out)]
     y0 = 1j*q1
     y1 = 1j*q3
-    np.add(q0, y1, out=out_[0])
-    np.subtract(y0, q2, out=out_[1])
-    np.add(q2, y0, out=out_[2])
-    np.subtract(q0, y1, out=out_[3])
-    out.reshape(len(out), 4)[...] = out_.T
+    np.add(q0, y1, out=out[:, 0])
+    np.subtract(y0, q2, out=out[:, 1])
+    np.add(q2, y0, out=out[:, 2])
+    np.subtract(q0, y1, out=out[:, 3])
 
 
 def quat_to_complex_matrix(q, out=None):

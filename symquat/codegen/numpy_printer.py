@@ -89,11 +89,12 @@ def _input(value, name, kind, fname):
     return a.astype(_F64, copy=False)
 
 
-def _run(kernel, fname, inputs, outputs, out, quiet=False, buffered=True):
+def _run(kernel, fname, inputs, outputs, out, quiet=False):
     """Check, broadcast and flatten the inputs; run ``kernel`` block by block into ``out``.
 
-    A buffered kernel computes the components of a block into the rows of a contiguous
-    buffer and then writes them to the (strided) output at once: cheaper than strided writes.
+    The kernel gets (n, size) views of the inputs and outputs and writes each component of a
+    block straight into its (strided) column: a contiguous buffer and a transposed copy at
+    the end would cost more than the strided writes themselves.
     """
     arrays = [_input(v, name, kind, fname) for v, name, kind in inputs]
     trailing = [_SHAPES[kind] for _, _, kind in inputs]
@@ -132,17 +133,16 @@ def _run(kernel, fname, inputs, outputs, out, quiet=False, buffered=True):
     targets, copies = [], []
     for r, (kind, _) in zip(results, outputs):
         direct = out is None or (r.flags.c_contiguous and not any(np.may_share_memory(r, a) for a in flat))
-        targets.append(r.reshape((n,) + _SHAPES[kind]) if direct else np.empty((n,) + _SHAPES[kind], r.dtype))
+        shape = (n, math.prod(_SHAPES[kind])) if _SHAPES[kind] else (n,)
+        targets.append(r.reshape(shape) if direct else np.empty(shape, r.dtype))
         copies.append(not direct)
-    buffers = [np.empty((math.prod(_SHAPES[kind]), min(n, _BLOCK)), dtype)
-               for kind, dtype in outputs if buffered and _SHAPES[kind]]
     with np.errstate(divide="ignore", invalid="ignore") if quiet else nullcontext():
         if n <= _BLOCK:
-            kernel(*flat, *targets, *buffers)
+            kernel(*flat, *targets)
         else:
             for i in range(0, n, _BLOCK):
                 j = min(i + _BLOCK, n)
-                kernel(*[a[i:j] for a in flat], *[t[i:j] for t in targets], *buffers)
+                kernel(*[a[i:j] for a in flat], *[t[i:j] for t in targets])
     for r, t, copy in zip(results, targets, copies):
         if copy:
             r[...] = t.reshape(r.shape)
@@ -182,7 +182,7 @@ def _unpack(arg) -> list[str]:
 def _targets(output) -> list[str]:
     if output.kind == "scalar":
         return [f"{output.name}[:]"]
-    return [f"{output.name}_[{k}]" for k in range(int(np.prod(output.shape)))]
+    return [f"{output.name}[:, {k}]" for k in range(int(np.prod(output.shape)))]
 
 
 def _value(expr) -> str:
@@ -211,17 +211,40 @@ def _store(target: str, expr) -> str:
     return f"{target} = {_value(expr)}"
 
 
+def _signs(fn, prog):
+    """The constant factors c_k when every output component is c_k times input component k, else None.
+
+    Such a function (the conjugate: c = (1, −1, −1, −1)) is one multiplication of the whole
+    interleaved block by a row of constants: no component is split out, no strided write.
+    """
+    if prog.body is None or prog.body.assignments or prog.guards or len(fn.args) != 1 or len(fn.outputs) != 1:
+        return None
+    (arg,), (out,) = fn.args, fn.outputs
+    if arg.kind != out.kind or arg.kind == "scalar" or len(prog.body.outputs) != len(arg.symbols):
+        return None
+    signs = []
+    for e, x in zip(prog.body.outputs, arg.symbols):
+        c = sympy.sympify(e) / x
+        if not c.is_Number:
+            return None
+        signs.append(float(c))
+    return signs
+
+
 def _kernel(fn, prog) -> list[str]:
     params = [a.name for a in fn.args] + [o.name for o in fn.outputs]
     name = f"_{fn.name}"
-    if prog.body is not None:
-        buffered = [o for o in fn.outputs if o.kind != "scalar"]
-        params += [f"{o.name}_buf" for o in buffered]
+    signs = _signs(fn, prog)
+    if signs is not None:
+        (arg,), (out,) = fn.args, fn.outputs
+        row = f"_{fn.name.upper()}_ROW"
+        return [f"#: the constant factor of each component, repeated over a block: {fn.name} is one product",
+                f"{row} = np.tile({signs!r}, _BLOCK)", "", "",
+                f"def {name}({', '.join(params)}):",
+                f"    np.multiply({arg.name}.reshape(-1), {row}[:{arg.name}.size], out={out.name}.reshape(-1))"]
     lines = [f"def {name}({', '.join(params)}):"]
     lines += [f"    {u}" for a in fn.args for u in _unpack(a)]
     if prog.body is not None:
-        first = fn.outputs[0].name
-        lines += [f"    {o.name}_ = {o.name}_buf[:, :len({first})]" for o in buffered]
         lines += [f"    {s.name} = {_p(e)}" for s, e in prog.body.assignments]
         targets = [t for o in fn.outputs for t in _targets(o)]
         lines += [f"    {_store(t, e)}" for t, e in zip(targets, prog.body.outputs)]
@@ -238,10 +261,8 @@ def _kernel(fn, prog) -> list[str]:
             lines += [f"        {s.name} = {_p(e.xreplace(rename))}" for s, e in block.assignments]
             for i, e in zip(indices, block.outputs):
                 t = targets[i]
-                t = t[:-3] + "[g]" if t.endswith("[:]") else t + "[g]"
+                t = t[:-3] + "[g]" if t.endswith("[:]") else t.replace("[:, ", "[g, ")
                 lines.append(f"        {t} = {_value(sympy.sympify(e).xreplace(rename))}")
-        lines += [f"    {o.name}.reshape(len({first}), {int(np.prod(o.shape))})[...] = {o.name}_.T"
-                  for o in buffered]
         return lines
     # branched: the selectors, the branch per element, one gathered sub-kernel call per branch
     lines += [f"    {s.name} = {_p(e)}" for s, e in prog.selectors.assignments]
@@ -388,7 +409,6 @@ def _public(fn, prog) -> list[str]:
     lines = [f"def {fn.name}({_signature(fn)}):"]
     lines += _docstring(fn, prog)
     q = ", quiet=True" if _quiet(fn) else ""
-    q += ", buffered=False" if fn.cases else ""
     lines.append(f"    return _run(_{fn.name}, {fn.name!r}, {_call_inputs(fn)}, {_call_outputs(fn)}, out{q})")
     return lines
 
