@@ -423,17 +423,22 @@ def _matrix_to_quat(m, out):
     d1 = s0 + s1 + s2
     d2 = -m22 - s1 - s3
     d3 = -m11 - s2 - s3
-    branch = np.argmax(np.stack((d0, d1, d2, d3)), axis=0)  # the first largest, as in C
-    i = np.flatnonzero(branch == 0)
+    top = np.maximum(np.maximum(np.maximum(d0, d1), d2), d3)
+    taken = np.equal(d0, top)
+    i = np.flatnonzero(taken)
     if i.size:
         _matrix_to_quat_0(i, out, d0[i], m01[i], m02[i], m10[i], m12[i], m20[i], m21[i])
-    i = np.flatnonzero(branch == 1)
+    mask = np.greater(np.equal(d1, top), taken)
+    taken |= mask
+    i = np.flatnonzero(mask)
     if i.size:
         _matrix_to_quat_1(i, out, d1[i], m01[i], m02[i], m10[i], m12[i], m20[i], m21[i])
-    i = np.flatnonzero(branch == 2)
+    mask = np.greater(np.equal(d2, top), taken)
+    taken |= mask
+    i = np.flatnonzero(mask)
     if i.size:
         _matrix_to_quat_2(i, out, d2[i], m01[i], m02[i], m10[i], m12[i], m20[i], m21[i])
-    i = np.flatnonzero(branch == 3)
+    i = np.flatnonzero(~taken)
     if i.size:
         _matrix_to_quat_3(i, out, d3[i], m01[i], m02[i], m10[i], m12[i], m20[i], m21[i])
 
@@ -442,10 +447,10 @@ def _matrix_to_quat_0(i, out, d0, m01, m02, m10, m12, m20, m21):
     """Branch 0 of matrix_to_quat: m00 + m11 + m22 + 1 (4 q0²) is the largest."""
     x0 = np.sqrt(d0)
     x1 = 0.5/x0
-    out[i, 0] = 0.5*x0
-    out[i, 1] = x1*(m21 - m12)
-    out[i, 2] = x1*(m02 - m20)
-    out[i, 3] = x1*(m10 - m01)
+    out[:, 0][i] = 0.5*x0
+    out[:, 1][i] = x1*(m21 - m12)
+    out[:, 2][i] = x1*(m02 - m20)
+    out[:, 3][i] = x1*(m10 - m01)
 
 
 def _matrix_to_quat_1(i, out, d1, m01, m02, m10, m12, m20, m21):
@@ -453,10 +458,10 @@ def _matrix_to_quat_1(i, out, d1, m01, m02, m10, m12, m20, m21):
     x0 = m21 - m12
     x1 = np.copysign(np.sqrt(d1), x0)
     x2 = 0.5/x1
-    out[i, 0] = x0*x2
-    out[i, 1] = 0.5*x1
-    out[i, 2] = x2*(m01 + m10)
-    out[i, 3] = x2*(m02 + m20)
+    out[:, 0][i] = x0*x2
+    out[:, 1][i] = 0.5*x1
+    out[:, 2][i] = x2*(m01 + m10)
+    out[:, 3][i] = x2*(m02 + m20)
 
 
 def _matrix_to_quat_2(i, out, d2, m01, m02, m10, m12, m20, m21):
@@ -464,10 +469,10 @@ def _matrix_to_quat_2(i, out, d2, m01, m02, m10, m12, m20, m21):
     x0 = m02 - m20
     x1 = np.copysign(np.sqrt(d2), x0)
     x2 = 0.5/x1
-    out[i, 0] = x0*x2
-    out[i, 1] = x2*(m01 + m10)
-    out[i, 2] = 0.5*x1
-    out[i, 3] = x2*(m12 + m21)
+    out[:, 0][i] = x0*x2
+    out[:, 1][i] = x2*(m01 + m10)
+    out[:, 2][i] = 0.5*x1
+    out[:, 3][i] = x2*(m12 + m21)
 
 
 def _matrix_to_quat_3(i, out, d3, m01, m02, m10, m12, m20, m21):
@@ -475,10 +480,10 @@ def _matrix_to_quat_3(i, out, d3, m01, m02, m10, m12, m20, m21):
     x0 = m10 - m01
     x1 = np.copysign(np.sqrt(d3), x0)
     x2 = 0.5/x1
-    out[i, 0] = x0*x2
-    out[i, 1] = x2*(m02 + m20)
-    out[i, 2] = x2*(m12 + m21)
-    out[i, 3] = 0.5*x1
+    out[:, 0][i] = x0*x2
+    out[:, 1][i] = x2*(m02 + m20)
+    out[:, 2][i] = x2*(m12 + m21)
+    out[:, 3][i] = 0.5*x1
 
 
 def matrix_to_quat(m, out=None):

@@ -267,22 +267,34 @@ def _kernel(fn, prog) -> list[str]:
     # branched: the selectors, the branch per element, one gathered sub-kernel call per branch
     lines += [f"    {s.name} = {_p(e)}" for s, e in prog.selectors.assignments]
     lines += [f"    {d.name} = {_p(e)}" for d, e in zip(prog.selector_symbols, prog.selectors.outputs)]
-    ds = ", ".join(d.name for d in prog.selector_symbols)
-    lines.append(f"    branch = np.argmax(np.stack(({ds})), axis=0)  # the first largest, as in C")
+    # the first largest selector wins, as in C: branch k takes the elements where d_k is the
+    # largest and no earlier selector is (masks of a maximum chain; no stacked argmax)
+    ds = [d.name for d in prog.selector_symbols]
+    top = ds[0]
+    for d in ds[1:]:
+        top = f"np.maximum({top}, {d})"
+    lines.append(f"    top = {top}")
     subs = []
+    last = len(prog.cases) - 1
     (out,) = fn.outputs
     for k, case in enumerate(prog.cases):
         used = sorted({s.name for e in case.outputs + tuple(e for _, e in case.assignments)
                        for s in sympy.sympify(e).free_symbols} - {s.name for s, _ in case.assignments},
                       key=lambda n: (n[0], n))
         sub = f"{name}_{k}"
-        lines.append(f"    i = np.flatnonzero(branch == {k})")
+        if k == 0:
+            lines += [f"    taken = np.equal({ds[0]}, top)", "    i = np.flatnonzero(taken)"]
+        elif k < last:
+            lines += [f"    mask = np.greater(np.equal({ds[k]}, top), taken)",
+                      "    taken |= mask", "    i = np.flatnonzero(mask)"]
+        else:
+            lines.append("    i = np.flatnonzero(~taken)")
         lines.append("    if i.size:")
         lines.append(f"        {sub}(i, {out.name}, {', '.join(f'{u}[i]' for u in used)})")
         body = [f"def {sub}(i, {out.name}, {', '.join(used)}):",
                 f'    """Branch {k} of {fn.name}: {fn.selectors[k]} (4 q{k}²) is the largest."""']
         body += [f"    {s.name} = {_p(e)}" for s, e in case.assignments]
-        body += [f"    {out.name}[i, {j}] = {_value(e)}" for j, e in enumerate(case.outputs)]
+        body += [f"    {out.name}[:, {j}][i] = {_value(e)}" for j, e in enumerate(case.outputs)]
         subs += [""] + [""] + body
     return lines + subs
 
