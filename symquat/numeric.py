@@ -233,7 +233,7 @@ def quat_conj(q, out=None):
 
 def _quat_norm(q, out):
     q0, q1, q2, q3 = q.T
-    out[:] = q0**2 + q1**2 + q2**2 + q3**2
+    np.add(q0**2 + q1**2 + q2**2, q3**2, out=out)
 
 
 def quat_norm(q, out=None):
@@ -522,7 +522,7 @@ def _axis_angle_to_quat(axis, angle, out):
     angle0 = angle
     x0 = 0.5*angle0
     x1 = np.sin(x0)
-    out[:, 0] = np.cos(x0)
+    np.cos(x0, out=out[:, 0])
     np.multiply(axis0, x1, out=out[:, 1])
     np.multiply(axis1, x1, out=out[:, 2])
     np.multiply(axis2, x1, out=out[:, 3])
@@ -569,7 +569,7 @@ def _quat_to_axis_angle(q, axis, angle):
     axis[:, 0] = np.where(x2, q1*x1, 1)
     axis[:, 1] = np.where(x2, q2*x1, 0)
     axis[:, 2] = np.where(x2, q3*x1, 0)
-    angle[:] = 2*np.arctan2(x0, np.abs(q0))
+    np.multiply(2.0, np.arctan2(x0, np.abs(q0)), out=angle)
 
 
 def quat_to_axis_angle(q, out=None):
@@ -1050,9 +1050,9 @@ def _quat_to_euler_xyz(q, angles):
     x5 = 2*np.arctan2(np.sqrt((q0 + q2)**2 + (q1 + q3)**2), np.sqrt((q0 - q2)**2 + (q3 - q1)**2)) - 1.5707963267948966
     c0 = np.less_equal(x5, -1.5707962267948967)
     c1 = np.greater_equal(x5, 1.5707962267948967)
-    angles[:, 0] = np.arctan2(q1*x0 - q3*x1, x2 - x3 + x4)
+    np.arctan2(q1*x0 - q3*x1, x2 - x3 + x4, out=angles[:, 0])
     angles[:, 1] = x5
-    angles[:, 2] = np.arctan2(q3*x0 - q1*x1, x3 - x2 + x4)
+    np.arctan2(q3*x0 - q1*x1, x3 - x2 + x4, out=angles[:, 2])
     g = np.flatnonzero(c1)
     if g.size:
         q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
@@ -1079,9 +1079,9 @@ def _quat_to_euler_xzy(q, angles):
     x5 = 2*np.arctan2(np.sqrt((q0 + q3)**2 + (q1 - q2)**2), np.sqrt((q0 - q3)**2 + (q1 + q2)**2)) - 1.5707963267948966
     c0 = np.less_equal(x5, -1.5707962267948967)
     c1 = np.greater_equal(x5, 1.5707962267948967)
-    angles[:, 0] = np.arctan2(q1*x0 + q2*x1, x2 - x3 + x4)
+    np.arctan2(q1*x0 + q2*x1, x2 - x3 + x4, out=angles[:, 0])
     angles[:, 1] = x5
-    angles[:, 2] = np.arctan2(q1*x1 + q2*x0, x3 - x2 + x4)
+    np.arctan2(q1*x1 + q2*x0, x3 - x2 + x4, out=angles[:, 2])
     g = np.flatnonzero(c1)
     if g.size:
         q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
@@ -1108,9 +1108,9 @@ def _quat_to_euler_yxz(q, angles):
     x5 = 2*np.arctan2(np.sqrt((q0 + q1)**2 + (q2 - q3)**2), np.sqrt((q0 - q1)**2 + (q2 + q3)**2)) - 1.5707963267948966
     c0 = np.less_equal(x5, -1.5707962267948967)
     c1 = np.greater_equal(x5, 1.5707962267948967)
-    angles[:, 0] = np.arctan2(q2*x0 + q3*x1, x2 - x3 + x4)
+    np.arctan2(q2*x0 + q3*x1, x2 - x3 + x4, out=angles[:, 0])
     angles[:, 1] = x5
-    angles[:, 2] = np.arctan2(q2*x1 + q3*x0, x3 - x2 + x4)
+    np.arctan2(q2*x1 + q3*x0, x3 - x2 + x4, out=angles[:, 2])
     g = np.flatnonzero(c1)
     if g.size:
         q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
@@ -1137,9 +1137,9 @@ def _quat_to_euler_yzx(q, angles):
     x5 = 2*np.arctan2(np.sqrt((q0 + q3)**2 + (q1 + q2)**2), np.sqrt((q0 - q3)**2 + (q1 - q2)**2)) - 1.5707963267948966
     c0 = np.less_equal(x5, -1.5707962267948967)
     c1 = np.greater_equal(x5, 1.5707962267948967)
-    angles[:, 0] = np.arctan2(q2*x0 - q1*x1, x2 - x3 + x4)
+    np.arctan2(q2*x0 - q1*x1, x2 - x3 + x4, out=angles[:, 0])
     angles[:, 1] = x5
-    angles[:, 2] = np.arctan2(q1*x0 - q2*x1, x3 - x2 + x4)
+    np.arctan2(q1*x0 - q2*x1, x3 - x2 + x4, out=angles[:, 2])
     g = np.flatnonzero(c1)
     if g.size:
         q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
@@ -1166,9 +1166,9 @@ def _quat_to_euler_zxy(q, angles):
     x5 = 2*np.arctan2(np.sqrt((q0 + q1)**2 + (q2 + q3)**2), np.sqrt((q0 - q1)**2 + (q2 - q3)**2)) - 1.5707963267948966
     c0 = np.less_equal(x5, -1.5707962267948967)
     c1 = np.greater_equal(x5, 1.5707962267948967)
-    angles[:, 0] = np.arctan2(q3*x0 - q2*x1, x2 - x3 + x4)
+    np.arctan2(q3*x0 - q2*x1, x2 - x3 + x4, out=angles[:, 0])
     angles[:, 1] = x5
-    angles[:, 2] = np.arctan2(q2*x0 - q3*x1, x3 - x2 + x4)
+    np.arctan2(q2*x0 - q3*x1, x3 - x2 + x4, out=angles[:, 2])
     g = np.flatnonzero(c1)
     if g.size:
         q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
@@ -1195,9 +1195,9 @@ def _quat_to_euler_zyx(q, angles):
     x5 = 2*np.arctan2(np.sqrt((q0 + q2)**2 + (q3 - q1)**2), np.sqrt((q0 - q2)**2 + (q1 + q3)**2)) - 1.5707963267948966
     c0 = np.less_equal(x5, -1.5707962267948967)
     c1 = np.greater_equal(x5, 1.5707962267948967)
-    angles[:, 0] = np.arctan2(q1*x1 + q3*x0, x2 - x3 + x4)
+    np.arctan2(q1*x1 + q3*x0, x2 - x3 + x4, out=angles[:, 0])
     angles[:, 1] = x5
-    angles[:, 2] = np.arctan2(q1*x0 + q3*x1, x3 - x2 + x4)
+    np.arctan2(q1*x0 + q3*x1, x3 - x2 + x4, out=angles[:, 2])
     g = np.flatnonzero(c1)
     if g.size:
         q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
@@ -1222,9 +1222,9 @@ def _quat_to_euler_xyx(q, angles):
     x3 = np.arctan2(np.sqrt(q2**2 + q3**2), np.sqrt(q0**2 + q1**2))
     c0 = np.less_equal(x3, 5e-08)
     c1 = np.greater_equal(x3, 1.5707962767948966)
-    angles[:, 0] = np.arctan2(q1*q2 + x0, x1 - x2)
-    angles[:, 1] = 2*x3
-    angles[:, 2] = np.arctan2(q1*q2 - x0, x1 + x2)
+    np.arctan2(q1*q2 + x0, x1 - x2, out=angles[:, 0])
+    np.multiply(2.0, x3, out=angles[:, 1])
+    np.arctan2(q1*q2 - x0, x1 + x2, out=angles[:, 2])
     g = np.flatnonzero(c1)
     if g.size:
         q2_, q3_ = q2[g], q3[g]
@@ -1249,9 +1249,9 @@ def _quat_to_euler_xzx(q, angles):
     x3 = np.arctan2(np.sqrt(q2**2 + q3**2), np.sqrt(q0**2 + q1**2))
     c0 = np.less_equal(x3, 5e-08)
     c1 = np.greater_equal(x3, 1.5707962767948966)
-    angles[:, 0] = np.arctan2(q1*q3 - x0, x1 + x2)
-    angles[:, 1] = 2*x3
-    angles[:, 2] = np.arctan2(q1*q3 + x0, x1 - x2)
+    np.arctan2(q1*q3 - x0, x1 + x2, out=angles[:, 0])
+    np.multiply(2.0, x3, out=angles[:, 1])
+    np.arctan2(q1*q3 + x0, x1 - x2, out=angles[:, 2])
     g = np.flatnonzero(c1)
     if g.size:
         q2_, q3_ = q2[g], q3[g]
@@ -1276,9 +1276,9 @@ def _quat_to_euler_yxy(q, angles):
     x3 = np.arctan2(np.sqrt(q1**2 + q3**2), np.sqrt(q0**2 + q2**2))
     c0 = np.less_equal(x3, 5e-08)
     c1 = np.greater_equal(x3, 1.5707962767948966)
-    angles[:, 0] = np.arctan2(q1*q2 - x0, x1 + x2)
-    angles[:, 1] = 2*x3
-    angles[:, 2] = np.arctan2(q1*q2 + x0, x1 - x2)
+    np.arctan2(q1*q2 - x0, x1 + x2, out=angles[:, 0])
+    np.multiply(2.0, x3, out=angles[:, 1])
+    np.arctan2(q1*q2 + x0, x1 - x2, out=angles[:, 2])
     g = np.flatnonzero(c1)
     if g.size:
         q1_, q3_ = q1[g], q3[g]
@@ -1303,9 +1303,9 @@ def _quat_to_euler_yzy(q, angles):
     x3 = np.arctan2(np.sqrt(q1**2 + q3**2), np.sqrt(q0**2 + q2**2))
     c0 = np.less_equal(x3, 5e-08)
     c1 = np.greater_equal(x3, 1.5707962767948966)
-    angles[:, 0] = np.arctan2(q2*q3 + x0, x1 - x2)
-    angles[:, 1] = 2*x3
-    angles[:, 2] = np.arctan2(q2*q3 - x0, x1 + x2)
+    np.arctan2(q2*q3 + x0, x1 - x2, out=angles[:, 0])
+    np.multiply(2.0, x3, out=angles[:, 1])
+    np.arctan2(q2*q3 - x0, x1 + x2, out=angles[:, 2])
     g = np.flatnonzero(c1)
     if g.size:
         q1_, q3_ = q1[g], q3[g]
@@ -1330,9 +1330,9 @@ def _quat_to_euler_zxz(q, angles):
     x3 = np.arctan2(np.sqrt(q1**2 + q2**2), np.sqrt(q0**2 + q3**2))
     c0 = np.less_equal(x3, 5e-08)
     c1 = np.greater_equal(x3, 1.5707962767948966)
-    angles[:, 0] = np.arctan2(q1*q3 + x0, x1 - x2)
-    angles[:, 1] = 2*x3
-    angles[:, 2] = np.arctan2(q1*q3 - x0, x1 + x2)
+    np.arctan2(q1*q3 + x0, x1 - x2, out=angles[:, 0])
+    np.multiply(2.0, x3, out=angles[:, 1])
+    np.arctan2(q1*q3 - x0, x1 + x2, out=angles[:, 2])
     g = np.flatnonzero(c1)
     if g.size:
         q1_, q2_ = q1[g], q2[g]
@@ -1357,9 +1357,9 @@ def _quat_to_euler_zyz(q, angles):
     x3 = np.arctan2(np.sqrt(q1**2 + q2**2), np.sqrt(q0**2 + q3**2))
     c0 = np.less_equal(x3, 5e-08)
     c1 = np.greater_equal(x3, 1.5707962767948966)
-    angles[:, 0] = np.arctan2(q2*q3 - x0, x1 + x2)
-    angles[:, 1] = 2*x3
-    angles[:, 2] = np.arctan2(q2*q3 + x0, x1 - x2)
+    np.arctan2(q2*q3 - x0, x1 + x2, out=angles[:, 0])
+    np.multiply(2.0, x3, out=angles[:, 1])
+    np.arctan2(q2*q3 + x0, x1 - x2, out=angles[:, 2])
     g = np.flatnonzero(c1)
     if g.size:
         q1_, q2_ = q1[g], q2[g]
@@ -1386,9 +1386,9 @@ def _quat_to_euler_xyz_fixed(q, angles):
     x5 = 2*np.arctan2(np.sqrt((q0 + q2)**2 + (q3 - q1)**2), np.sqrt((q0 - q2)**2 + (q1 + q3)**2)) - 1.5707963267948966
     c0 = np.less_equal(x5, -1.5707962267948967)
     c1 = np.greater_equal(x5, 1.5707962267948967)
-    angles[:, 0] = np.arctan2(q1*x0 + q3*x1, x2 - x3 + x4)
+    np.arctan2(q1*x0 + q3*x1, x2 - x3 + x4, out=angles[:, 0])
     angles[:, 1] = x5
-    angles[:, 2] = np.arctan2(q1*x1 + q3*x0, x3 - x2 + x4)
+    np.arctan2(q1*x1 + q3*x0, x3 - x2 + x4, out=angles[:, 2])
     g = np.flatnonzero(c1)
     if g.size:
         q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
@@ -1415,9 +1415,9 @@ def _quat_to_euler_xzy_fixed(q, angles):
     x5 = 2*np.arctan2(np.sqrt((q0 + q3)**2 + (q1 + q2)**2), np.sqrt((q0 - q3)**2 + (q1 - q2)**2)) - 1.5707963267948966
     c0 = np.less_equal(x5, -1.5707962267948967)
     c1 = np.greater_equal(x5, 1.5707962267948967)
-    angles[:, 0] = np.arctan2(q1*x0 - q2*x1, x2 - x3 + x4)
+    np.arctan2(q1*x0 - q2*x1, x2 - x3 + x4, out=angles[:, 0])
     angles[:, 1] = x5
-    angles[:, 2] = np.arctan2(q2*x0 - q1*x1, x3 - x2 + x4)
+    np.arctan2(q2*x0 - q1*x1, x3 - x2 + x4, out=angles[:, 2])
     g = np.flatnonzero(c1)
     if g.size:
         q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
@@ -1444,9 +1444,9 @@ def _quat_to_euler_yxz_fixed(q, angles):
     x5 = 2*np.arctan2(np.sqrt((q0 + q1)**2 + (q2 + q3)**2), np.sqrt((q0 - q1)**2 + (q2 - q3)**2)) - 1.5707963267948966
     c0 = np.less_equal(x5, -1.5707962267948967)
     c1 = np.greater_equal(x5, 1.5707962267948967)
-    angles[:, 0] = np.arctan2(q2*x0 - q3*x1, x2 - x3 + x4)
+    np.arctan2(q2*x0 - q3*x1, x2 - x3 + x4, out=angles[:, 0])
     angles[:, 1] = x5
-    angles[:, 2] = np.arctan2(q3*x0 - q2*x1, x3 - x2 + x4)
+    np.arctan2(q3*x0 - q2*x1, x3 - x2 + x4, out=angles[:, 2])
     g = np.flatnonzero(c1)
     if g.size:
         q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
@@ -1473,9 +1473,9 @@ def _quat_to_euler_yzx_fixed(q, angles):
     x5 = 2*np.arctan2(np.sqrt((q0 + q3)**2 + (q1 - q2)**2), np.sqrt((q0 - q3)**2 + (q1 + q2)**2)) - 1.5707963267948966
     c0 = np.less_equal(x5, -1.5707962267948967)
     c1 = np.greater_equal(x5, 1.5707962267948967)
-    angles[:, 0] = np.arctan2(q1*x1 + q2*x0, x2 - x3 + x4)
+    np.arctan2(q1*x1 + q2*x0, x2 - x3 + x4, out=angles[:, 0])
     angles[:, 1] = x5
-    angles[:, 2] = np.arctan2(q1*x0 + q2*x1, x3 - x2 + x4)
+    np.arctan2(q1*x0 + q2*x1, x3 - x2 + x4, out=angles[:, 2])
     g = np.flatnonzero(c1)
     if g.size:
         q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
@@ -1502,9 +1502,9 @@ def _quat_to_euler_zxy_fixed(q, angles):
     x5 = 2*np.arctan2(np.sqrt((q0 + q1)**2 + (q2 - q3)**2), np.sqrt((q0 - q1)**2 + (q2 + q3)**2)) - 1.5707963267948966
     c0 = np.less_equal(x5, -1.5707962267948967)
     c1 = np.greater_equal(x5, 1.5707962267948967)
-    angles[:, 0] = np.arctan2(q2*x1 + q3*x0, x2 - x3 + x4)
+    np.arctan2(q2*x1 + q3*x0, x2 - x3 + x4, out=angles[:, 0])
     angles[:, 1] = x5
-    angles[:, 2] = np.arctan2(q2*x0 + q3*x1, x3 - x2 + x4)
+    np.arctan2(q2*x0 + q3*x1, x3 - x2 + x4, out=angles[:, 2])
     g = np.flatnonzero(c1)
     if g.size:
         q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
@@ -1531,9 +1531,9 @@ def _quat_to_euler_zyx_fixed(q, angles):
     x5 = 2*np.arctan2(np.sqrt((q0 + q2)**2 + (q1 + q3)**2), np.sqrt((q0 - q2)**2 + (q3 - q1)**2)) - 1.5707963267948966
     c0 = np.less_equal(x5, -1.5707962267948967)
     c1 = np.greater_equal(x5, 1.5707962267948967)
-    angles[:, 0] = np.arctan2(q3*x0 - q1*x1, x2 - x3 + x4)
+    np.arctan2(q3*x0 - q1*x1, x2 - x3 + x4, out=angles[:, 0])
     angles[:, 1] = x5
-    angles[:, 2] = np.arctan2(q1*x0 - q3*x1, x3 - x2 + x4)
+    np.arctan2(q1*x0 - q3*x1, x3 - x2 + x4, out=angles[:, 2])
     g = np.flatnonzero(c1)
     if g.size:
         q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
@@ -1558,9 +1558,9 @@ def _quat_to_euler_xyx_fixed(q, angles):
     x3 = np.arctan2(np.sqrt(q2**2 + q3**2), np.sqrt(q0**2 + q1**2))
     c0 = np.less_equal(x3, 5e-08)
     c1 = np.greater_equal(x3, 1.5707962767948966)
-    angles[:, 0] = np.arctan2(q1*q2 - x0, x1 + x2)
-    angles[:, 1] = 2*x3
-    angles[:, 2] = np.arctan2(q1*q2 + x0, x1 - x2)
+    np.arctan2(q1*q2 - x0, x1 + x2, out=angles[:, 0])
+    np.multiply(2.0, x3, out=angles[:, 1])
+    np.arctan2(q1*q2 + x0, x1 - x2, out=angles[:, 2])
     g = np.flatnonzero(c1)
     if g.size:
         q2_, q3_ = q2[g], q3[g]
@@ -1585,9 +1585,9 @@ def _quat_to_euler_xzx_fixed(q, angles):
     x3 = np.arctan2(np.sqrt(q2**2 + q3**2), np.sqrt(q0**2 + q1**2))
     c0 = np.less_equal(x3, 5e-08)
     c1 = np.greater_equal(x3, 1.5707962767948966)
-    angles[:, 0] = np.arctan2(q1*q3 + x0, x1 - x2)
-    angles[:, 1] = 2*x3
-    angles[:, 2] = np.arctan2(q1*q3 - x0, x1 + x2)
+    np.arctan2(q1*q3 + x0, x1 - x2, out=angles[:, 0])
+    np.multiply(2.0, x3, out=angles[:, 1])
+    np.arctan2(q1*q3 - x0, x1 + x2, out=angles[:, 2])
     g = np.flatnonzero(c1)
     if g.size:
         q2_, q3_ = q2[g], q3[g]
@@ -1612,9 +1612,9 @@ def _quat_to_euler_yxy_fixed(q, angles):
     x3 = np.arctan2(np.sqrt(q1**2 + q3**2), np.sqrt(q0**2 + q2**2))
     c0 = np.less_equal(x3, 5e-08)
     c1 = np.greater_equal(x3, 1.5707962767948966)
-    angles[:, 0] = np.arctan2(q1*q2 + x0, x1 - x2)
-    angles[:, 1] = 2*x3
-    angles[:, 2] = np.arctan2(q1*q2 - x0, x1 + x2)
+    np.arctan2(q1*q2 + x0, x1 - x2, out=angles[:, 0])
+    np.multiply(2.0, x3, out=angles[:, 1])
+    np.arctan2(q1*q2 - x0, x1 + x2, out=angles[:, 2])
     g = np.flatnonzero(c1)
     if g.size:
         q1_, q3_ = q1[g], q3[g]
@@ -1639,9 +1639,9 @@ def _quat_to_euler_yzy_fixed(q, angles):
     x3 = np.arctan2(np.sqrt(q1**2 + q3**2), np.sqrt(q0**2 + q2**2))
     c0 = np.less_equal(x3, 5e-08)
     c1 = np.greater_equal(x3, 1.5707962767948966)
-    angles[:, 0] = np.arctan2(q2*q3 - x0, x1 + x2)
-    angles[:, 1] = 2*x3
-    angles[:, 2] = np.arctan2(q2*q3 + x0, x1 - x2)
+    np.arctan2(q2*q3 - x0, x1 + x2, out=angles[:, 0])
+    np.multiply(2.0, x3, out=angles[:, 1])
+    np.arctan2(q2*q3 + x0, x1 - x2, out=angles[:, 2])
     g = np.flatnonzero(c1)
     if g.size:
         q1_, q3_ = q1[g], q3[g]
@@ -1666,9 +1666,9 @@ def _quat_to_euler_zxz_fixed(q, angles):
     x3 = np.arctan2(np.sqrt(q1**2 + q2**2), np.sqrt(q0**2 + q3**2))
     c0 = np.less_equal(x3, 5e-08)
     c1 = np.greater_equal(x3, 1.5707962767948966)
-    angles[:, 0] = np.arctan2(q1*q3 - x0, x1 + x2)
-    angles[:, 1] = 2*x3
-    angles[:, 2] = np.arctan2(q1*q3 + x0, x1 - x2)
+    np.arctan2(q1*q3 - x0, x1 + x2, out=angles[:, 0])
+    np.multiply(2.0, x3, out=angles[:, 1])
+    np.arctan2(q1*q3 + x0, x1 - x2, out=angles[:, 2])
     g = np.flatnonzero(c1)
     if g.size:
         q1_, q2_ = q1[g], q2[g]
@@ -1693,9 +1693,9 @@ def _quat_to_euler_zyz_fixed(q, angles):
     x3 = np.arctan2(np.sqrt(q1**2 + q2**2), np.sqrt(q0**2 + q3**2))
     c0 = np.less_equal(x3, 5e-08)
     c1 = np.greater_equal(x3, 1.5707962767948966)
-    angles[:, 0] = np.arctan2(q2*q3 + x0, x1 - x2)
-    angles[:, 1] = 2*x3
-    angles[:, 2] = np.arctan2(q2*q3 - x0, x1 + x2)
+    np.arctan2(q2*q3 + x0, x1 - x2, out=angles[:, 0])
+    np.multiply(2.0, x3, out=angles[:, 1])
+    np.arctan2(q2*q3 - x0, x1 + x2, out=angles[:, 2])
     g = np.flatnonzero(c1)
     if g.size:
         q1_, q2_ = q1[g], q2[g]

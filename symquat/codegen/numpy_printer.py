@@ -195,8 +195,15 @@ def _store(target: str, expr) -> str:
     The operands keep the printed order, so the rounding is that of the C code.
     """
     expr = sympy.sympify(expr)
-    if target.endswith("[:]") or expr.is_Atom or expr.is_Number:
+    if expr.is_Atom or expr.is_Number:
         return f"{target} = {_value(expr)}"
+    whole, target = target, target[:-3] if target.endswith("[:]") else target
+    if isinstance(expr, sympy.Function):
+        # a ufunc call (sin, cos, arctan2, sqrt, …) writes its result straight into the target
+        text = _p(expr)
+        name = text.split("(", 1)[0]
+        if name.startswith("np.") and isinstance(getattr(np, name[3:], None), np.ufunc) and text.endswith(")"):
+            return f"{text[:-1]}, out={target})"
     if expr.is_Add:
         terms = ordered_terms(expr, _P)
         rest, last = sympy.Add(*terms[:-1]), terms[-1]
@@ -205,10 +212,12 @@ def _store(target: str, expr) -> str:
         return f"np.add({_p(rest)}, {_p(last)}, out={target})"
     if expr.is_Mul:
         coeff, rest = expr.as_coeff_Mul()
+        if coeff != 1 and coeff.is_real and (rest.is_Atom or isinstance(rest, sympy.Function)):
+            return f"np.multiply({_value(coeff)}, {_p(rest)}, out={target})"
         if coeff == 1 and len(rest.args) == 2:
             a, b = _P._as_ordered_factors(rest) if hasattr(_P, "_as_ordered_factors") else rest.as_ordered_factors()
             return f"np.multiply({_p(a)}, {_p(b)}, out={target})"
-    return f"{target} = {_value(expr)}"
+    return f"{whole} = {_value(expr)}"
 
 
 def _signs(fn, prog):
