@@ -566,9 +566,15 @@ def _quat_to_axis_angle(q, axis, angle):
     x0 = np.sqrt(q1**2 + q2**2 + q3**2)
     x1 = np.copysign(1, q0)/x0
     x2 = np.greater(x0, 0)
-    axis[:, 0] = np.where(x2, q1*x1, 1)
-    axis[:, 1] = np.where(x2, q2*x1, 0)
-    axis[:, 2] = np.where(x2, q3*x1, 0)
+    np.multiply(q1, x1, out=axis[:, 0])
+    if not x2.all():
+        axis[:, 0][~x2] = 1.0
+    np.multiply(q2, x1, out=axis[:, 1])
+    if not x2.all():
+        axis[:, 1][~x2] = 0.0
+    np.multiply(q3, x1, out=axis[:, 2])
+    if not x2.all():
+        axis[:, 2][~x2] = 0.0
     np.multiply(2.0, np.arctan2(x0, np.abs(q0)), out=angle)
 
 
@@ -1714,12 +1720,15 @@ def _quat_to_euler_zyz_fixed(q, angles):
 
 def _quat_to_complex_matrix(q, out):
     q0, q1, q2, q3 = q.T
-    y0 = 1j*q1
-    y1 = 1j*q3
-    np.add(q0, y1, out=out[:, 0])
-    np.subtract(y0, q2, out=out[:, 1])
-    np.add(q2, y0, out=out[:, 2])
-    np.subtract(q0, y1, out=out[:, 3])
+    out = out.view(np.float64)  # (n, 8): re, im of each entry
+    out[:, 0] = q0
+    out[:, 1] = q3
+    np.multiply(-1.0, q2, out=out[:, 2])
+    out[:, 3] = q1
+    out[:, 4] = q2
+    out[:, 5] = q1
+    out[:, 6] = q0
+    np.multiply(-1.0, q3, out=out[:, 7])
 
 
 def quat_to_complex_matrix(q, out=None):

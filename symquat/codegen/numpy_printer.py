@@ -198,6 +198,14 @@ def _store(target: str, expr) -> str:
     if expr.is_Atom or expr.is_Number:
         return f"{target} = {_value(expr)}"
     whole, target = target, target[:-3] if target.endswith("[:]") else target
+    if (isinstance(expr, sympy.Piecewise) and len(expr.args) == 2 and expr.args[1].cond == True
+            and expr.args[1].expr.is_Number and expr.args[0].cond.is_Symbol):
+        # a constant fallback (the axis of a zero vector part): the common value is written
+        # into the target, the constant only where the condition fails (rare): no np.where
+        (common, cond), (rare, _) = expr.args
+        return (f"{_store(whole, common)}\n"
+                f"    if not {cond.name}.all():\n"
+                f"        {target}[~{cond.name}] = {_value(rare)}")
     if isinstance(expr, sympy.Function):
         # a ufunc call (sin, cos, arctan2, sqrt, …) writes its result straight into the target
         text = _p(expr)
@@ -240,6 +248,24 @@ def _signs(fn, prog):
     return signs
 
 
+def _real_parts(fn, prog):
+    """The real and imaginary parts (interleaved) of a complex output of real arguments, else None."""
+    if prog.body is None or prog.guards or len(fn.outputs) != 1 or fn.outputs[0].kind != "cmat":
+        return None
+    if not all(s.is_real for a in fn.args for s in a.symbols):
+        return None
+    defs = {}
+    for sym, e in prog.body.assignments:
+        defs[sym] = sympy.sympify(e).xreplace(defs)
+    parts = []
+    for e in prog.body.outputs:
+        re, im = sympy.expand(sympy.sympify(e).xreplace(defs)).as_real_imag()
+        parts += [re, im]
+    if any(p.has(sympy.I) for p in parts):
+        return None
+    return parts
+
+
 def _kernel(fn, prog) -> list[str]:
     params = [a.name for a in fn.args] + [o.name for o in fn.outputs]
     name = f"_{fn.name}"
@@ -253,6 +279,14 @@ def _kernel(fn, prog) -> list[str]:
                 f"    np.multiply({arg.name}.reshape(-1), {row}[:{arg.name}.size], out={out.name}.reshape(-1))"]
     lines = [f"def {name}({', '.join(params)}):"]
     lines += [f"    {u}" for a in fn.args for u in _unpack(a)]
+    parts = _real_parts(fn, prog)
+    if parts is not None:
+        # a complex result of real inputs: its real and imaginary parts are written straight
+        # into the float64 view of the output (no complex temporaries)
+        (out,) = fn.outputs
+        lines.append(f"    {out.name} = {out.name}.view(np.float64)  # (n, {len(parts)}): re, im of each entry")
+        lines += [f"    {_store(f'{out.name}[:, {k}]', e)}" for k, e in enumerate(parts)]
+        return lines
     if prog.body is not None:
         lines += [f"    {s.name} = {_p(e)}" for s, e in prog.body.assignments]
         targets = [t for o in fn.outputs for t in _targets(o)]
