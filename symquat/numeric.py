@@ -14,8 +14,9 @@ over their leading axes; every function takes ``out=`` (an array of the result's
 dtype, or a tuple of them for a tuple result).  Values are float64.  Per element scalars (a
 norm, an angle) have the leading shape alone.
 
-Work is done in contiguous blocks of 4096 elements: the component arrays of a block and the
-temporaries stay in cache, and results are written straight into the output.
+Work is done in contiguous blocks of 8192 elements (4096 for the matrices): the component
+arrays of a block and the temporaries stay in cache, and results are written straight into
+the output.
 
 >>> import numpy as np
 >>> from symquat.numeric import quat_mul
@@ -45,7 +46,7 @@ from contextlib import nullcontext
 
 import numpy as np
 
-_BLOCK = 4096
+_BLOCK = 8192
 _F64 = np.dtype(np.float64)
 _C128 = np.dtype(np.complex128)
 _WHAT = {'quat': 'a quaternion (λ0, λ1, λ2, λ3), scalar first', 'vec': 'a 3-vector (x, y, z)', 'mat': 'a 3×3 matrix, row-major', 'angles': 'three angles in radians, in the order of the sequence', 'scalar': 'a number', 'cmat': 'a 2×2 complex matrix'}
@@ -69,12 +70,14 @@ def _input(value, name, kind, fname):
     return a.astype(_F64, copy=False)
 
 
-def _run(kernel, fname, inputs, outputs, out, quiet=False):
+def _run(kernel, fname, inputs, outputs, out, quiet=False, block=_BLOCK, rows=0):
     """Check, broadcast and flatten the inputs; run ``kernel`` block by block into ``out``.
 
     The kernel gets (n, size) views of the inputs and outputs and writes each component of a
-    block straight into its (strided) column: a contiguous buffer and a transposed copy at
-    the end would cost more than the strided writes themselves.
+    block straight into its (strided) column.  For a wide output (``rows`` float64 components:
+    a matrix) it gets a contiguous (rows, block) buffer as well: it computes the components
+    into its rows and copies them transposed into the output, cheaper than writes at strides
+    of 64 or 72 bytes.
     """
     arrays = [_input(v, name, kind, fname) for v, name, kind in inputs]
     trailing = [_SHAPES[kind] for _, _, kind in inputs]
@@ -116,13 +119,14 @@ def _run(kernel, fname, inputs, outputs, out, quiet=False):
         shape = (n, math.prod(_SHAPES[kind])) if _SHAPES[kind] else (n,)
         targets.append(r.reshape(shape) if direct else np.empty(shape, r.dtype))
         copies.append(not direct)
+    buffers = [np.empty((rows, min(n, block)))] if rows else []
     with np.errstate(divide="ignore", invalid="ignore") if quiet else nullcontext():
-        if n <= _BLOCK:
-            kernel(*flat, *targets)
+        if n <= block:
+            kernel(*flat, *targets, *buffers)
         else:
-            for i in range(0, n, _BLOCK):
-                j = min(i + _BLOCK, n)
-                kernel(*[a[i:j] for a in flat], *[t[i:j] for t in targets])
+            for i in range(0, n, block):
+                j = min(i + block, n)
+                kernel(*[a[i:j] for a in flat], *[t[i:j] for t in targets], *buffers)
     for r, t, copy in zip(results, targets, copies):
         if copy:
             r[...] = t.reshape(r.shape)
@@ -355,8 +359,9 @@ def quat_rotate(q, v, out=None):
     return _run(_quat_rotate, 'quat_rotate', ((q, 'q', 'quat'), (v, 'v', 'vec'), ), (('vec', _F64), ), out)
 
 
-def _quat_to_matrix(q, out):
+def _quat_to_matrix(q, out, out_buf):
     q0, q1, q2, q3 = q.T
+    out_ = out_buf[:, :len(out)]
     t0 = 2*q1
     t1 = 2*q2
     t2 = 2*q3
@@ -369,15 +374,16 @@ def _quat_to_matrix(q, out):
     y6 = q2*t1
     y7 = q2*t2
     y8 = q3*t2
-    np.subtract(1 - y6, y8, out=out[:, 0])
-    np.subtract(y4, y2, out=out[:, 1])
-    np.add(y1, y5, out=out[:, 2])
-    np.add(y2, y4, out=out[:, 3])
-    np.subtract(1 - y3, y8, out=out[:, 4])
-    np.subtract(y7, y0, out=out[:, 5])
-    np.subtract(y5, y1, out=out[:, 6])
-    np.add(y0, y7, out=out[:, 7])
-    np.subtract(1 - y3, y6, out=out[:, 8])
+    np.subtract(1 - y6, y8, out=out_[0])
+    np.subtract(y4, y2, out=out_[1])
+    np.add(y1, y5, out=out_[2])
+    np.add(y2, y4, out=out_[3])
+    np.subtract(1 - y3, y8, out=out_[4])
+    np.subtract(y7, y0, out=out_[5])
+    np.subtract(y5, y1, out=out_[6])
+    np.add(y0, y7, out=out_[7])
+    np.subtract(1 - y3, y6, out=out_[8])
+    out[...] = out_.T
 
 
 def quat_to_matrix(q, out=None):
@@ -410,7 +416,7 @@ def quat_to_matrix(q, out=None):
            [1., 0., 0.],
            [0., 1., 0.]])
     """
-    return _run(_quat_to_matrix, 'quat_to_matrix', ((q, 'q', 'quat'), ), (('mat', _F64), ), out)
+    return _run(_quat_to_matrix, 'quat_to_matrix', ((q, 'q', 'quat'), ), (('mat', _F64), ), out, block=4096, rows=9)
 
 
 def _matrix_to_quat(m, out):
@@ -1718,17 +1724,18 @@ def _quat_to_euler_zyz_fixed(q, angles):
         angles[g, 2] = 0.0
 
 
-def _quat_to_complex_matrix(q, out):
+def _quat_to_complex_matrix(q, out, out_buf):
     q0, q1, q2, q3 = q.T
-    out = out.view(np.float64)  # (n, 8): re, im of each entry
-    out[:, 0] = q0
-    out[:, 1] = q3
-    np.multiply(-1.0, q2, out=out[:, 2])
-    out[:, 3] = q1
-    out[:, 4] = q2
-    out[:, 5] = q1
-    out[:, 6] = q0
-    np.multiply(-1.0, q3, out=out[:, 7])
+    out_ = out_buf[:, :len(out)]  # re, im of each entry
+    out_[0] = q0
+    out_[1] = q3
+    np.multiply(-1.0, q2, out=out_[2])
+    out_[3] = q1
+    out_[4] = q2
+    out_[5] = q1
+    out_[6] = q0
+    np.multiply(-1.0, q3, out=out_[7])
+    out.view(np.float64)[...] = out_.T
 
 
 def quat_to_complex_matrix(q, out=None):
@@ -1759,7 +1766,7 @@ def quat_to_complex_matrix(q, out=None):
     array([[ 1.+4.j, -3.+2.j],
            [ 3.+2.j,  1.-4.j]])
     """
-    return _run(_quat_to_complex_matrix, 'quat_to_complex_matrix', ((q, 'q', 'quat'), ), (('cmat', _C128), ), out)
+    return _run(_quat_to_complex_matrix, 'quat_to_complex_matrix', ((q, 'q', 'quat'), ), (('cmat', _C128), ), out, block=4096, rows=8)
 
 
 _EULER_TO_QUAT = {
