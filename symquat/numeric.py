@@ -571,13 +571,17 @@ def axis_angle_to_quat(axis, angle, out=None):
 def _quat_to_axis_angle(q, axis, angle, axis_buf):
     q0, q1, q2, q3 = q.T
     axis_ = axis_buf[:, :len(axis)]
-    x0 = np.sqrt(q1**2 + q2**2 + q3**2)
+    s = np.fmax(np.fmax(np.abs(q1), np.abs(q2)), np.abs(q3))
+    u1 = q1/s
+    u2 = q2/s
+    u3 = q3/s
+    x0 = np.sqrt(u1**2 + u2**2 + u3**2)
     x1 = np.copysign(1, q0)/x0
-    x2 = np.greater(x0, 0)
-    axis_[0] = np.where(x2, q1*x1, 1)
-    axis_[1] = np.where(x2, q2*x1, 0)
-    axis_[2] = np.where(x2, q3*x1, 0)
-    angle[:] = 2*np.arctan2(x0, np.abs(q0))
+    x2 = np.greater(s, 0)
+    axis_[0] = np.where(x2, u1*x1, 1)
+    axis_[1] = np.where(x2, u2*x1, 0)
+    axis_[2] = np.where(x2, u3*x1, 0)
+    angle[:] = np.where(x2, 2*np.arctan2(s*x0, np.abs(q0)), 0)
     axis.reshape(len(axis), 3)[...] = axis_.T
 
 
@@ -601,9 +605,9 @@ def quat_to_axis_angle(q, out=None):
     Notes
     -----
     Generated from the catalog: trig-form, eq28 (notebook 02_rotation);
-    source: inverse of the trig form: φ/2 = atan2(|q|, |q0|), e = sign(q0) q/|q| (vector part q).
-    Total ops: 18.
-    no arccos: accurate at tiny angles; any |q| > 0 (only the direction matters); for a zero vector part (no turn) the axis is (1, 0, 0) and the angle 0.
+    source: inverse of the trig form: φ/2 = atan2(|q|, |q0|), e = sign(q0) q/|q| (vector part q), with q scaled by 1/max|qk| before squaring.
+    Total ops: 28.
+    no arccos: accurate at tiny angles; any |q| > 0 (only the direction matters); the vector part is scaled by 1/max|qk| first, so no square underflows or overflows; for a zero vector part (no turn) the axis is (1, 0, 0) and the angle 0.
 
     Examples
     --------
@@ -1100,17 +1104,20 @@ def _euler_zyz_fixed_to_quat(angles, out, out_buf):
 def _quat_to_euler_xyz(q, angles, angles_buf):
     q0, q1, q2, q3 = q.T
     angles_ = angles_buf[:, :len(angles)]
-    x0 = 2*q0
-    x1 = 2*q2
-    x2 = q3**2
-    x3 = q1**2
-    x4 = q0**2 - q2**2
-    x5 = 2*np.arctan2(np.sqrt((q0 + q2)**2 + (q1 + q3)**2), np.sqrt((q0 - q2)**2 + (q3 - q1)**2)) - 1.5707963267948966
-    c0 = np.less_equal(x5, -1.5707962267948967)
-    c1 = np.greater_equal(x5, 1.5707962267948967)
-    angles_[0] = np.arctan2(q1*x0 - q3*x1, x2 - x3 + x4)
-    angles_[1] = x5
-    angles_[2] = np.arctan2(q3*x0 - q1*x1, x3 - x2 + x4)
+    x0 = q1 + q3
+    x1 = q0 - q2
+    x2 = x0*x1
+    x3 = q0 + q2
+    x4 = q3 - q1
+    x5 = x3*x4
+    x6 = x1*x3
+    x7 = x0*x4
+    x8 = 2*np.arctan2(np.sqrt(x0**2 + x3**2), np.sqrt(x1**2 + x4**2)) - 1.5707963267948966
+    c0 = np.less_equal(x8, -1.5707962267948967)
+    c1 = np.greater_equal(x8, 1.5707962267948967)
+    angles_[0] = np.arctan2(x2 - x5, x6 + x7)
+    angles_[1] = x8
+    angles_[2] = np.arctan2(x2 + x5, x6 - x7)
     g = np.flatnonzero(c1)
     if g.size:
         q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
@@ -1131,17 +1138,19 @@ def _quat_to_euler_xyz(q, angles, angles_buf):
 def _quat_to_euler_xzy(q, angles, angles_buf):
     q0, q1, q2, q3 = q.T
     angles_ = angles_buf[:, :len(angles)]
-    x0 = 2*q0
-    x1 = 2*q3
-    x2 = q2**2
-    x3 = q1**2
-    x4 = q0**2 - q3**2
-    x5 = 2*np.arctan2(np.sqrt((q0 + q3)**2 + (q1 - q2)**2), np.sqrt((q0 - q3)**2 + (q1 + q2)**2)) - 1.5707963267948966
-    c0 = np.less_equal(x5, -1.5707962267948967)
-    c1 = np.greater_equal(x5, 1.5707962267948967)
-    angles_[0] = np.arctan2(q1*x0 + q2*x1, x2 - x3 + x4)
-    angles_[1] = x5
-    angles_[2] = np.arctan2(q1*x1 + q2*x0, x3 - x2 + x4)
+    x0 = q0 + q3
+    x1 = q1 + q2
+    x2 = q0 - q3
+    x3 = q1 - q2
+    x4 = x2*x3
+    x5 = x0*x2
+    x6 = x1*x3
+    x7 = 2*np.arctan2(np.sqrt(x0**2 + x3**2), np.sqrt(x1**2 + x2**2)) - 1.5707963267948966
+    c0 = np.less_equal(x7, -1.5707962267948967)
+    c1 = np.greater_equal(x7, 1.5707962267948967)
+    angles_[0] = np.arctan2(x0*x1 + x4, x5 - x6)
+    angles_[1] = x7
+    angles_[2] = np.arctan2(x0*x1 - x4, x5 + x6)
     g = np.flatnonzero(c1)
     if g.size:
         q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
@@ -1162,17 +1171,19 @@ def _quat_to_euler_xzy(q, angles, angles_buf):
 def _quat_to_euler_yxz(q, angles, angles_buf):
     q0, q1, q2, q3 = q.T
     angles_ = angles_buf[:, :len(angles)]
-    x0 = 2*q0
-    x1 = 2*q1
-    x2 = q3**2
-    x3 = q2**2
-    x4 = q0**2 - q1**2
-    x5 = 2*np.arctan2(np.sqrt((q0 + q1)**2 + (q2 - q3)**2), np.sqrt((q0 - q1)**2 + (q2 + q3)**2)) - 1.5707963267948966
-    c0 = np.less_equal(x5, -1.5707962267948967)
-    c1 = np.greater_equal(x5, 1.5707962267948967)
-    angles_[0] = np.arctan2(q2*x0 + q3*x1, x2 - x3 + x4)
-    angles_[1] = x5
-    angles_[2] = np.arctan2(q2*x1 + q3*x0, x3 - x2 + x4)
+    x0 = q0 + q1
+    x1 = q2 + q3
+    x2 = q0 - q1
+    x3 = q2 - q3
+    x4 = x2*x3
+    x5 = x0*x2
+    x6 = x1*x3
+    x7 = 2*np.arctan2(np.sqrt(x0**2 + x3**2), np.sqrt(x1**2 + x2**2)) - 1.5707963267948966
+    c0 = np.less_equal(x7, -1.5707962267948967)
+    c1 = np.greater_equal(x7, 1.5707962267948967)
+    angles_[0] = np.arctan2(x0*x1 + x4, x5 - x6)
+    angles_[1] = x7
+    angles_[2] = np.arctan2(x0*x1 - x4, x5 + x6)
     g = np.flatnonzero(c1)
     if g.size:
         q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
@@ -1193,17 +1204,20 @@ def _quat_to_euler_yxz(q, angles, angles_buf):
 def _quat_to_euler_yzx(q, angles, angles_buf):
     q0, q1, q2, q3 = q.T
     angles_ = angles_buf[:, :len(angles)]
-    x0 = 2*q0
-    x1 = 2*q3
-    x2 = q1**2
-    x3 = q2**2
-    x4 = q0**2 - q3**2
-    x5 = 2*np.arctan2(np.sqrt((q0 + q3)**2 + (q1 + q2)**2), np.sqrt((q0 - q3)**2 + (q1 - q2)**2)) - 1.5707963267948966
-    c0 = np.less_equal(x5, -1.5707962267948967)
-    c1 = np.greater_equal(x5, 1.5707962267948967)
-    angles_[0] = np.arctan2(q2*x0 - q1*x1, x2 - x3 + x4)
-    angles_[1] = x5
-    angles_[2] = np.arctan2(q1*x0 - q2*x1, x3 - x2 + x4)
+    x0 = q1 + q2
+    x1 = q0 - q3
+    x2 = x0*x1
+    x3 = q0 + q3
+    x4 = q1 - q2
+    x5 = x3*x4
+    x6 = x1*x3
+    x7 = x0*x4
+    x8 = 2*np.arctan2(np.sqrt(x0**2 + x3**2), np.sqrt(x1**2 + x4**2)) - 1.5707963267948966
+    c0 = np.less_equal(x8, -1.5707962267948967)
+    c1 = np.greater_equal(x8, 1.5707962267948967)
+    angles_[0] = np.arctan2(x2 - x5, x6 + x7)
+    angles_[1] = x8
+    angles_[2] = np.arctan2(x2 + x5, x6 - x7)
     g = np.flatnonzero(c1)
     if g.size:
         q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
@@ -1224,17 +1238,20 @@ def _quat_to_euler_yzx(q, angles, angles_buf):
 def _quat_to_euler_zxy(q, angles, angles_buf):
     q0, q1, q2, q3 = q.T
     angles_ = angles_buf[:, :len(angles)]
-    x0 = 2*q0
-    x1 = 2*q1
-    x2 = q2**2
-    x3 = q3**2
-    x4 = q0**2 - q1**2
-    x5 = 2*np.arctan2(np.sqrt((q0 + q1)**2 + (q2 + q3)**2), np.sqrt((q0 - q1)**2 + (q2 - q3)**2)) - 1.5707963267948966
-    c0 = np.less_equal(x5, -1.5707962267948967)
-    c1 = np.greater_equal(x5, 1.5707962267948967)
-    angles_[0] = np.arctan2(q3*x0 - q2*x1, x2 - x3 + x4)
-    angles_[1] = x5
-    angles_[2] = np.arctan2(q2*x0 - q3*x1, x3 - x2 + x4)
+    x0 = q2 + q3
+    x1 = q0 - q1
+    x2 = x0*x1
+    x3 = q0 + q1
+    x4 = q2 - q3
+    x5 = x3*x4
+    x6 = x1*x3
+    x7 = x0*x4
+    x8 = 2*np.arctan2(np.sqrt(x0**2 + x3**2), np.sqrt(x1**2 + x4**2)) - 1.5707963267948966
+    c0 = np.less_equal(x8, -1.5707962267948967)
+    c1 = np.greater_equal(x8, 1.5707962267948967)
+    angles_[0] = np.arctan2(x2 - x5, x6 + x7)
+    angles_[1] = x8
+    angles_[2] = np.arctan2(x2 + x5, x6 - x7)
     g = np.flatnonzero(c1)
     if g.size:
         q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
@@ -1255,17 +1272,19 @@ def _quat_to_euler_zxy(q, angles, angles_buf):
 def _quat_to_euler_zyx(q, angles, angles_buf):
     q0, q1, q2, q3 = q.T
     angles_ = angles_buf[:, :len(angles)]
-    x0 = 2*q0
-    x1 = 2*q2
-    x2 = q1**2
-    x3 = q3**2
-    x4 = q0**2 - q2**2
-    x5 = 2*np.arctan2(np.sqrt((q0 + q2)**2 + (q3 - q1)**2), np.sqrt((q0 - q2)**2 + (q1 + q3)**2)) - 1.5707963267948966
-    c0 = np.less_equal(x5, -1.5707962267948967)
-    c1 = np.greater_equal(x5, 1.5707962267948967)
-    angles_[0] = np.arctan2(q1*x1 + q3*x0, x2 - x3 + x4)
-    angles_[1] = x5
-    angles_[2] = np.arctan2(q1*x0 + q3*x1, x3 - x2 + x4)
+    x0 = q0 + q2
+    x1 = q1 + q3
+    x2 = q0 - q2
+    x3 = q3 - q1
+    x4 = x2*x3
+    x5 = x0*x2
+    x6 = x1*x3
+    x7 = 2*np.arctan2(np.sqrt(x0**2 + x3**2), np.sqrt(x1**2 + x2**2)) - 1.5707963267948966
+    c0 = np.less_equal(x7, -1.5707962267948967)
+    c1 = np.greater_equal(x7, 1.5707962267948967)
+    angles_[0] = np.arctan2(x0*x1 + x4, x5 - x6)
+    angles_[1] = x7
+    angles_[2] = np.arctan2(x0*x1 - x4, x5 + x6)
     g = np.flatnonzero(c1)
     if g.size:
         q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
@@ -1460,17 +1479,19 @@ def _quat_to_euler_zyz(q, angles, angles_buf):
 def _quat_to_euler_xyz_fixed(q, angles, angles_buf):
     q0, q1, q2, q3 = q.T
     angles_ = angles_buf[:, :len(angles)]
-    x0 = 2*q0
-    x1 = 2*q2
-    x2 = q3**2
-    x3 = q1**2
-    x4 = q0**2 - q2**2
-    x5 = 2*np.arctan2(np.sqrt((q0 + q2)**2 + (q3 - q1)**2), np.sqrt((q0 - q2)**2 + (q1 + q3)**2)) - 1.5707963267948966
-    c0 = np.less_equal(x5, -1.5707962267948967)
-    c1 = np.greater_equal(x5, 1.5707962267948967)
-    angles_[0] = np.arctan2(q1*x0 + q3*x1, x2 - x3 + x4)
-    angles_[1] = x5
-    angles_[2] = np.arctan2(q1*x1 + q3*x0, x3 - x2 + x4)
+    x0 = q0 + q2
+    x1 = q1 + q3
+    x2 = q0 - q2
+    x3 = q3 - q1
+    x4 = x2*x3
+    x5 = x0*x2
+    x6 = x1*x3
+    x7 = 2*np.arctan2(np.sqrt(x0**2 + x3**2), np.sqrt(x1**2 + x2**2)) - 1.5707963267948966
+    c0 = np.less_equal(x7, -1.5707962267948967)
+    c1 = np.greater_equal(x7, 1.5707962267948967)
+    angles_[0] = np.arctan2(x0*x1 - x4, x5 + x6)
+    angles_[1] = x7
+    angles_[2] = np.arctan2(x0*x1 + x4, x5 - x6)
     g = np.flatnonzero(c1)
     if g.size:
         q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
@@ -1491,17 +1512,20 @@ def _quat_to_euler_xyz_fixed(q, angles, angles_buf):
 def _quat_to_euler_xzy_fixed(q, angles, angles_buf):
     q0, q1, q2, q3 = q.T
     angles_ = angles_buf[:, :len(angles)]
-    x0 = 2*q0
-    x1 = 2*q3
-    x2 = q2**2
-    x3 = q1**2
-    x4 = q0**2 - q3**2
-    x5 = 2*np.arctan2(np.sqrt((q0 + q3)**2 + (q1 + q2)**2), np.sqrt((q0 - q3)**2 + (q1 - q2)**2)) - 1.5707963267948966
-    c0 = np.less_equal(x5, -1.5707962267948967)
-    c1 = np.greater_equal(x5, 1.5707962267948967)
-    angles_[0] = np.arctan2(q1*x0 - q2*x1, x2 - x3 + x4)
-    angles_[1] = x5
-    angles_[2] = np.arctan2(q2*x0 - q1*x1, x3 - x2 + x4)
+    x0 = q1 + q2
+    x1 = q0 - q3
+    x2 = x0*x1
+    x3 = q0 + q3
+    x4 = q1 - q2
+    x5 = x3*x4
+    x6 = x1*x3
+    x7 = x0*x4
+    x8 = 2*np.arctan2(np.sqrt(x0**2 + x3**2), np.sqrt(x1**2 + x4**2)) - 1.5707963267948966
+    c0 = np.less_equal(x8, -1.5707962267948967)
+    c1 = np.greater_equal(x8, 1.5707962267948967)
+    angles_[0] = np.arctan2(x2 + x5, x6 - x7)
+    angles_[1] = x8
+    angles_[2] = np.arctan2(x2 - x5, x6 + x7)
     g = np.flatnonzero(c1)
     if g.size:
         q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
@@ -1522,17 +1546,20 @@ def _quat_to_euler_xzy_fixed(q, angles, angles_buf):
 def _quat_to_euler_yxz_fixed(q, angles, angles_buf):
     q0, q1, q2, q3 = q.T
     angles_ = angles_buf[:, :len(angles)]
-    x0 = 2*q0
-    x1 = 2*q1
-    x2 = q3**2
-    x3 = q2**2
-    x4 = q0**2 - q1**2
-    x5 = 2*np.arctan2(np.sqrt((q0 + q1)**2 + (q2 + q3)**2), np.sqrt((q0 - q1)**2 + (q2 - q3)**2)) - 1.5707963267948966
-    c0 = np.less_equal(x5, -1.5707962267948967)
-    c1 = np.greater_equal(x5, 1.5707962267948967)
-    angles_[0] = np.arctan2(q2*x0 - q3*x1, x2 - x3 + x4)
-    angles_[1] = x5
-    angles_[2] = np.arctan2(q3*x0 - q2*x1, x3 - x2 + x4)
+    x0 = q2 + q3
+    x1 = q0 - q1
+    x2 = x0*x1
+    x3 = q0 + q1
+    x4 = q2 - q3
+    x5 = x3*x4
+    x6 = x1*x3
+    x7 = x0*x4
+    x8 = 2*np.arctan2(np.sqrt(x0**2 + x3**2), np.sqrt(x1**2 + x4**2)) - 1.5707963267948966
+    c0 = np.less_equal(x8, -1.5707962267948967)
+    c1 = np.greater_equal(x8, 1.5707962267948967)
+    angles_[0] = np.arctan2(x2 + x5, x6 - x7)
+    angles_[1] = x8
+    angles_[2] = np.arctan2(x2 - x5, x6 + x7)
     g = np.flatnonzero(c1)
     if g.size:
         q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
@@ -1553,17 +1580,19 @@ def _quat_to_euler_yxz_fixed(q, angles, angles_buf):
 def _quat_to_euler_yzx_fixed(q, angles, angles_buf):
     q0, q1, q2, q3 = q.T
     angles_ = angles_buf[:, :len(angles)]
-    x0 = 2*q0
-    x1 = 2*q3
-    x2 = q1**2
-    x3 = q2**2
-    x4 = q0**2 - q3**2
-    x5 = 2*np.arctan2(np.sqrt((q0 + q3)**2 + (q1 - q2)**2), np.sqrt((q0 - q3)**2 + (q1 + q2)**2)) - 1.5707963267948966
-    c0 = np.less_equal(x5, -1.5707962267948967)
-    c1 = np.greater_equal(x5, 1.5707962267948967)
-    angles_[0] = np.arctan2(q1*x1 + q2*x0, x2 - x3 + x4)
-    angles_[1] = x5
-    angles_[2] = np.arctan2(q1*x0 + q2*x1, x3 - x2 + x4)
+    x0 = q0 + q3
+    x1 = q1 + q2
+    x2 = q0 - q3
+    x3 = q1 - q2
+    x4 = x2*x3
+    x5 = x0*x2
+    x6 = x1*x3
+    x7 = 2*np.arctan2(np.sqrt(x0**2 + x3**2), np.sqrt(x1**2 + x2**2)) - 1.5707963267948966
+    c0 = np.less_equal(x7, -1.5707962267948967)
+    c1 = np.greater_equal(x7, 1.5707962267948967)
+    angles_[0] = np.arctan2(x0*x1 - x4, x5 + x6)
+    angles_[1] = x7
+    angles_[2] = np.arctan2(x0*x1 + x4, x5 - x6)
     g = np.flatnonzero(c1)
     if g.size:
         q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
@@ -1584,17 +1613,19 @@ def _quat_to_euler_yzx_fixed(q, angles, angles_buf):
 def _quat_to_euler_zxy_fixed(q, angles, angles_buf):
     q0, q1, q2, q3 = q.T
     angles_ = angles_buf[:, :len(angles)]
-    x0 = 2*q0
-    x1 = 2*q1
-    x2 = q2**2
-    x3 = q3**2
-    x4 = q0**2 - q1**2
-    x5 = 2*np.arctan2(np.sqrt((q0 + q1)**2 + (q2 - q3)**2), np.sqrt((q0 - q1)**2 + (q2 + q3)**2)) - 1.5707963267948966
-    c0 = np.less_equal(x5, -1.5707962267948967)
-    c1 = np.greater_equal(x5, 1.5707962267948967)
-    angles_[0] = np.arctan2(q2*x1 + q3*x0, x2 - x3 + x4)
-    angles_[1] = x5
-    angles_[2] = np.arctan2(q2*x0 + q3*x1, x3 - x2 + x4)
+    x0 = q0 + q1
+    x1 = q2 + q3
+    x2 = q0 - q1
+    x3 = q2 - q3
+    x4 = x2*x3
+    x5 = x0*x2
+    x6 = x1*x3
+    x7 = 2*np.arctan2(np.sqrt(x0**2 + x3**2), np.sqrt(x1**2 + x2**2)) - 1.5707963267948966
+    c0 = np.less_equal(x7, -1.5707962267948967)
+    c1 = np.greater_equal(x7, 1.5707962267948967)
+    angles_[0] = np.arctan2(x0*x1 - x4, x5 + x6)
+    angles_[1] = x7
+    angles_[2] = np.arctan2(x0*x1 + x4, x5 - x6)
     g = np.flatnonzero(c1)
     if g.size:
         q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
@@ -1615,17 +1646,20 @@ def _quat_to_euler_zxy_fixed(q, angles, angles_buf):
 def _quat_to_euler_zyx_fixed(q, angles, angles_buf):
     q0, q1, q2, q3 = q.T
     angles_ = angles_buf[:, :len(angles)]
-    x0 = 2*q0
-    x1 = 2*q2
-    x2 = q1**2
-    x3 = q3**2
-    x4 = q0**2 - q2**2
-    x5 = 2*np.arctan2(np.sqrt((q0 + q2)**2 + (q1 + q3)**2), np.sqrt((q0 - q2)**2 + (q3 - q1)**2)) - 1.5707963267948966
-    c0 = np.less_equal(x5, -1.5707962267948967)
-    c1 = np.greater_equal(x5, 1.5707962267948967)
-    angles_[0] = np.arctan2(q3*x0 - q1*x1, x2 - x3 + x4)
-    angles_[1] = x5
-    angles_[2] = np.arctan2(q1*x0 - q3*x1, x3 - x2 + x4)
+    x0 = q1 + q3
+    x1 = q0 - q2
+    x2 = x0*x1
+    x3 = q0 + q2
+    x4 = q3 - q1
+    x5 = x3*x4
+    x6 = x1*x3
+    x7 = x0*x4
+    x8 = 2*np.arctan2(np.sqrt(x0**2 + x3**2), np.sqrt(x1**2 + x4**2)) - 1.5707963267948966
+    c0 = np.less_equal(x8, -1.5707962267948967)
+    c1 = np.greater_equal(x8, 1.5707962267948967)
+    angles_[0] = np.arctan2(x2 + x5, x6 - x7)
+    angles_[1] = x8
+    angles_[2] = np.arctan2(x2 - x5, x6 + x7)
     g = np.flatnonzero(c1)
     if g.size:
         q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
@@ -2001,24 +2035,24 @@ def quat_to_euler(q, seq, out=None):
     source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
     Total ops per sequence:
 
-    - ``XYZ``: 46
-    - ``XZY``: 46
-    - ``YXZ``: 46
-    - ``YZX``: 46
-    - ``ZXY``: 46
-    - ``ZYX``: 46
+    - ``XYZ``: 37
+    - ``XZY``: 38
+    - ``YXZ``: 38
+    - ``YZX``: 37
+    - ``ZXY``: 37
+    - ``ZYX``: 38
     - ``XYX``: 31
     - ``XZX``: 32
     - ``YXY``: 32
     - ``YZY``: 31
     - ``ZXZ``: 31
     - ``ZYZ``: 32
-    - ``xyz``: 46
-    - ``xzy``: 46
-    - ``yxz``: 46
-    - ``yzx``: 46
-    - ``zxy``: 46
-    - ``zyx``: 46
+    - ``xyz``: 38
+    - ``xzy``: 37
+    - ``yxz``: 37
+    - ``yzx``: 38
+    - ``zxy``: 38
+    - ``zyx``: 37
     - ``xyx``: 32
     - ``xzx``: 31
     - ``yxy``: 31

@@ -102,6 +102,20 @@ def test_every_c_function_agrees_with_numpy(lib):
                 raise AssertionError(f"{name}: {exc}") from None
 
 
+def test_axis_angle_at_extreme_angles_and_norms(lib):
+    """Turns by 1e-160, 1e-300 and a subnormal angle, and |q| = 1e200: no square under/overflows."""
+    e = np.array([2.0, -3.0, 6.0]) / 7.0
+    q = np.array([np.concatenate([[1.0], e * (phi / 2)]) for phi in (1e-160, 1e-300)]
+                 + [1e200 * N.axis_angle_to_quat(e, 0.75)])
+    axis, angle = lib.call("quat_to_axis_angle", q)
+    np.testing.assert_allclose(axis, np.broadcast_to(e, (3, 3)), rtol=0, atol=4 * EPS)
+    np.testing.assert_allclose(angle, [1e-160, 1e-300, 0.75], rtol=4 * EPS, atol=0)
+    sub = np.array([[1.0, 0.0, 0.0, 5e-324], [1.0, 3e-320, -4e-320, 0.0]])
+    axis, angle = lib.call("quat_to_axis_angle", sub)
+    np.testing.assert_allclose(axis, [[0, 0, 1], [0.6, -0.8, 0]], rtol=0, atol=4 * EPS)
+    np.testing.assert_allclose(angle, [1e-323, 1e-319], rtol=0.01, atol=0)
+
+
 def test_one_element_functions_and_in_place(lib):
 
     p = np.array([1.0, 2.0, 3.0, 4.0])

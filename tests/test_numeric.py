@@ -204,6 +204,27 @@ def test_euler_both_ways_match_scipy(seq):
     np.testing.assert_allclose(back, angles, atol=1e-12)
 
 
+ASYMMETRIC = [s for s in ALL_SEQUENCES if s[0].lower() != s[2].lower()]
+
+
+@pytest.mark.parametrize("seq", ASYMMETRIC)
+def test_asymmetric_euler_near_gimbal_lock_match_scipy(seq):
+    """1e-4 … 1e-6 from gimbal lock (outside the 1e-7 band): the first and third angles within
+    a few ulp of SciPy's (Bernardes & Viollet), and the returned angles give back q to working
+    precision (backward error).  The expanded products of the library's formulas lost up to
+    3.5e5 ulp here."""
+    r = rng()
+    n = 60
+    angles = r.uniform(-3, 3, (n, 3))
+    d = np.repeat([1e-4, 1e-5, 1e-6], n // 3)
+    angles[:, 1] = np.where(np.arange(n) % 2, np.pi / 2 - d, -np.pi / 2 + d)
+    q = scalar_first(Rotation.from_euler(seq, angles).as_quat())
+    back = N.quat_to_euler(q, seq)
+    ref = Rotation.from_quat(scalar_last(q)).as_euler(seq)
+    np.testing.assert_allclose(back, ref, rtol=0, atol=24 * EPS)
+    same_rotation(N.euler_to_quat(back, seq), q, tol=8 * EPS)
+
+
 # -- edge cases -----------------------------------------------------------------------------
 def test_matrix_to_quat_is_exact_at_180_degrees():
     cases = np.array([[0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1], [0, 1, 1, 0] / np.sqrt(2),
@@ -224,6 +245,35 @@ def test_axis_angle_at_zero_and_tiny_angles():
     np.testing.assert_allclose(axis, [0, 0, 1], atol=2 * EPS)
     axis, angle = N.quat_to_axis_angle([-1, 0, 0, 0])  # −1 is no turn either
     assert angle == 0
+
+
+def _extreme_axis_angle_cases():
+    """(q, axis, angle): turns by 1e-160, 1e-300 and a subnormal angle, and |q| = 1e200.
+
+    Below a turn of about 1e-154 rad the squares of the vector part underflow, above
+    |q| ≈ 1e154 they overflow: the generated code scales by max |qk| before squaring."""
+    e = np.array([2.0, -3.0, 6.0]) / 7.0  # a unit axis, exact up to rounding
+    rows = []
+    for phi in (1e-160, 1e-300, 5e-320):
+        rows.append((np.concatenate([[1.0], e * (phi / 2)]), e, phi))
+    big = 1e200 * N.axis_angle_to_quat(e, 0.75)
+    rows.append((big, e, 0.75))
+    rows.append((-big, e, 0.75))
+    return rows
+
+
+@pytest.mark.parametrize("k", range(5))
+def test_axis_angle_at_extreme_angles_and_norms(k):
+    q, e, phi = _extreme_axis_angle_cases()[k]
+    axis, angle = N.quat_to_axis_angle(q)
+    # a subnormal vector part has few significant bits: compare with its own direction
+    u = q[1:] / np.abs(q[1:]).max()
+    np.testing.assert_allclose(axis, np.sign(q[0]) * u / np.linalg.norm(u), rtol=0, atol=4 * EPS)
+    if phi >= 1e-300:
+        np.testing.assert_allclose(axis, e, rtol=0, atol=4 * EPS)
+        assert abs(angle - phi) <= 4 * EPS * phi
+    else:
+        assert abs(angle - phi) <= 1e-3 * phi
 
 
 def test_q_and_minus_q_give_the_same_results():

@@ -91,7 +91,7 @@ def _c_tokens_ops(text: str) -> int:
 
     text = re.sub(r"\d+\.\d*(e[-+]?\d+)?|\d+e[-+]?\d+", "1", text)  # literals, exponents included
     ops = len(re.findall(r"[-+*/]", text))
-    ops += len(re.findall(r"\b(?:sqrt|sin|cos|atan2|copysign|fabs)\(", text))
+    ops += len(re.findall(r"\b(?:sqrt|sin|cos|atan2|copysign|fabs|fmax)\(", text))
     ops += len(re.findall(r"<=|>=|<|>", text))
     ops += text.count("?")  # one selection per ternary
     ops += text.count("&&") + text.count("||")

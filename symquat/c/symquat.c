@@ -328,10 +328,10 @@ void symquat_axis_angle_to_quat_n(size_t n, const double *restrict axis, const d
 }
 
 /* quat_to_axis_angle: The unit axis e and the angle φ ∈ [0, π] with q ∝ ±(cos(φ/2) + e sin(φ/2)).
- * Catalog: trig-form, eq28 (notebook 02_rotation); source: inverse of the trig form: φ/2 = atan2(|q|, |q0|), e = sign(q0) q/|q| (vector part q).
- * Total ops: 18.
+ * Catalog: trig-form, eq28 (notebook 02_rotation); source: inverse of the trig form: φ/2 = atan2(|q|, |q0|), e = sign(q0) q/|q| (vector part q), with q scaled by 1/max|qk| before squaring.
+ * Total ops: 28.
  * Arrays: q[4] -> axis[3], angle[1] per element.
- * no arccos: accurate at tiny angles; any |q| > 0 (only the direction matters); for a zero vector part (no turn) the axis is (1, 0, 0) and the angle 0.
+ * no arccos: accurate at tiny angles; any |q| > 0 (only the direction matters); the vector part is scaled by 1/max|qk| first, so no square underflows or overflows; for a zero vector part (no turn) the axis is (1, 0, 0) and the angle 0.
  */
 static void quat_to_axis_angle_kernel(const double *q, double *axis, double *angle)
 {
@@ -339,13 +339,17 @@ static void quat_to_axis_angle_kernel(const double *q, double *axis, double *ang
     const double q1 = q[1];
     const double q2 = q[2];
     const double q3 = q[3];
-    const double x0 = sqrt((q1*q1) + (q2*q2) + (q3*q3));
+    const double s = fmax(fmax(fabs(q1), fabs(q2)), fabs(q3));
+    const double u1 = q1/s;
+    const double u2 = q2/s;
+    const double u3 = q3/s;
+    const double x0 = sqrt((u1*u1) + (u2*u2) + (u3*u3));
     const double x1 = copysign(1.0, q0)/x0;
-    const int x2 = x0 > 0.0;
-    axis[0] = ((x2) ? (q1*x1) : (1.0));
-    axis[1] = ((x2) ? (q2*x1) : (0.0));
-    axis[2] = ((x2) ? (q3*x1) : (0.0));
-    angle[0] = 2.0*atan2(x0, fabs(q0));
+    const int x2 = s > 0.0;
+    axis[0] = ((x2) ? (u1*x1) : (1.0));
+    axis[1] = ((x2) ? (u2*x1) : (0.0));
+    axis[2] = ((x2) ? (u3*x1) : (0.0));
+    angle[0] = ((x2) ? (2.0*atan2(s*x0, fabs(q0))) : (0.0));
 }
 
 void symquat_quat_to_axis_angle(const double *q, double *axis, double *angle)
@@ -1274,7 +1278,7 @@ void symquat_euler_zyz_fixed_to_quat_n(size_t n, const double *restrict angles, 
 
 /* quat_to_euler_xyz: The angles of the X-Y-Z turns about the turned axes (intrinsic) that give the rotation of q.
  * Catalog: eq34, xyz-explicit (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 46.
+ * Total ops: 37.
  * Arrays: q[4] -> angles[3] per element.
  * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
@@ -1284,17 +1288,20 @@ static void quat_to_euler_xyz_kernel(const double *q, double *angles)
     const double q1 = q[1];
     const double q2 = q[2];
     const double q3 = q[3];
-    const double x0 = 2.0*q0;
-    const double x1 = 2.0*q2;
-    const double x2 = (q3*q3);
-    const double x3 = (q1*q1);
-    const double x4 = (q0*q0) - (q2*q2);
-    const double x5 = 2.0*atan2(sqrt(((q0 + q2)*(q0 + q2)) + ((q1 + q3)*(q1 + q3))), sqrt(((q0 - q2)*(q0 - q2)) + ((q3 - q1)*(q3 - q1)))) - 1.5707963267948966;
-    const int c0 = x5 <= -1.5707962267948967;
-    const int c1 = x5 >= 1.5707962267948967;
-    angles[0] = atan2(q1*x0 - q3*x1, x2 - x3 + x4);
-    angles[1] = x5;
-    angles[2] = atan2(q3*x0 - q1*x1, x3 - x2 + x4);
+    const double x0 = q1 + q3;
+    const double x1 = q0 - q2;
+    const double x2 = x0*x1;
+    const double x3 = q0 + q2;
+    const double x4 = q3 - q1;
+    const double x5 = x3*x4;
+    const double x6 = x1*x3;
+    const double x7 = x0*x4;
+    const double x8 = 2.0*atan2(sqrt((x0*x0) + (x3*x3)), sqrt((x1*x1) + (x4*x4))) - 1.5707963267948966;
+    const int c0 = x8 <= -1.5707962267948967;
+    const int c1 = x8 >= 1.5707962267948967;
+    angles[0] = atan2(x2 - x5, x6 + x7);
+    angles[1] = x8;
+    angles[2] = atan2(x2 + x5, x6 - x7);
     if (c0) {
         const double g0_0 = atan2(q1 - q3, q0 - q2);
         const double g0_1 = 2.0*g0_0;
@@ -1322,7 +1329,7 @@ void symquat_quat_to_euler_xyz_n(size_t n, const double *restrict q, double *res
 
 /* quat_to_euler_xzy: The angles of the X-Z-Y turns about the turned axes (intrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 46.
+ * Total ops: 38.
  * Arrays: q[4] -> angles[3] per element.
  * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
@@ -1332,17 +1339,19 @@ static void quat_to_euler_xzy_kernel(const double *q, double *angles)
     const double q1 = q[1];
     const double q2 = q[2];
     const double q3 = q[3];
-    const double x0 = 2.0*q0;
-    const double x1 = 2.0*q3;
-    const double x2 = (q2*q2);
-    const double x3 = (q1*q1);
-    const double x4 = (q0*q0) - (q3*q3);
-    const double x5 = 2.0*atan2(sqrt(((q0 + q3)*(q0 + q3)) + ((q1 - q2)*(q1 - q2))), sqrt(((q0 - q3)*(q0 - q3)) + ((q1 + q2)*(q1 + q2)))) - 1.5707963267948966;
-    const int c0 = x5 <= -1.5707962267948967;
-    const int c1 = x5 >= 1.5707962267948967;
-    angles[0] = atan2(q1*x0 + q2*x1, x2 - x3 + x4);
-    angles[1] = x5;
-    angles[2] = atan2(q1*x1 + q2*x0, x3 - x2 + x4);
+    const double x0 = q0 + q3;
+    const double x1 = q1 + q2;
+    const double x2 = q0 - q3;
+    const double x3 = q1 - q2;
+    const double x4 = x2*x3;
+    const double x5 = x0*x2;
+    const double x6 = x1*x3;
+    const double x7 = 2.0*atan2(sqrt((x0*x0) + (x3*x3)), sqrt((x1*x1) + (x2*x2))) - 1.5707963267948966;
+    const int c0 = x7 <= -1.5707962267948967;
+    const int c1 = x7 >= 1.5707962267948967;
+    angles[0] = atan2(x0*x1 + x4, x5 - x6);
+    angles[1] = x7;
+    angles[2] = atan2(x0*x1 - x4, x5 + x6);
     if (c0) {
         const double g0_0 = atan2(q1 + q2, q0 - q3);
         const double g0_1 = 2.0*g0_0;
@@ -1370,7 +1379,7 @@ void symquat_quat_to_euler_xzy_n(size_t n, const double *restrict q, double *res
 
 /* quat_to_euler_yxz: The angles of the Y-X-Z turns about the turned axes (intrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 46.
+ * Total ops: 38.
  * Arrays: q[4] -> angles[3] per element.
  * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
@@ -1380,17 +1389,19 @@ static void quat_to_euler_yxz_kernel(const double *q, double *angles)
     const double q1 = q[1];
     const double q2 = q[2];
     const double q3 = q[3];
-    const double x0 = 2.0*q0;
-    const double x1 = 2.0*q1;
-    const double x2 = (q3*q3);
-    const double x3 = (q2*q2);
-    const double x4 = (q0*q0) - (q1*q1);
-    const double x5 = 2.0*atan2(sqrt(((q0 + q1)*(q0 + q1)) + ((q2 - q3)*(q2 - q3))), sqrt(((q0 - q1)*(q0 - q1)) + ((q2 + q3)*(q2 + q3)))) - 1.5707963267948966;
-    const int c0 = x5 <= -1.5707962267948967;
-    const int c1 = x5 >= 1.5707962267948967;
-    angles[0] = atan2(q2*x0 + q3*x1, x2 - x3 + x4);
-    angles[1] = x5;
-    angles[2] = atan2(q2*x1 + q3*x0, x3 - x2 + x4);
+    const double x0 = q0 + q1;
+    const double x1 = q2 + q3;
+    const double x2 = q0 - q1;
+    const double x3 = q2 - q3;
+    const double x4 = x2*x3;
+    const double x5 = x0*x2;
+    const double x6 = x1*x3;
+    const double x7 = 2.0*atan2(sqrt((x0*x0) + (x3*x3)), sqrt((x1*x1) + (x2*x2))) - 1.5707963267948966;
+    const int c0 = x7 <= -1.5707962267948967;
+    const int c1 = x7 >= 1.5707962267948967;
+    angles[0] = atan2(x0*x1 + x4, x5 - x6);
+    angles[1] = x7;
+    angles[2] = atan2(x0*x1 - x4, x5 + x6);
     if (c0) {
         const double g0_0 = atan2(q2 + q3, q0 - q1);
         const double g0_1 = 2.0*g0_0;
@@ -1418,7 +1429,7 @@ void symquat_quat_to_euler_yxz_n(size_t n, const double *restrict q, double *res
 
 /* quat_to_euler_yzx: The angles of the Y-Z-X turns about the turned axes (intrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 46.
+ * Total ops: 37.
  * Arrays: q[4] -> angles[3] per element.
  * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
@@ -1428,17 +1439,20 @@ static void quat_to_euler_yzx_kernel(const double *q, double *angles)
     const double q1 = q[1];
     const double q2 = q[2];
     const double q3 = q[3];
-    const double x0 = 2.0*q0;
-    const double x1 = 2.0*q3;
-    const double x2 = (q1*q1);
-    const double x3 = (q2*q2);
-    const double x4 = (q0*q0) - (q3*q3);
-    const double x5 = 2.0*atan2(sqrt(((q0 + q3)*(q0 + q3)) + ((q1 + q2)*(q1 + q2))), sqrt(((q0 - q3)*(q0 - q3)) + ((q1 - q2)*(q1 - q2)))) - 1.5707963267948966;
-    const int c0 = x5 <= -1.5707962267948967;
-    const int c1 = x5 >= 1.5707962267948967;
-    angles[0] = atan2(q2*x0 - q1*x1, x2 - x3 + x4);
-    angles[1] = x5;
-    angles[2] = atan2(q1*x0 - q2*x1, x3 - x2 + x4);
+    const double x0 = q1 + q2;
+    const double x1 = q0 - q3;
+    const double x2 = x0*x1;
+    const double x3 = q0 + q3;
+    const double x4 = q1 - q2;
+    const double x5 = x3*x4;
+    const double x6 = x1*x3;
+    const double x7 = x0*x4;
+    const double x8 = 2.0*atan2(sqrt((x0*x0) + (x3*x3)), sqrt((x1*x1) + (x4*x4))) - 1.5707963267948966;
+    const int c0 = x8 <= -1.5707962267948967;
+    const int c1 = x8 >= 1.5707962267948967;
+    angles[0] = atan2(x2 - x5, x6 + x7);
+    angles[1] = x8;
+    angles[2] = atan2(x2 + x5, x6 - x7);
     if (c0) {
         const double g0_0 = atan2(q2 - q1, q0 - q3);
         const double g0_1 = 2.0*g0_0;
@@ -1466,7 +1480,7 @@ void symquat_quat_to_euler_yzx_n(size_t n, const double *restrict q, double *res
 
 /* quat_to_euler_zxy: The angles of the Z-X-Y turns about the turned axes (intrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 46.
+ * Total ops: 37.
  * Arrays: q[4] -> angles[3] per element.
  * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
@@ -1476,17 +1490,20 @@ static void quat_to_euler_zxy_kernel(const double *q, double *angles)
     const double q1 = q[1];
     const double q2 = q[2];
     const double q3 = q[3];
-    const double x0 = 2.0*q0;
-    const double x1 = 2.0*q1;
-    const double x2 = (q2*q2);
-    const double x3 = (q3*q3);
-    const double x4 = (q0*q0) - (q1*q1);
-    const double x5 = 2.0*atan2(sqrt(((q0 + q1)*(q0 + q1)) + ((q2 + q3)*(q2 + q3))), sqrt(((q0 - q1)*(q0 - q1)) + ((q2 - q3)*(q2 - q3)))) - 1.5707963267948966;
-    const int c0 = x5 <= -1.5707962267948967;
-    const int c1 = x5 >= 1.5707962267948967;
-    angles[0] = atan2(q3*x0 - q2*x1, x2 - x3 + x4);
-    angles[1] = x5;
-    angles[2] = atan2(q2*x0 - q3*x1, x3 - x2 + x4);
+    const double x0 = q2 + q3;
+    const double x1 = q0 - q1;
+    const double x2 = x0*x1;
+    const double x3 = q0 + q1;
+    const double x4 = q2 - q3;
+    const double x5 = x3*x4;
+    const double x6 = x1*x3;
+    const double x7 = x0*x4;
+    const double x8 = 2.0*atan2(sqrt((x0*x0) + (x3*x3)), sqrt((x1*x1) + (x4*x4))) - 1.5707963267948966;
+    const int c0 = x8 <= -1.5707962267948967;
+    const int c1 = x8 >= 1.5707962267948967;
+    angles[0] = atan2(x2 - x5, x6 + x7);
+    angles[1] = x8;
+    angles[2] = atan2(x2 + x5, x6 - x7);
     if (c0) {
         const double g0_0 = atan2(q3 - q2, q0 - q1);
         const double g0_1 = 2.0*g0_0;
@@ -1514,7 +1531,7 @@ void symquat_quat_to_euler_zxy_n(size_t n, const double *restrict q, double *res
 
 /* quat_to_euler_zyx: The angles of the Z-Y-X turns about the turned axes (intrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 46.
+ * Total ops: 38.
  * Arrays: q[4] -> angles[3] per element.
  * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
@@ -1524,17 +1541,19 @@ static void quat_to_euler_zyx_kernel(const double *q, double *angles)
     const double q1 = q[1];
     const double q2 = q[2];
     const double q3 = q[3];
-    const double x0 = 2.0*q0;
-    const double x1 = 2.0*q2;
-    const double x2 = (q1*q1);
-    const double x3 = (q3*q3);
-    const double x4 = (q0*q0) - (q2*q2);
-    const double x5 = 2.0*atan2(sqrt(((q0 + q2)*(q0 + q2)) + ((q3 - q1)*(q3 - q1))), sqrt(((q0 - q2)*(q0 - q2)) + ((q1 + q3)*(q1 + q3)))) - 1.5707963267948966;
-    const int c0 = x5 <= -1.5707962267948967;
-    const int c1 = x5 >= 1.5707962267948967;
-    angles[0] = atan2(q1*x1 + q3*x0, x2 - x3 + x4);
-    angles[1] = x5;
-    angles[2] = atan2(q1*x0 + q3*x1, x3 - x2 + x4);
+    const double x0 = q0 + q2;
+    const double x1 = q1 + q3;
+    const double x2 = q0 - q2;
+    const double x3 = q3 - q1;
+    const double x4 = x2*x3;
+    const double x5 = x0*x2;
+    const double x6 = x1*x3;
+    const double x7 = 2.0*atan2(sqrt((x0*x0) + (x3*x3)), sqrt((x1*x1) + (x2*x2))) - 1.5707963267948966;
+    const int c0 = x7 <= -1.5707962267948967;
+    const int c1 = x7 >= 1.5707962267948967;
+    angles[0] = atan2(x0*x1 + x4, x5 - x6);
+    angles[1] = x7;
+    angles[2] = atan2(x0*x1 - x4, x5 + x6);
     if (c0) {
         const double g0_0 = atan2(q1 + q3, q0 - q2);
         const double g0_1 = 2.0*g0_0;
@@ -1838,7 +1857,7 @@ void symquat_quat_to_euler_zyz_n(size_t n, const double *restrict q, double *res
 
 /* quat_to_euler_xyz_fixed: The angles of the X-Y-Z turns about the fixed axes (extrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 46.
+ * Total ops: 38.
  * Arrays: q[4] -> angles[3] per element.
  * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
@@ -1848,17 +1867,19 @@ static void quat_to_euler_xyz_fixed_kernel(const double *q, double *angles)
     const double q1 = q[1];
     const double q2 = q[2];
     const double q3 = q[3];
-    const double x0 = 2.0*q0;
-    const double x1 = 2.0*q2;
-    const double x2 = (q3*q3);
-    const double x3 = (q1*q1);
-    const double x4 = (q0*q0) - (q2*q2);
-    const double x5 = 2.0*atan2(sqrt(((q0 + q2)*(q0 + q2)) + ((q3 - q1)*(q3 - q1))), sqrt(((q0 - q2)*(q0 - q2)) + ((q1 + q3)*(q1 + q3)))) - 1.5707963267948966;
-    const int c0 = x5 <= -1.5707962267948967;
-    const int c1 = x5 >= 1.5707962267948967;
-    angles[0] = atan2(q1*x0 + q3*x1, x2 - x3 + x4);
-    angles[1] = x5;
-    angles[2] = atan2(q1*x1 + q3*x0, x3 - x2 + x4);
+    const double x0 = q0 + q2;
+    const double x1 = q1 + q3;
+    const double x2 = q0 - q2;
+    const double x3 = q3 - q1;
+    const double x4 = x2*x3;
+    const double x5 = x0*x2;
+    const double x6 = x1*x3;
+    const double x7 = 2.0*atan2(sqrt((x0*x0) + (x3*x3)), sqrt((x1*x1) + (x2*x2))) - 1.5707963267948966;
+    const int c0 = x7 <= -1.5707962267948967;
+    const int c1 = x7 >= 1.5707962267948967;
+    angles[0] = atan2(x0*x1 - x4, x5 + x6);
+    angles[1] = x7;
+    angles[2] = atan2(x0*x1 + x4, x5 - x6);
     if (c0) {
         const double g0_0 = atan2(q1 + q3, q0 - q2);
         const double g0_1 = 2.0*g0_0;
@@ -1886,7 +1907,7 @@ void symquat_quat_to_euler_xyz_fixed_n(size_t n, const double *restrict q, doubl
 
 /* quat_to_euler_xzy_fixed: The angles of the X-Z-Y turns about the fixed axes (extrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 46.
+ * Total ops: 37.
  * Arrays: q[4] -> angles[3] per element.
  * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
@@ -1896,17 +1917,20 @@ static void quat_to_euler_xzy_fixed_kernel(const double *q, double *angles)
     const double q1 = q[1];
     const double q2 = q[2];
     const double q3 = q[3];
-    const double x0 = 2.0*q0;
-    const double x1 = 2.0*q3;
-    const double x2 = (q2*q2);
-    const double x3 = (q1*q1);
-    const double x4 = (q0*q0) - (q3*q3);
-    const double x5 = 2.0*atan2(sqrt(((q0 + q3)*(q0 + q3)) + ((q1 + q2)*(q1 + q2))), sqrt(((q0 - q3)*(q0 - q3)) + ((q1 - q2)*(q1 - q2)))) - 1.5707963267948966;
-    const int c0 = x5 <= -1.5707962267948967;
-    const int c1 = x5 >= 1.5707962267948967;
-    angles[0] = atan2(q1*x0 - q2*x1, x2 - x3 + x4);
-    angles[1] = x5;
-    angles[2] = atan2(q2*x0 - q1*x1, x3 - x2 + x4);
+    const double x0 = q1 + q2;
+    const double x1 = q0 - q3;
+    const double x2 = x0*x1;
+    const double x3 = q0 + q3;
+    const double x4 = q1 - q2;
+    const double x5 = x3*x4;
+    const double x6 = x1*x3;
+    const double x7 = x0*x4;
+    const double x8 = 2.0*atan2(sqrt((x0*x0) + (x3*x3)), sqrt((x1*x1) + (x4*x4))) - 1.5707963267948966;
+    const int c0 = x8 <= -1.5707962267948967;
+    const int c1 = x8 >= 1.5707962267948967;
+    angles[0] = atan2(x2 + x5, x6 - x7);
+    angles[1] = x8;
+    angles[2] = atan2(x2 - x5, x6 + x7);
     if (c0) {
         const double g0_0 = atan2(q1 - q2, q0 - q3);
         const double g0_1 = 2.0*g0_0;
@@ -1934,7 +1958,7 @@ void symquat_quat_to_euler_xzy_fixed_n(size_t n, const double *restrict q, doubl
 
 /* quat_to_euler_yxz_fixed: The angles of the Y-X-Z turns about the fixed axes (extrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 46.
+ * Total ops: 37.
  * Arrays: q[4] -> angles[3] per element.
  * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
@@ -1944,17 +1968,20 @@ static void quat_to_euler_yxz_fixed_kernel(const double *q, double *angles)
     const double q1 = q[1];
     const double q2 = q[2];
     const double q3 = q[3];
-    const double x0 = 2.0*q0;
-    const double x1 = 2.0*q1;
-    const double x2 = (q3*q3);
-    const double x3 = (q2*q2);
-    const double x4 = (q0*q0) - (q1*q1);
-    const double x5 = 2.0*atan2(sqrt(((q0 + q1)*(q0 + q1)) + ((q2 + q3)*(q2 + q3))), sqrt(((q0 - q1)*(q0 - q1)) + ((q2 - q3)*(q2 - q3)))) - 1.5707963267948966;
-    const int c0 = x5 <= -1.5707962267948967;
-    const int c1 = x5 >= 1.5707962267948967;
-    angles[0] = atan2(q2*x0 - q3*x1, x2 - x3 + x4);
-    angles[1] = x5;
-    angles[2] = atan2(q3*x0 - q2*x1, x3 - x2 + x4);
+    const double x0 = q2 + q3;
+    const double x1 = q0 - q1;
+    const double x2 = x0*x1;
+    const double x3 = q0 + q1;
+    const double x4 = q2 - q3;
+    const double x5 = x3*x4;
+    const double x6 = x1*x3;
+    const double x7 = x0*x4;
+    const double x8 = 2.0*atan2(sqrt((x0*x0) + (x3*x3)), sqrt((x1*x1) + (x4*x4))) - 1.5707963267948966;
+    const int c0 = x8 <= -1.5707962267948967;
+    const int c1 = x8 >= 1.5707962267948967;
+    angles[0] = atan2(x2 + x5, x6 - x7);
+    angles[1] = x8;
+    angles[2] = atan2(x2 - x5, x6 + x7);
     if (c0) {
         const double g0_0 = atan2(q2 - q3, q0 - q1);
         const double g0_1 = 2.0*g0_0;
@@ -1982,7 +2009,7 @@ void symquat_quat_to_euler_yxz_fixed_n(size_t n, const double *restrict q, doubl
 
 /* quat_to_euler_yzx_fixed: The angles of the Y-Z-X turns about the fixed axes (extrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 46.
+ * Total ops: 38.
  * Arrays: q[4] -> angles[3] per element.
  * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
@@ -1992,17 +2019,19 @@ static void quat_to_euler_yzx_fixed_kernel(const double *q, double *angles)
     const double q1 = q[1];
     const double q2 = q[2];
     const double q3 = q[3];
-    const double x0 = 2.0*q0;
-    const double x1 = 2.0*q3;
-    const double x2 = (q1*q1);
-    const double x3 = (q2*q2);
-    const double x4 = (q0*q0) - (q3*q3);
-    const double x5 = 2.0*atan2(sqrt(((q0 + q3)*(q0 + q3)) + ((q1 - q2)*(q1 - q2))), sqrt(((q0 - q3)*(q0 - q3)) + ((q1 + q2)*(q1 + q2)))) - 1.5707963267948966;
-    const int c0 = x5 <= -1.5707962267948967;
-    const int c1 = x5 >= 1.5707962267948967;
-    angles[0] = atan2(q1*x1 + q2*x0, x2 - x3 + x4);
-    angles[1] = x5;
-    angles[2] = atan2(q1*x0 + q2*x1, x3 - x2 + x4);
+    const double x0 = q0 + q3;
+    const double x1 = q1 + q2;
+    const double x2 = q0 - q3;
+    const double x3 = q1 - q2;
+    const double x4 = x2*x3;
+    const double x5 = x0*x2;
+    const double x6 = x1*x3;
+    const double x7 = 2.0*atan2(sqrt((x0*x0) + (x3*x3)), sqrt((x1*x1) + (x2*x2))) - 1.5707963267948966;
+    const int c0 = x7 <= -1.5707962267948967;
+    const int c1 = x7 >= 1.5707962267948967;
+    angles[0] = atan2(x0*x1 - x4, x5 + x6);
+    angles[1] = x7;
+    angles[2] = atan2(x0*x1 + x4, x5 - x6);
     if (c0) {
         const double g0_0 = atan2(q1 + q2, q0 - q3);
         const double g0_1 = 2.0*g0_0;
@@ -2030,7 +2059,7 @@ void symquat_quat_to_euler_yzx_fixed_n(size_t n, const double *restrict q, doubl
 
 /* quat_to_euler_zxy_fixed: The angles of the Z-X-Y turns about the fixed axes (extrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 46.
+ * Total ops: 38.
  * Arrays: q[4] -> angles[3] per element.
  * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
@@ -2040,17 +2069,19 @@ static void quat_to_euler_zxy_fixed_kernel(const double *q, double *angles)
     const double q1 = q[1];
     const double q2 = q[2];
     const double q3 = q[3];
-    const double x0 = 2.0*q0;
-    const double x1 = 2.0*q1;
-    const double x2 = (q2*q2);
-    const double x3 = (q3*q3);
-    const double x4 = (q0*q0) - (q1*q1);
-    const double x5 = 2.0*atan2(sqrt(((q0 + q1)*(q0 + q1)) + ((q2 - q3)*(q2 - q3))), sqrt(((q0 - q1)*(q0 - q1)) + ((q2 + q3)*(q2 + q3)))) - 1.5707963267948966;
-    const int c0 = x5 <= -1.5707962267948967;
-    const int c1 = x5 >= 1.5707962267948967;
-    angles[0] = atan2(q2*x1 + q3*x0, x2 - x3 + x4);
-    angles[1] = x5;
-    angles[2] = atan2(q2*x0 + q3*x1, x3 - x2 + x4);
+    const double x0 = q0 + q1;
+    const double x1 = q2 + q3;
+    const double x2 = q0 - q1;
+    const double x3 = q2 - q3;
+    const double x4 = x2*x3;
+    const double x5 = x0*x2;
+    const double x6 = x1*x3;
+    const double x7 = 2.0*atan2(sqrt((x0*x0) + (x3*x3)), sqrt((x1*x1) + (x2*x2))) - 1.5707963267948966;
+    const int c0 = x7 <= -1.5707962267948967;
+    const int c1 = x7 >= 1.5707962267948967;
+    angles[0] = atan2(x0*x1 - x4, x5 + x6);
+    angles[1] = x7;
+    angles[2] = atan2(x0*x1 + x4, x5 - x6);
     if (c0) {
         const double g0_0 = atan2(q2 + q3, q0 - q1);
         const double g0_1 = 2.0*g0_0;
@@ -2078,7 +2109,7 @@ void symquat_quat_to_euler_zxy_fixed_n(size_t n, const double *restrict q, doubl
 
 /* quat_to_euler_zyx_fixed: The angles of the Z-Y-X turns about the fixed axes (extrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 46.
+ * Total ops: 37.
  * Arrays: q[4] -> angles[3] per element.
  * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
@@ -2088,17 +2119,20 @@ static void quat_to_euler_zyx_fixed_kernel(const double *q, double *angles)
     const double q1 = q[1];
     const double q2 = q[2];
     const double q3 = q[3];
-    const double x0 = 2.0*q0;
-    const double x1 = 2.0*q2;
-    const double x2 = (q1*q1);
-    const double x3 = (q3*q3);
-    const double x4 = (q0*q0) - (q2*q2);
-    const double x5 = 2.0*atan2(sqrt(((q0 + q2)*(q0 + q2)) + ((q1 + q3)*(q1 + q3))), sqrt(((q0 - q2)*(q0 - q2)) + ((q3 - q1)*(q3 - q1)))) - 1.5707963267948966;
-    const int c0 = x5 <= -1.5707962267948967;
-    const int c1 = x5 >= 1.5707962267948967;
-    angles[0] = atan2(q3*x0 - q1*x1, x2 - x3 + x4);
-    angles[1] = x5;
-    angles[2] = atan2(q1*x0 - q3*x1, x3 - x2 + x4);
+    const double x0 = q1 + q3;
+    const double x1 = q0 - q2;
+    const double x2 = x0*x1;
+    const double x3 = q0 + q2;
+    const double x4 = q3 - q1;
+    const double x5 = x3*x4;
+    const double x6 = x1*x3;
+    const double x7 = x0*x4;
+    const double x8 = 2.0*atan2(sqrt((x0*x0) + (x3*x3)), sqrt((x1*x1) + (x4*x4))) - 1.5707963267948966;
+    const int c0 = x8 <= -1.5707962267948967;
+    const int c1 = x8 >= 1.5707962267948967;
+    angles[0] = atan2(x2 + x5, x6 - x7);
+    angles[1] = x8;
+    angles[2] = atan2(x2 - x5, x6 + x7);
     if (c0) {
         const double g0_0 = atan2(q3 - q1, q0 - q2);
         const double g0_1 = 2.0*g0_0;

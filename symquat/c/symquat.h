@@ -97,10 +97,10 @@ void symquat_axis_angle_to_quat(const double *axis, const double *angle, double 
 void symquat_axis_angle_to_quat_n(size_t n, const double *axis, const double *angle, double *out);
 
 /* quat_to_axis_angle: The unit axis e and the angle φ ∈ [0, π] with q ∝ ±(cos(φ/2) + e sin(φ/2)).
- * Catalog: trig-form, eq28 (notebook 02_rotation); source: inverse of the trig form: φ/2 = atan2(|q|, |q0|), e = sign(q0) q/|q| (vector part q).
- * Total ops: 18.
+ * Catalog: trig-form, eq28 (notebook 02_rotation); source: inverse of the trig form: φ/2 = atan2(|q|, |q0|), e = sign(q0) q/|q| (vector part q), with q scaled by 1/max|qk| before squaring.
+ * Total ops: 28.
  * Arrays: q[4] -> axis[3], angle[1] per element.
- * no arccos: accurate at tiny angles; any |q| > 0 (only the direction matters); for a zero vector part (no turn) the axis is (1, 0, 0) and the angle 0.
+ * no arccos: accurate at tiny angles; any |q| > 0 (only the direction matters); the vector part is scaled by 1/max|qk| first, so no square underflows or overflows; for a zero vector part (no turn) the axis is (1, 0, 0) and the angle 0.
  */
 void symquat_quat_to_axis_angle(const double *q, double *axis, double *angle);
 void symquat_quat_to_axis_angle_n(size_t n, const double *q, double *axis, double *angle);
@@ -299,7 +299,7 @@ void symquat_euler_zyz_fixed_to_quat_n(size_t n, const double *angles, double *o
 
 /* quat_to_euler_xyz: The angles of the X-Y-Z turns about the turned axes (intrinsic) that give the rotation of q.
  * Catalog: eq34, xyz-explicit (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 46.
+ * Total ops: 37.
  * Arrays: q[4] -> angles[3] per element.
  * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
@@ -308,7 +308,7 @@ void symquat_quat_to_euler_xyz_n(size_t n, const double *q, double *angles);
 
 /* quat_to_euler_xzy: The angles of the X-Z-Y turns about the turned axes (intrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 46.
+ * Total ops: 38.
  * Arrays: q[4] -> angles[3] per element.
  * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
@@ -317,7 +317,7 @@ void symquat_quat_to_euler_xzy_n(size_t n, const double *q, double *angles);
 
 /* quat_to_euler_yxz: The angles of the Y-X-Z turns about the turned axes (intrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 46.
+ * Total ops: 38.
  * Arrays: q[4] -> angles[3] per element.
  * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
@@ -326,7 +326,7 @@ void symquat_quat_to_euler_yxz_n(size_t n, const double *q, double *angles);
 
 /* quat_to_euler_yzx: The angles of the Y-Z-X turns about the turned axes (intrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 46.
+ * Total ops: 37.
  * Arrays: q[4] -> angles[3] per element.
  * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
@@ -335,7 +335,7 @@ void symquat_quat_to_euler_yzx_n(size_t n, const double *q, double *angles);
 
 /* quat_to_euler_zxy: The angles of the Z-X-Y turns about the turned axes (intrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 46.
+ * Total ops: 37.
  * Arrays: q[4] -> angles[3] per element.
  * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
@@ -344,7 +344,7 @@ void symquat_quat_to_euler_zxy_n(size_t n, const double *q, double *angles);
 
 /* quat_to_euler_zyx: The angles of the Z-Y-X turns about the turned axes (intrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 46.
+ * Total ops: 38.
  * Arrays: q[4] -> angles[3] per element.
  * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
@@ -407,7 +407,7 @@ void symquat_quat_to_euler_zyz_n(size_t n, const double *q, double *angles);
 
 /* quat_to_euler_xyz_fixed: The angles of the X-Y-Z turns about the fixed axes (extrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 46.
+ * Total ops: 38.
  * Arrays: q[4] -> angles[3] per element.
  * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
@@ -416,7 +416,7 @@ void symquat_quat_to_euler_xyz_fixed_n(size_t n, const double *q, double *angles
 
 /* quat_to_euler_xzy_fixed: The angles of the X-Z-Y turns about the fixed axes (extrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 46.
+ * Total ops: 37.
  * Arrays: q[4] -> angles[3] per element.
  * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
@@ -425,7 +425,7 @@ void symquat_quat_to_euler_xzy_fixed_n(size_t n, const double *q, double *angles
 
 /* quat_to_euler_yxz_fixed: The angles of the Y-X-Z turns about the fixed axes (extrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 46.
+ * Total ops: 37.
  * Arrays: q[4] -> angles[3] per element.
  * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
@@ -434,7 +434,7 @@ void symquat_quat_to_euler_yxz_fixed_n(size_t n, const double *q, double *angles
 
 /* quat_to_euler_yzx_fixed: The angles of the Y-Z-X turns about the fixed axes (extrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 46.
+ * Total ops: 38.
  * Arrays: q[4] -> angles[3] per element.
  * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
@@ -443,7 +443,7 @@ void symquat_quat_to_euler_yzx_fixed_n(size_t n, const double *q, double *angles
 
 /* quat_to_euler_zxy_fixed: The angles of the Z-X-Y turns about the fixed axes (extrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 46.
+ * Total ops: 38.
  * Arrays: q[4] -> angles[3] per element.
  * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
@@ -452,7 +452,7 @@ void symquat_quat_to_euler_zxy_fixed_n(size_t n, const double *q, double *angles
 
 /* quat_to_euler_zyx_fixed: The angles of the Z-Y-X turns about the fixed axes (extrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 46.
+ * Total ops: 37.
  * Arrays: q[4] -> angles[3] per element.
  * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */

@@ -35,6 +35,7 @@ __all__ = [
     "functions",
     "prove",
     "copysign",
+    "fmax",
     "SEQUENCES",
     "SHAPES",
 ]
@@ -62,6 +63,22 @@ class copysign(sympy.Function):
         x, y = (a.evalf(prec) for a in self.args)
         if x.is_number and y.is_number:
             return abs(x) if y >= 0 else -abs(x)
+        return None
+
+
+class fmax(sympy.Function):
+    """The larger of x and y (C99 ``fmax``, ``numpy.fmax``), for the generated code only.
+
+    Two arguments, so that the operation count is one per call (SymPy's ``Max`` flattens
+    ``Max(Max(a, b), c)`` into one call of three arguments).
+    """
+
+    nargs = 2
+
+    def _eval_evalf(self, prec):
+        x, y = (a.evalf(prec) for a in self.args)
+        if x.is_number and y.is_number:
+            return x if x >= y else y
         return None
 
 
@@ -402,22 +419,39 @@ def _axis_angle_functions():
 
     # inverse of the trig form: λ0 = cos(φ/2), |λ| = sin(φ/2); atan2 keeps full accuracy at
     # tiny angles where arccos(λ0) loses it.  q and −q give the same (axis, angle), angle ∈ [0, π].
+    # The vector part is scaled by s = max |λk| before it is squared, so that |λ| neither
+    # underflows (a turn by 1e-160 rad: λk² < 1e-308) nor overflows (|q| = 1e200): u = λ/s has
+    # max |uk| = 1, e = sign(λ0) u/|u| and |λ| = s |u|.
     qa = _quat_arg("q")
     q0, q1, q2, q3 = qa.symbols
-    n = sqrt(q1**2 + q2**2 + q3**2)
+    smax = fmax(fmax(sympy.Abs(q1), sympy.Abs(q2)), sympy.Abs(q3))
+    # s = max |λk| and u = λ/s are pre-assignments of the code: u is computed before squaring
+    s = Symbol("s", real=True)
+    u = _syms("u", 4)[1:]
+    S_ = Symbol("s", positive=True)  # s in the proof
+    n = sqrt(sum(c**2 for c in u))
     g = copysign(1, q0) / n
-    axis = tuple(sympy.Piecewise((c * g, n > 0), (default, True))
-                 for c, default in zip((q1, q2, q3), (1, 0, 0)))
-    angle = 2 * atan2(n, sympy.Abs(q0))
-    # check on the trig form: at q = Λ(e, φ) with 0 < φ < π the inverse gives back (e, φ)
+    # proof of the scaling: with u = λ/s (s > 0), (s |u|)² = λ1² + λ2² + λ3² (both sides ≥ 0)
+    # and e = sign(λ0) u/|u| = sign(λ0) λ/|λ|
+    n_S = sqrt(sum((c / S_) ** 2 for c in (q1, q2, q3)))
+    prove([sympy.expand((S_ * n_S) ** 2)], [q1**2 + q2**2 + q3**2], what="|λ| = s |λ/s|")
+    prove([sympy.expand((c / S_) ** 2 / n_S**2) for c in (q1, q2, q3)],
+          [sympy.expand(c**2 / (q1**2 + q2**2 + q3**2)) for c in (q1, q2, q3)],
+          what="(λk/s)/|λ/s| = λk/|λ|")
+    axis = tuple(sympy.Piecewise((c * g, s > 0), (default, True))
+                 for c, default in zip(u, (1, 0, 0)))
+    angle = sympy.Piecewise((2 * atan2(n * s, sympy.Abs(q0)), s > 0), (0, True))
     out.append(Function(
         "quat_to_axis_angle",
         "The unit axis e and the angle φ ∈ [0, π] with q ∝ ±(cos(φ/2) + e sin(φ/2)).",
         (qa,), (Output("axis", "vec", axis), Output("angle", "scalar", (angle,))),
         ("trig-form", "eq28"), "02_rotation",
-        "inverse of the trig form: φ/2 = atan2(|q|, |q0|), e = sign(q0) q/|q| (vector part q)",
+        "inverse of the trig form: φ/2 = atan2(|q|, |q0|), e = sign(q0) q/|q| (vector part q), "
+        "with q scaled by 1/max|qk| before squaring",
         notes=("no arccos: accurate at tiny angles; any |q| > 0 (only the direction matters); "
+               "the vector part is scaled by 1/max|qk| first, so no square underflows or overflows; "
                "for a zero vector part (no turn) the axis is (1, 0, 0) and the angle 0",),
+        pre=((s, smax),) + tuple((uk, c / s) for uk, c in zip(u, (q1, q2, q3))),
     ))
     return out
 
@@ -469,8 +503,13 @@ def _euler_inverse_functions():
     for case in ("upper", "lower"):
         for seq in SEQUENCES:
             s = seq if case == "upper" else seq.lower()
-            regular = [_radicands_as_squares(sympy.sympify(e), L).xreplace({pi: PI})
-                       for e in to_euler(L, s)]
+            regular = [_radicands_as_squares(sympy.sympify(e), L) for e in to_euler(L, s)]
+            # the outer angles: atan2 of quadratic forms, factored into products of the linear
+            # forms of the reduction to a symmetric sequence (well-conditioned near gimbal lock)
+            for k in (0, 2):
+                regular[k] = _factored_atan2(regular[k], L)
+                _prove_outer_angle(regular[k], L, s, k)
+            regular = [e.xreplace({pi: PI}) for e in regular]
             beta = regular[1]
             locks = (0, pi) if seq[0] == seq[2] else (-pi / 2, pi / 2)
             firsts = []
@@ -516,13 +555,12 @@ def _euler_inverse_functions():
     return out
 
 
-def _radicands_as_squares(expr, L):
-    """Each ``sqrt(P)`` with P an expanded sum of two squares of linear forms → ``sqrt(u² + v²)``.
+def _linear_forms(L):
+    """Candidate coordinates: the components of Λ, (1 ± i_j)∘Λ and Λ∘(1 ± i_j), j = 1, 2, 3.
 
-    The library's asymmetric middle angle has radicands such as λ0² − 2λ0λ2 + λ1² + … , which
-    round to slightly negative values (a NaN) near gimbal lock; as (λ0 − λ2)² + (λ1 + λ3)² they
-    cannot.  The linear forms are the components of Λ, (1 ± i_j)∘Λ and Λ∘(1 ± i_j) (the constant
-    turn of the reduction to a symmetric sequence); each rewrite is proved by expansion.
+    (1 + i_j)∘Λ ∝ Λ_j(π/2)∘Λ is the constant turn that reduces an asymmetric sequence to a
+    symmetric one (Bernardes & Viollet 2022; :func:`symquat.euler.to_euler`); Λ∘(1 ± i_j) the
+    same for the turned-axes order.
     """
     from symquat.algebra import Quaternion
 
@@ -531,6 +569,98 @@ def _radicands_as_squares(expr, L):
         for sign in (1, -1):
             turn = Quaternion(1) + sign * Quaternion.basis(j)
             candidates += [tuple(sympy.expand(c) for c in turn * L), tuple(sympy.expand(c) for c in L * turn)]
+    return candidates
+
+
+def _factored_atan2(expr, L):
+    """``atan2(P, Q)`` with P, Q quadratic forms in Λ → the same with P, Q written in the linear
+    forms w of :func:`_linear_forms` with the fewest terms, as products of the (unexpanded) w.
+
+    The library's outer angles of an asymmetric sequence come out expanded, e.g. X-Y-Z's
+    atan2(2λ0λ1 − 2λ2λ3, λ0² − λ1² − λ2² + λ3²): near gimbal lock both arguments are small
+    differences of O(1) products, and rounding the products costs up to κ = 1/cos β ulp.  In the
+    coordinates w = (1 + i_j)∘Λ of the reduction to a symmetric sequence the same arguments
+    are w0 w1 − w2 w3 and w0 w2 + w1 w3: every product is of one component of each of the
+    pairs (w0, w3) and (w1, w2), the polar pairs of θ±, so the rounding is relative to the
+    size of the result and the angle is accurate to a few ulp up to the lock.  w is computed
+    with one addition per component, exactly where two components nearly cancel (Sterbenz).
+    A common positive factor of P and Q (atan2 is homogeneous) is dropped.  Each rewrite is
+    proved by expansion.
+    """
+    if not isinstance(expr, sympy.atan2):
+        return expr
+    P, Q = (sympy.expand(a) for a in expr.args)
+    W = sympy.symbols("w0:4")
+    best = None
+    for w in _linear_forms(L):
+        M = Matrix([[c.coeff(l) for l in L] for c in w])
+        back = dict(zip(L, M.inv() * Matrix(W)))
+        Pw, Qw = (sympy.expand(X.xreplace(back)) for X in (P, Q))
+        n = len(sympy.Add.make_args(Pw)) + len(sympy.Add.make_args(Qw))
+        if best is None or n < best[0]:
+            best = (n, Pw, Qw, w)
+    _, Pw, Qw, w = best
+    # the common positive factor of the coefficients (atan2(cP, cQ) = atan2(P, Q), c > 0)
+    coeffs = [abs(t.as_coeff_Mul()[0]) for t in sympy.Add.make_args(Pw) + sympy.Add.make_args(Qw)]
+    c = min(coeffs)
+    if all((x / c).is_Integer for x in coeffs):
+        Pw, Qw = sympy.expand(Pw / c), sympy.expand(Qw / c)
+    else:
+        c = 1
+    on = dict(zip(W, w))
+    Pf, Qf = Pw.xreplace(on), Qw.xreplace(on)
+    prove([sympy.expand(c * Pf), sympy.expand(c * Qf)], [P, Q],
+          what="outer Euler angle: atan2 arguments as products of linear forms")
+    return sympy.atan2(Pf, Qf)
+
+
+def _prove_outer_angle(expr, L, seq, k):
+    """Prove that ``expr`` = atan2(P, Q) gives back angle k of ``from_euler(angles, seq)``.
+
+    With Λ = from_euler([a1, a2, a3], seq) (symbols): Q sin a_k − P cos a_k = 0 and
+    P sin a_k + Q cos a_k = c m(a2), c > 0 a constant, m(a2) = sin a2 (symmetric sequence,
+    a2 ∈ [0, π]) or cos a2 (asymmetric, a2 ∈ [−π/2, π/2]), both ≥ 0 on the middle angle's range
+    and 0 only at gimbal lock — so (Q, P) = c m(a2) (cos a_k, sin a_k) and atan2(P, Q) = a_k
+    off gimbal lock.  The procedure of the ``trig`` strategy of :mod:`symquat.checks` (half
+    angles, sin/cos → s, c reduced modulo s² + c² − 1), written out so that it runs in the fast
+    polynomial ring of the ``poly`` strategy: 48 of these proofs run at every generation.
+    """
+    from symquat.derivations import Assumption
+    from symquat.euler import from_euler
+
+    if not isinstance(expr, sympy.atan2):
+        raise AssertionError(f"{seq}: outer angle {k} is not an atan2: {expr}")
+    a = _syms("a", 3)
+    c_, s_ = _syms("c", 3), _syms("s", 3)
+    half = {**{sympy.cos(x / 2): c for x, c in zip(a, c_)}, **{sympy.sin(x / 2): v for x, v in zip(a, s_)}}
+    comps = [sympy.expand(sympy.expand_trig(x).xreplace(half)) for x in from_euler(list(a), seq)]
+    if any(x.has(sympy.sin, sympy.cos) for x in comps):
+        raise AssertionError(f"{seq}: from_euler not polynomial in the half-angle sines and cosines")
+    P, Q = (x.xreplace(dict(zip(L, comps))) for x in expr.args)
+    sin_k, cos_k = 2 * s_[k] * c_[k], c_[k] ** 2 - s_[k] ** 2
+    m = 2 * s_[1] * c_[1] if seq[0].lower() == seq[2].lower() else c_[1] ** 2 - s_[1] ** 2
+    K = P * sin_k + Q * cos_k
+    # c from one exact point on the circles (cos, sin) = (3/5, 4/5), (5/13, 12/13), (8/17, 15/17)
+    point = dict(zip(c_ + s_, [sympy.Rational(n, d) for n, d in
+                               ((3, 5), (5, 13), (8, 17), (4, 5), (12, 13), (15, 17))]))
+    c = sympy.nsimplify((K / m).xreplace(point))
+    if not c.is_positive:
+        raise AssertionError(f"{seq}: outer angle {k}: factor {c} is not positive")
+    circles = [Assumption(f"cos² + sin² = 1 (a{i + 1}/2)", "", s_[i] ** 2 + c_[i] ** 2 - 1, s_[i])
+               for i in range(3)]
+    prove([Q * sin_k - P * cos_k, K - c * m], [0, 0], circles, strategy="poly",
+          what=f"{seq}: atan2 of the outer angle {k} inverts from_euler")
+
+
+def _radicands_as_squares(expr, L):
+    """Each ``sqrt(P)`` with P an expanded sum of two squares of linear forms → ``sqrt(u² + v²)``.
+
+    The library's asymmetric middle angle has radicands such as λ0² − 2λ0λ2 + λ1² + … , which
+    round to slightly negative values (a NaN) near gimbal lock; as (λ0 − λ2)² + (λ1 + λ3)² they
+    cannot.  The linear forms are the components of Λ, (1 ± i_j)∘Λ and Λ∘(1 ± i_j) (the constant
+    turn of the reduction to a symmetric sequence); each rewrite is proved by expansion.
+    """
+    candidates = _linear_forms(L)
     replace = {}
     for root in sorted(expr.atoms(sympy.Pow), key=sympy.default_sort_key):
         if root.exp != Rational(1, 2):
