@@ -60,7 +60,7 @@ TARGET = 4.0
 #: its lock value is treated as locked (third angle 0), so the first and third angles are a
 #: convention there and only the backward error (the rotation) is measured
 GIMBAL_TOL = 1e-7
-ROUNDING = "rounding only (unit-norm form at the given q)"
+ROUNDING = "rounding only (homogeneous form at the given q)"
 
 # ---------------------------------------------------------------------------------------------
 # mpmath references (one sample at a time; inputs are exact float64 values)
@@ -99,20 +99,17 @@ def to_matrix(q):
 
 
 def rotate_poly(q, v):
-    """v + 2λ0 (λ×v) + 2 λ×(λ×v) at the GIVEN q: the unit-norm form, not normalised."""
-    w, u = q[0], q[1:]
-    def cross(a, b):
-        return [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
-    t = [2 * c for c in cross(u, v)]
-    return [v[k] + w * t[k] + c for k, c in enumerate(cross(u, t))]
+    """vec(Λ∘v∘Λ̄) at the GIVEN q, not normalised (= |q|² times the rotation): the homogeneous
+    form that the generated code evaluates, so its error is the rounding alone."""
+    return hamilton(hamilton(q, [mpf(0)] + list(v)), conj(q))[1:]
 
 
 def to_matrix_poly(q):
-    """The matrix with diagonal 1 − 2(λj² + λk²) (|Λ| = 1 used) at the GIVEN q."""
+    """The homogeneous matrix (diagonal λ0² + λi² − λj² − λk²) at the GIVEN q, not normalised."""
     w, x, y, z = q
-    return [1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y),
-            2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x),
-            2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)]
+    return [w * w + x * x - y * y - z * z, 2 * (x * y - w * z), 2 * (x * z + w * y),
+            2 * (x * y + w * z), w * w - x * x + y * y - z * z, 2 * (y * z - w * x),
+            2 * (x * z - w * y), 2 * (y * z + w * x), w * w - x * x - y * y + z * z]
 
 
 def from_matrix(m):

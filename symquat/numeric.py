@@ -321,12 +321,23 @@ def _quat_rotate(q, v, out, out_buf):
     t0 = 2*q1
     t1 = 2*q2
     t2 = 2*q3
-    x0 = t1*v2 - t2*v1
-    x1 = t0*v1 - t1*v0
-    x2 = t2*v0 - t0*v2
-    np.add(q0*x0 + q2*x1 - q3*x2, v0, out=out_[0])
-    np.add(q0*x2 - q1*x1 + q3*x0, v1, out=out_[1])
-    np.add(q0*x1 + q1*x2 - q2*x0, v2, out=out_[2])
+    P0 = q0**2
+    P1 = q1**2
+    P2 = q2**2
+    P3 = q3**2
+    D0 = P0 - P3
+    D1 = P1 - P2
+    D2 = P0 + P3
+    D3 = P1 + P2
+    y0 = q0*t0
+    y1 = q0*t1
+    y2 = q0*t2
+    y3 = q1*t1
+    y4 = q1*t2
+    y5 = q2*t2
+    np.add(v0*(D0 + D1) + v1*(y3 - y2), v2*(y1 + y4), out=out_[0])
+    np.add(v0*(y2 + y3) + v1*(D0 - D1), v2*(y5 - y0), out=out_[1])
+    np.add(v0*(y4 - y1) + v1*(y0 + y5), v2*(D2 - D3), out=out_[2])
     out.reshape(len(out), 3)[...] = out_.T
 
 
@@ -349,10 +360,10 @@ def quat_rotate(q, v, out=None):
 
     Notes
     -----
-    Generated from the catalog: eq18, eq10 (notebook 02_rotation);
-    source: derive("eq18").result, vector part, r0 = 0.
-    Total ops: 30.
-    printed as v' = v + q0 t + q×t, t = 2 q×v (q the vector part), proved equal to vec(q∘v∘q̄) for |q| = 1; for |q| ≠ 1 the result is not |q| v'.
+    Generated from the catalog: eq18, rotation-coordinates (notebook 02_rotation);
+    source: derive("rotation-coordinates").result: the coefficients of x, y, z, times v: A_h v, proved equal to vec(Λ∘R∘Λ̄) of eq18.
+    Total ops: 41.
+    printed as v' = A_h v with the homogeneous matrix A_h of quat_to_matrix (diagonal q0² + qi² − qj² − qk²): exactly vec(q∘v∘q̄), so for |q| ≠ 1 the result is |q|² times the rotated vector (q0² + q1² + q2² + q3² = |q|²).
 
     Examples
     --------
@@ -369,24 +380,29 @@ def _quat_to_matrix(q, out, out_buf):
     t0 = 2*q1
     t1 = 2*q2
     t2 = 2*q3
+    P0 = q0**2
+    P1 = q1**2
+    P2 = q2**2
+    P3 = q3**2
+    D0 = P0 - P3
+    D1 = P1 - P2
+    D2 = P0 + P3
+    D3 = P1 + P2
     y0 = q0*t0
     y1 = q0*t1
     y2 = q0*t2
-    y3 = q1*t0
-    y4 = q1*t1
-    y5 = q1*t2
-    y6 = q2*t1
-    y7 = q2*t2
-    y8 = q3*t2
-    np.subtract(1 - y6, y8, out=out_[0])
-    np.subtract(y4, y2, out=out_[1])
-    np.add(y1, y5, out=out_[2])
-    np.add(y2, y4, out=out_[3])
-    np.subtract(1 - y3, y8, out=out_[4])
-    np.subtract(y7, y0, out=out_[5])
-    np.subtract(y5, y1, out=out_[6])
-    np.add(y0, y7, out=out_[7])
-    np.subtract(1 - y3, y6, out=out_[8])
+    y3 = q1*t1
+    y4 = q1*t2
+    y5 = q2*t2
+    np.add(D0, D1, out=out_[0])
+    np.subtract(y3, y2, out=out_[1])
+    np.add(y1, y4, out=out_[2])
+    np.add(y2, y3, out=out_[3])
+    np.subtract(D0, D1, out=out_[4])
+    np.subtract(y5, y0, out=out_[5])
+    np.subtract(y4, y1, out=out_[6])
+    np.add(y0, y5, out=out_[7])
+    np.subtract(D2, D3, out=out_[8])
     out.reshape(len(out), 9)[...] = out_.T
 
 
@@ -407,10 +423,10 @@ def quat_to_matrix(q, out=None):
 
     Notes
     -----
-    Generated from the catalog: quat-to-matrix (notebook 03_matrices);
-    source: derive("quat-to-matrix").result.
-    Total ops: 24.
-    diagonal 1 − 2(q_j² + q_k²): the lecture's 2(q0² + q_i²) − 1 with |q| = 1.
+    Generated from the catalog: rotation-coordinates, quat-to-matrix (notebook 03_matrices);
+    source: derive("rotation-coordinates").result: the coefficients of x, y, z.
+    Total ops: 26.
+    the homogeneous form: diagonal q0² + qi² − qj² − qk², off-diagonal 2(qi qj ± q0 qk); equal to the lecture's 2(q0² + qi²) − 1 for |q| = 1, and |q|² A(q/|q|) otherwise.
 
     Examples
     --------

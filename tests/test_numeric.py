@@ -276,6 +276,22 @@ def test_axis_angle_at_extreme_angles_and_norms(k):
         assert abs(angle - phi) <= 1e-3 * phi
 
 
+def test_rotate_and_matrix_are_homogeneous_in_q():
+    """The printed forms are the catalog's rotation-coordinates with no unit-norm reduction:
+    for any q, quat_rotate(q, v) = vec(q∘v∘q̄) = |q|² R(q/|q|) v and quat_to_matrix(q) = |q|² A."""
+    r = rng()
+    q = r.standard_normal((200, 4)) * r.uniform(0.1, 10, (200, 1))
+    v = r.standard_normal((200, 3))
+    n = (q**2).sum(-1)
+    u = q / np.sqrt(n)[:, None]
+    vq = np.concatenate([np.zeros((200, 1)), v], -1)
+    direct = N.quat_mul(N.quat_mul(q, vq), N.quat_conj(q))[:, 1:]
+    close(N.quat_rotate(q, v), direct, scale=n[:, None] * np.abs(v).max(-1, keepdims=True), ulps=16)
+    close(N.quat_to_matrix(q), n[:, None, None] * N.quat_to_matrix(u), scale=n[:, None, None], ulps=16)
+    ref = Rotation.from_quat(scalar_last(q)).apply(v)
+    close(N.quat_rotate(u, v), ref, scale=np.abs(v).max(-1, keepdims=True), ulps=16)
+
+
 def test_q_and_minus_q_give_the_same_results():
     r = rng()
     q, v = unit_quats(200, r), r.standard_normal((200, 3))

@@ -140,10 +140,10 @@ void symquat_quat_inv_n(size_t n, const double *restrict q, double *restrict out
 }
 
 /* quat_rotate: The rotated vector v' = vec(q∘v∘q̄) of a unit quaternion q (active view).
- * Catalog: eq18, eq10 (notebook 02_rotation); source: derive("eq18").result, vector part, r0 = 0.
- * Total ops: 30.
+ * Catalog: eq18, rotation-coordinates (notebook 02_rotation); source: derive("rotation-coordinates").result: the coefficients of x, y, z, times v: A_h v, proved equal to vec(Λ∘R∘Λ̄) of eq18.
+ * Total ops: 41.
  * Arrays: q[4], v[3] -> out[3] per element.
- * printed as v' = v + q0 t + q×t, t = 2 q×v (q the vector part), proved equal to vec(q∘v∘q̄) for |q| = 1; for |q| ≠ 1 the result is not |q| v'.
+ * printed as v' = A_h v with the homogeneous matrix A_h of quat_to_matrix (diagonal q0² + qi² − qj² − qk²): exactly vec(q∘v∘q̄), so for |q| ≠ 1 the result is |q|² times the rotated vector (q0² + q1² + q2² + q3² = |q|²).
  */
 static void quat_rotate_kernel(const double *q, const double *v, double *out)
 {
@@ -157,12 +157,23 @@ static void quat_rotate_kernel(const double *q, const double *v, double *out)
     const double t0 = 2.0*q1;
     const double t1 = 2.0*q2;
     const double t2 = 2.0*q3;
-    const double x0 = t1*v2 - t2*v1;
-    const double x1 = t0*v1 - t1*v0;
-    const double x2 = t2*v0 - t0*v2;
-    out[0] = q0*x0 + q2*x1 - q3*x2 + v0;
-    out[1] = q0*x2 - q1*x1 + q3*x0 + v1;
-    out[2] = q0*x1 + q1*x2 - q2*x0 + v2;
+    const double P0 = (q0*q0);
+    const double P1 = (q1*q1);
+    const double P2 = (q2*q2);
+    const double P3 = (q3*q3);
+    const double D0 = P0 - P3;
+    const double D1 = P1 - P2;
+    const double D2 = P0 + P3;
+    const double D3 = P1 + P2;
+    const double y0 = q0*t0;
+    const double y1 = q0*t1;
+    const double y2 = q0*t2;
+    const double y3 = q1*t1;
+    const double y4 = q1*t2;
+    const double y5 = q2*t2;
+    out[0] = v0*(D0 + D1) + v1*(y3 - y2) + v2*(y1 + y4);
+    out[1] = v0*(y2 + y3) + v1*(D0 - D1) + v2*(y5 - y0);
+    out[2] = v0*(y4 - y1) + v1*(y0 + y5) + v2*(D2 - D3);
 }
 
 void symquat_quat_rotate(const double *q, const double *v, double *out)
@@ -178,10 +189,10 @@ void symquat_quat_rotate_n(size_t n, const double *restrict q, const double *res
 }
 
 /* quat_to_matrix: The rotation matrix A of v ↦ q∘v∘q̄ (v' = A v) for a unit quaternion q.
- * Catalog: quat-to-matrix (notebook 03_matrices); source: derive("quat-to-matrix").result.
- * Total ops: 24.
+ * Catalog: rotation-coordinates, quat-to-matrix (notebook 03_matrices); source: derive("rotation-coordinates").result: the coefficients of x, y, z.
+ * Total ops: 26.
  * Arrays: q[4] -> out[9] per element.
- * diagonal 1 − 2(q_j² + q_k²): the lecture's 2(q0² + q_i²) − 1 with |q| = 1.
+ * the homogeneous form: diagonal q0² + qi² − qj² − qk², off-diagonal 2(qi qj ± q0 qk); equal to the lecture's 2(q0² + qi²) − 1 for |q| = 1, and |q|² A(q/|q|) otherwise.
  */
 static void quat_to_matrix_kernel(const double *q, double *out)
 {
@@ -192,24 +203,29 @@ static void quat_to_matrix_kernel(const double *q, double *out)
     const double t0 = 2.0*q1;
     const double t1 = 2.0*q2;
     const double t2 = 2.0*q3;
+    const double P0 = (q0*q0);
+    const double P1 = (q1*q1);
+    const double P2 = (q2*q2);
+    const double P3 = (q3*q3);
+    const double D0 = P0 - P3;
+    const double D1 = P1 - P2;
+    const double D2 = P0 + P3;
+    const double D3 = P1 + P2;
     const double y0 = q0*t0;
     const double y1 = q0*t1;
     const double y2 = q0*t2;
-    const double y3 = q1*t0;
-    const double y4 = q1*t1;
-    const double y5 = q1*t2;
-    const double y6 = q2*t1;
-    const double y7 = q2*t2;
-    const double y8 = q3*t2;
-    out[0] = 1.0 - y6 - y8;
-    out[1] = y4 - y2;
-    out[2] = y1 + y5;
-    out[3] = y2 + y4;
-    out[4] = 1.0 - y3 - y8;
-    out[5] = y7 - y0;
-    out[6] = y5 - y1;
-    out[7] = y0 + y7;
-    out[8] = 1.0 - y3 - y6;
+    const double y3 = q1*t1;
+    const double y4 = q1*t2;
+    const double y5 = q2*t2;
+    out[0] = D0 + D1;
+    out[1] = y3 - y2;
+    out[2] = y1 + y4;
+    out[3] = y2 + y3;
+    out[4] = D0 - D1;
+    out[5] = y5 - y0;
+    out[6] = y4 - y1;
+    out[7] = y0 + y5;
+    out[8] = D2 - D3;
 }
 
 void symquat_quat_to_matrix(const double *q, double *out)

@@ -61,19 +61,19 @@ void symquat_quat_inv(const double *q, double *out);
 void symquat_quat_inv_n(size_t n, const double *q, double *out);
 
 /* quat_rotate: The rotated vector v' = vec(q∘v∘q̄) of a unit quaternion q (active view).
- * Catalog: eq18, eq10 (notebook 02_rotation); source: derive("eq18").result, vector part, r0 = 0.
- * Total ops: 30.
+ * Catalog: eq18, rotation-coordinates (notebook 02_rotation); source: derive("rotation-coordinates").result: the coefficients of x, y, z, times v: A_h v, proved equal to vec(Λ∘R∘Λ̄) of eq18.
+ * Total ops: 41.
  * Arrays: q[4], v[3] -> out[3] per element.
- * printed as v' = v + q0 t + q×t, t = 2 q×v (q the vector part), proved equal to vec(q∘v∘q̄) for |q| = 1; for |q| ≠ 1 the result is not |q| v'.
+ * printed as v' = A_h v with the homogeneous matrix A_h of quat_to_matrix (diagonal q0² + qi² − qj² − qk²): exactly vec(q∘v∘q̄), so for |q| ≠ 1 the result is |q|² times the rotated vector (q0² + q1² + q2² + q3² = |q|²).
  */
 void symquat_quat_rotate(const double *q, const double *v, double *out);
 void symquat_quat_rotate_n(size_t n, const double *q, const double *v, double *out);
 
 /* quat_to_matrix: The rotation matrix A of v ↦ q∘v∘q̄ (v' = A v) for a unit quaternion q.
- * Catalog: quat-to-matrix (notebook 03_matrices); source: derive("quat-to-matrix").result.
- * Total ops: 24.
+ * Catalog: rotation-coordinates, quat-to-matrix (notebook 03_matrices); source: derive("rotation-coordinates").result: the coefficients of x, y, z.
+ * Total ops: 26.
  * Arrays: q[4] -> out[9] per element.
- * diagonal 1 − 2(q_j² + q_k²): the lecture's 2(q0² + q_i²) − 1 with |q| = 1.
+ * the homogeneous form: diagonal q0² + qi² − qj² − qk², off-diagonal 2(qi qj ± q0 qk); equal to the lecture's 2(q0² + qi²) − 1 for |q| = 1, and |q|² A(q/|q|) otherwise.
  */
 void symquat_quat_to_matrix(const double *q, double *out);
 void symquat_quat_to_matrix_n(size_t n, const double *q, double *out);

@@ -78,7 +78,7 @@ class fmax(sympy.Function):
     def _eval_evalf(self, prec):
         x, y = (a.evalf(prec) for a in self.args)
         if x.is_number and y.is_number:
-            return x if x >= y else y
+            return max(x, y)
         return None
 
 
@@ -263,7 +263,6 @@ def _algebra_functions():
 
 
 def _rotation_functions():
-    from symquat.algebra import Quaternion
     from symquat.derivations import unit_norm
 
     S = _lecture_symbols()
@@ -273,50 +272,90 @@ def _rotation_functions():
     on_q = dict(zip(L, qa.symbols))
     out = []
 
-    # --- rotate: R' = Λ∘R∘Λ̄ (eq18), printed in the cross-product form ------------------------
-    comps = _components(_derived("eq18").result)
+    # --- the matrix of the rotation, homogeneous (rotation-coordinates) ---------------------
+    # The catalog's rotation-coordinates are R' = vec(Λ∘R∘Λ̄) as quadratic forms in Λ, linear
+    # in R, with no assumption on |Λ|: their coefficients are the homogeneous matrix
+    # A_h = |Λ| A(Λ/|Λ|) (diagonal λ0² + λi² − λj² − λk²).  It is printed as it is: the unit-norm
+    # reduction 1 − 2(λj² + λk²) saves operations but passes |Λ|² − 1 of an input normalised in
+    # floating point on doubled (4.9 ulp against the rotation of q/|q|, 2.1 for A_h).
     r0, x, y, z = S.r0, S.x, S.y, S.z
-    reference = [sympy.expand(c).subs(r0, 0) for c in comps[1:]]
-    src = 'derive("eq18").result, vector part, r0 = 0'
-    # The faster form, computed with the algebra: with t = vec((0 + 2λ)∘(0 + r)) = 2 λ×r (eq10),
-    # r' = r + λ0 t + vec((0 + λ)∘(0 + t)).  `T` stands for 2λ (a pre-assignment of the code).
-    T = _syms("t", 3)
-    lam = Quaternion(0, *L[1:])
-    r = Quaternion(0, x, y, z)
-    t = (Quaternion(0, *T) * r).vector
-    rprime = Matrix([x, y, z]) + L[0] * t + (lam * Quaternion(0, *t)).vector
-    two_lam = {T[k]: 2 * L[k + 1] for k in range(3)}
-    prove([sympy.expand(c.xreplace(two_lam)) for c in rprime], reference, [unit],
-          what="cross-product form of Λ∘R∘Λ̄ (|Λ| = 1)")
+    X = (x, y, z)
+    RC = _derived("rotation-coordinates").result
+    Ah = Matrix(3, 3, lambda i, j: sympy.expand(RC[i]).coeff(X[j]))
+    prove([sympy.expand(sum(Ah[i, j] * X[j] for j in range(3))) for i in range(3)], list(RC),
+          what="rotation-coordinates = A_h (x, y, z)")
+    comps = _components(_derived("eq18").result)
+    prove(list(RC), [sympy.expand(c).subs(r0, 0) for c in comps[1:]],
+          what="rotation-coordinates = vec(Λ∘R∘Λ̄) (eq18, r0 = 0)")
+    A = _derived("quat-to-matrix").result.applyfunc(sympy.expand)
+    prove(list(Ah), list(A), [unit], what="A_h = quat-to-matrix for |Λ| = 1")
+    # code: t = 2λ (every off-diagonal 2λiλj is λi t_j), the squares P_k = λk², and the sums
+    # and differences of squares that the three diagonal entries share (P0 ∓ P3, P1 ∓ P2)
+    T, P = _syms("t", 3), _syms("P", 4)
+    D = _syms("D", 4)
+    pairs = (P[0] - P[3], P[1] - P[2], P[0] + P[3], P[1] + P[2])
+    on_P = {L[k] ** 2: P[k] for k in range(4)}
+    coeffs = sympy.symbols("k0:4")
+
+    def diagonal(entry):
+        # entry (in the squares P) as the combination of the shared sums D it equals
+        target = sympy.expand(entry).xreplace(on_P)
+        eqs = sympy.Poly(sum(k * d for k, d in zip(coeffs, pairs)) - target, *P).coeffs()
+        (sol,) = sympy.linsolve(eqs, coeffs)
+        return sum(k * d for k, d in zip(sol, D))
+
+    entries = [diagonal(Ah[i, j]) if i == j else _absorb_two(Ah[i, j], L, T)
+               for i in range(3) for j in range(3)]
+    back = {**{T[k]: 2 * L[k + 1] for k in range(3)}, **dict(zip(D, pairs)),
+            **{P[k]: L[k] ** 2 for k in range(4)}}
+    prove([sympy.expand(e.xreplace(back).xreplace(back)) for e in entries], list(Ah),
+          what="A_h with t = 2λ, λk² and their shared sums named")
+    pre = (tuple((T[k], 2 * qa.symbols[k + 1]) for k in range(3))
+           + tuple((P[k], qa.symbols[k] ** 2) for k in range(4))
+           + tuple((d, v.xreplace(dict(zip(P, P)))) for d, v in zip(D, pairs)))
+    entries_q = [e.xreplace(on_q) for e in entries]
+    # the six products q_i t_j of the off-diagonal entries, each shared by two entries, named
+    # once (so that v' = A_h v costs the matrix plus 9 products and 6 additions)
+    products = sorted({-t if t.could_extract_minus_sign() else t
+                       for i, e in enumerate(entries_q) if i % 4 for t in sympy.Add.make_args(e)},
+                      key=sympy.default_sort_key)
+    Y = _syms("y", len(products))
+    named = dict(zip(products, Y))
+    entries_q = [sympy.Add(*(-named[-t] if -t in named else named.get(t, t) for t in sympy.Add.make_args(e)))
+                 for e in entries_q]
+    pre += tuple(zip(Y, products))
+    src = 'derive("rotation-coordinates").result: the coefficients of x, y, z'
+    ids = ("rotation-coordinates", "quat-to-matrix")
+
+    # --- rotate: v' = A_h v (eq18 exactly, with no assumption on |Λ|) -------------------------
+    rprime = [sum(entries_q[3 * i + j] * va.symbols[j] for j in range(3)) for i in range(3)]
+    code_back = {**{y: sympy.expand(p.xreplace({T[k]: 2 * qa.symbols[k + 1] for k in range(3)}))
+                    for y, p in zip(Y, products)},
+                 **{T[k]: 2 * qa.symbols[k + 1] for k in range(3)},
+                 **dict(zip(D, [d.xreplace({P[k]: qa.symbols[k] ** 2 for k in range(4)}) for d in pairs])),
+                 **{P[k]: qa.symbols[k] ** 2 for k in range(4)}}
     code = {**on_q, x: va.symbols[0], y: va.symbols[1], z: va.symbols[2]}
+    prove([sympy.expand(c.xreplace(code_back)) for c in rprime], [c.xreplace(code) for c in RC],
+          what="A_h v = rotation-coordinates = vec(Λ∘R∘Λ̄)")
     out.append(Function(
         "quat_rotate", "The rotated vector v' = vec(q∘v∘q̄) of a unit quaternion q (active view).",
-        (qa, va), (Output("out", "vec", tuple(c.xreplace(code) for c in rprime)),),
-        ("eq18", "eq10"), "02_rotation", src,
-        notes=("printed as v' = v + q0 t + q×t, t = 2 q×v (q the vector part), proved equal to "
-               "vec(q∘v∘q̄) for |q| = 1; for |q| ≠ 1 the result is not |q| v'",),
-        pre=tuple((T[k], 2 * qa.symbols[k + 1]) for k in range(3)),
+        (qa, va), (Output("out", "vec", tuple(rprime)),),
+        ("eq18", "rotation-coordinates"), "02_rotation",
+        src + ", times v: A_h v, proved equal to vec(Λ∘R∘Λ̄) of eq18",
+        notes=("printed as v' = A_h v with the homogeneous matrix A_h of quat_to_matrix (diagonal "
+               "q0² + qi² − qj² − qk²): exactly vec(q∘v∘q̄), so for |q| ≠ 1 the result is |q|² "
+               "times the rotated vector (q0² + q1² + q2² + q3² = |q|²)",),
+        pre=pre,
     ))
 
-    # --- quaternion → matrix (quat-to-matrix), diagonal reduced by |Λ| = 1 --------------------
-    A = _derived("quat-to-matrix").result
-    src = 'derive("quat-to-matrix").result'
-    ids = ("quat-to-matrix",)
-    A = A.applyfunc(sympy.expand)
-    reduced = A.applyfunc(lambda a: sympy.expand(sympy.rem(a, unit.relation, L[0])))
-    prove(list(reduced), list(A), [unit], what="quat-to-matrix reduced by |Λ| = 1")
-    # every monomial carries an even coefficient: write 2 λi λj as λi (2 λj), 2λj computed once
-    T = _syms("t", 3)
-    scaled = reduced.applyfunc(lambda a: _absorb_two(a, L, T))
-    two_lam = {T[k]: 2 * L[k + 1] for k in range(3)}
-    prove([sympy.expand(a.xreplace(two_lam)) for a in scaled], list(A), [unit],
-          what="quat-to-matrix with 2λk computed once")
+    # --- quaternion → matrix: A_h ---------------------------------------------------------------
     out.append(Function(
         "quat_to_matrix", "The rotation matrix A of v ↦ q∘v∘q̄ (v' = A v) for a unit quaternion q.",
-        (qa,), (Output("out", "mat", tuple(a.xreplace(on_q) for a in scaled)),),
+        (qa,), (Output("out", "mat", tuple(entries_q)),),
         ids, "03_matrices", src,
-        notes=("diagonal 1 − 2(q_j² + q_k²): the lecture's 2(q0² + q_i²) − 1 with |q| = 1",),
-        pre=tuple((T[k], 2 * qa.symbols[k + 1]) for k in range(3)),
+        notes=("the homogeneous form: diagonal q0² + qi² − qj² − qk², off-diagonal 2(qi qj ± q0 qk); "
+               "equal to the lecture's 2(q0² + qi²) − 1 for |q| = 1, and |q|² A(q/|q|) otherwise",),
+        pre=pre,
     ))
     out.append(_matrix_to_quat(A, L, unit))
     out.extend(_axis_angle_functions())
