@@ -157,10 +157,15 @@ ops_cse = show_cse(list(A))
 say("operations after sympy.cse:", ops_cse)
 
 # %% [markdown]
-# The generator first rewrites the diagonal with |Λ| = 1 as 1 − 2(λj² + λk²), and writes every
-# 2λiλj as λi·(2λj) with the three doublings t = 2λ computed once; the rewrite is *proved*
-# equal to the catalog's matrix under |Λ| = 1 (by `symquat.codegen.spec.prove`) before anything
-# is printed. Then the nine shared products are named once:
+# The generator prints the *homogeneous* matrix instead: the coefficients of x, y, z in the
+# catalog's `rotation-coordinates` (vec(Λ∘R∘Λ̄) with no assumption on |Λ|), whose diagonal is
+# λ0² + λi² − λj² − λk². It is *proved* equal to eq18 exactly and to the catalog's matrix
+# under |Λ| = 1 (by `symquat.codegen.spec.prove`) before anything is printed. The unit-norm
+# diagonal 1 − 2(λj² + λk²) would save two operations but passes the |Λ|² − 1 of a quaternion
+# normalised in floating point on doubled (4.9 ulp against the rotation of q/|q|, against 2.4
+# for this form; `docs/performance.md`). The code names the squares Pk = λk², the sums and
+# differences P0 ∓ P3, P1 ∓ P2 that the three diagonal entries share, the doublings t = 2λ and
+# the six products λi·tj that the off-diagonal entries share:
 
 # %%
 prog = lower(fn)
