@@ -30,18 +30,19 @@ def fmt(x):
 OPS_ROWS = [
     ("product `quat_mul`", ["quat_mul"], "28", "eq9 as derived: 16 ×, 12 ±"),
     ("quaternion → matrix `quat_to_matrix`", ["quat_to_matrix"], "28",
-     "diagonal rewritten with \\|Λ\\| = 1, 2λk computed once"),
+     "homogeneous (rotation-coordinates): squares, their shared sums, 2λk and 6 products named once"),
     ("matrix → quaternion `matrix_to_quat`", ["matrix_to_quat"], "107 (branchless)",
      "largest-pivot selection, then one branch"),
     ("rotate a vector `quat_rotate`", ["quat_rotate"], "43 (33 for a cross-product form)",
-     "v + λ0 t + λ×t, t = 2λ×v"),
+     "the homogeneous matrix times v"),
     ("Euler → quaternion, symmetric (ZXZ, …)", "euler_sym", "25 (17 factored)", "half-angle sum and difference"),
     ("Euler → quaternion, asymmetric (XYZ, …)", "euler_asym", "25", "shared products named once"),
     ("axis-angle → quaternion", ["axis_angle_to_quat"], "6", "trig form"),
-    ("quaternion → axis-angle", ["quat_to_axis_angle"], "—", "atan2, no arccos"),
+    ("quaternion → axis-angle", ["quat_to_axis_angle"], "—", "atan2, no arccos; scaled by max \\|λk\\|"),
     ("conjugate / norm / inverse", ["quat_conj", "quat_norm", "quat_inv"], "—", "eq11 / eq12 / eq13"),
     ("quaternion → Euler, symmetric", "to_euler_sym", "—", "atan2 forms and the gimbal-lock branches"),
-    ("quaternion → Euler, asymmetric", "to_euler_asym", "—", "atan2 forms and the gimbal-lock branches"),
+    ("quaternion → Euler, asymmetric", "to_euler_asym", "—",
+     "atan2 of products of the linear forms (1 ± i_j)∘Λ, and the gimbal-lock branches"),
     ("quaternion → 2×2 complex matrix", ["quat_to_complex_matrix"], "—", "numpy only"),
 ]
 

@@ -3,9 +3,9 @@ r"""Which derived result becomes which generated function, with its catalog ID.
 Every function is built here from the symbolic results of the catalog
 (``symquat.derivations.derive(id).result``) or of the library modules built on them
 (:mod:`symquat.euler`, :mod:`symquat.matrix_form`) — never from a hand-typed closed form.
-Where a faster form is printed instead of the catalog's result (the unit-norm diagonal of the
-matrix, the cross-product form of the rotation, the branches of matrix → quaternion), the form
-is *computed* here with the algebra and :func:`prove` checks it equal to the catalog's result
+Where a faster or more accurate form is printed instead of the catalog's result (the named
+sums of the homogeneous matrix, the branches of matrix → quaternion, the factored outer Euler
+angles, the scaled axis), the form is *computed* here with the algebra and :func:`prove` checks it equal to the catalog's result
 (with :mod:`symquat.checks`) before anything is printed; a form that fails raises.
 
 Each :class:`Function` names its arguments (with the code symbols of their components, in the
