@@ -301,7 +301,7 @@ void symquat_euler_zyz_fixed_to_quat_n(size_t n, const double *angles, double *o
  * Catalog: eq34, xyz-explicit (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
  * Total ops: 37.
  * Arrays: q[4] -> angles[3] per element.
- * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
+ * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
 void symquat_quat_to_euler_xyz(const double *q, double *angles);
 void symquat_quat_to_euler_xyz_n(size_t n, const double *q, double *angles);
@@ -310,7 +310,7 @@ void symquat_quat_to_euler_xyz_n(size_t n, const double *q, double *angles);
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
  * Total ops: 38.
  * Arrays: q[4] -> angles[3] per element.
- * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
+ * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
 void symquat_quat_to_euler_xzy(const double *q, double *angles);
 void symquat_quat_to_euler_xzy_n(size_t n, const double *q, double *angles);
@@ -319,7 +319,7 @@ void symquat_quat_to_euler_xzy_n(size_t n, const double *q, double *angles);
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
  * Total ops: 38.
  * Arrays: q[4] -> angles[3] per element.
- * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
+ * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
 void symquat_quat_to_euler_yxz(const double *q, double *angles);
 void symquat_quat_to_euler_yxz_n(size_t n, const double *q, double *angles);
@@ -328,7 +328,7 @@ void symquat_quat_to_euler_yxz_n(size_t n, const double *q, double *angles);
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
  * Total ops: 37.
  * Arrays: q[4] -> angles[3] per element.
- * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
+ * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
 void symquat_quat_to_euler_yzx(const double *q, double *angles);
 void symquat_quat_to_euler_yzx_n(size_t n, const double *q, double *angles);
@@ -337,7 +337,7 @@ void symquat_quat_to_euler_yzx_n(size_t n, const double *q, double *angles);
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
  * Total ops: 37.
  * Arrays: q[4] -> angles[3] per element.
- * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
+ * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
 void symquat_quat_to_euler_zxy(const double *q, double *angles);
 void symquat_quat_to_euler_zxy_n(size_t n, const double *q, double *angles);
@@ -346,7 +346,7 @@ void symquat_quat_to_euler_zxy_n(size_t n, const double *q, double *angles);
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
  * Total ops: 38.
  * Arrays: q[4] -> angles[3] per element.
- * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
+ * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
 void symquat_quat_to_euler_zyx(const double *q, double *angles);
 void symquat_quat_to_euler_zyx_n(size_t n, const double *q, double *angles);
@@ -355,7 +355,7 @@ void symquat_quat_to_euler_zyx_n(size_t n, const double *q, double *angles);
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
  * Total ops: 31.
  * Arrays: q[4] -> angles[3] per element.
- * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
+ * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
 void symquat_quat_to_euler_xyx(const double *q, double *angles);
 void symquat_quat_to_euler_xyx_n(size_t n, const double *q, double *angles);
@@ -364,7 +364,7 @@ void symquat_quat_to_euler_xyx_n(size_t n, const double *q, double *angles);
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
  * Total ops: 32.
  * Arrays: q[4] -> angles[3] per element.
- * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
+ * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
 void symquat_quat_to_euler_xzx(const double *q, double *angles);
 void symquat_quat_to_euler_xzx_n(size_t n, const double *q, double *angles);
@@ -373,7 +373,7 @@ void symquat_quat_to_euler_xzx_n(size_t n, const double *q, double *angles);
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
  * Total ops: 32.
  * Arrays: q[4] -> angles[3] per element.
- * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
+ * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
 void symquat_quat_to_euler_yxy(const double *q, double *angles);
 void symquat_quat_to_euler_yxy_n(size_t n, const double *q, double *angles);
@@ -382,7 +382,7 @@ void symquat_quat_to_euler_yxy_n(size_t n, const double *q, double *angles);
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
  * Total ops: 31.
  * Arrays: q[4] -> angles[3] per element.
- * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
+ * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
 void symquat_quat_to_euler_yzy(const double *q, double *angles);
 void symquat_quat_to_euler_yzy_n(size_t n, const double *q, double *angles);
@@ -391,7 +391,7 @@ void symquat_quat_to_euler_yzy_n(size_t n, const double *q, double *angles);
  * Catalog: eq34, zxz-explicit (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
  * Total ops: 31.
  * Arrays: q[4] -> angles[3] per element.
- * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
+ * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
 void symquat_quat_to_euler_zxz(const double *q, double *angles);
 void symquat_quat_to_euler_zxz_n(size_t n, const double *q, double *angles);
@@ -400,7 +400,7 @@ void symquat_quat_to_euler_zxz_n(size_t n, const double *q, double *angles);
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
  * Total ops: 32.
  * Arrays: q[4] -> angles[3] per element.
- * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
+ * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
 void symquat_quat_to_euler_zyz(const double *q, double *angles);
 void symquat_quat_to_euler_zyz_n(size_t n, const double *q, double *angles);
@@ -409,7 +409,7 @@ void symquat_quat_to_euler_zyz_n(size_t n, const double *q, double *angles);
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
  * Total ops: 38.
  * Arrays: q[4] -> angles[3] per element.
- * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
+ * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
 void symquat_quat_to_euler_xyz_fixed(const double *q, double *angles);
 void symquat_quat_to_euler_xyz_fixed_n(size_t n, const double *q, double *angles);
@@ -418,7 +418,7 @@ void symquat_quat_to_euler_xyz_fixed_n(size_t n, const double *q, double *angles
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
  * Total ops: 37.
  * Arrays: q[4] -> angles[3] per element.
- * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
+ * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
 void symquat_quat_to_euler_xzy_fixed(const double *q, double *angles);
 void symquat_quat_to_euler_xzy_fixed_n(size_t n, const double *q, double *angles);
@@ -427,7 +427,7 @@ void symquat_quat_to_euler_xzy_fixed_n(size_t n, const double *q, double *angles
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
  * Total ops: 37.
  * Arrays: q[4] -> angles[3] per element.
- * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
+ * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
 void symquat_quat_to_euler_yxz_fixed(const double *q, double *angles);
 void symquat_quat_to_euler_yxz_fixed_n(size_t n, const double *q, double *angles);
@@ -436,7 +436,7 @@ void symquat_quat_to_euler_yxz_fixed_n(size_t n, const double *q, double *angles
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
  * Total ops: 38.
  * Arrays: q[4] -> angles[3] per element.
- * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
+ * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
 void symquat_quat_to_euler_yzx_fixed(const double *q, double *angles);
 void symquat_quat_to_euler_yzx_fixed_n(size_t n, const double *q, double *angles);
@@ -445,7 +445,7 @@ void symquat_quat_to_euler_yzx_fixed_n(size_t n, const double *q, double *angles
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
  * Total ops: 38.
  * Arrays: q[4] -> angles[3] per element.
- * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
+ * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
 void symquat_quat_to_euler_zxy_fixed(const double *q, double *angles);
 void symquat_quat_to_euler_zxy_fixed_n(size_t n, const double *q, double *angles);
@@ -454,7 +454,7 @@ void symquat_quat_to_euler_zxy_fixed_n(size_t n, const double *q, double *angles
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
  * Total ops: 37.
  * Arrays: q[4] -> angles[3] per element.
- * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
+ * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
 void symquat_quat_to_euler_zyx_fixed(const double *q, double *angles);
 void symquat_quat_to_euler_zyx_fixed_n(size_t n, const double *q, double *angles);
@@ -463,7 +463,7 @@ void symquat_quat_to_euler_zyx_fixed_n(size_t n, const double *q, double *angles
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
  * Total ops: 32.
  * Arrays: q[4] -> angles[3] per element.
- * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
+ * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
 void symquat_quat_to_euler_xyx_fixed(const double *q, double *angles);
 void symquat_quat_to_euler_xyx_fixed_n(size_t n, const double *q, double *angles);
@@ -472,7 +472,7 @@ void symquat_quat_to_euler_xyx_fixed_n(size_t n, const double *q, double *angles
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
  * Total ops: 31.
  * Arrays: q[4] -> angles[3] per element.
- * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
+ * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
 void symquat_quat_to_euler_xzx_fixed(const double *q, double *angles);
 void symquat_quat_to_euler_xzx_fixed_n(size_t n, const double *q, double *angles);
@@ -481,7 +481,7 @@ void symquat_quat_to_euler_xzx_fixed_n(size_t n, const double *q, double *angles
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
  * Total ops: 31.
  * Arrays: q[4] -> angles[3] per element.
- * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
+ * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
 void symquat_quat_to_euler_yxy_fixed(const double *q, double *angles);
 void symquat_quat_to_euler_yxy_fixed_n(size_t n, const double *q, double *angles);
@@ -490,7 +490,7 @@ void symquat_quat_to_euler_yxy_fixed_n(size_t n, const double *q, double *angles
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
  * Total ops: 32.
  * Arrays: q[4] -> angles[3] per element.
- * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
+ * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
 void symquat_quat_to_euler_yzy_fixed(const double *q, double *angles);
 void symquat_quat_to_euler_yzy_fixed_n(size_t n, const double *q, double *angles);
@@ -499,7 +499,7 @@ void symquat_quat_to_euler_yzy_fixed_n(size_t n, const double *q, double *angles
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
  * Total ops: 32.
  * Arrays: q[4] -> angles[3] per element.
- * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
+ * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
 void symquat_quat_to_euler_zxz_fixed(const double *q, double *angles);
 void symquat_quat_to_euler_zxz_fixed_n(size_t n, const double *q, double *angles);
@@ -508,7 +508,7 @@ void symquat_quat_to_euler_zxz_fixed_n(size_t n, const double *q, double *angles
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
  * Total ops: 31.
  * Arrays: q[4] -> angles[3] per element.
- * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
+ * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
 void symquat_quat_to_euler_zyz_fixed(const double *q, double *angles);
 void symquat_quat_to_euler_zyz_fixed_n(size_t n, const double *q, double *angles);

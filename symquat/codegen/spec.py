@@ -585,7 +585,8 @@ def _euler_inverse_functions():
                 (qa,), (Output("angles", "angles", tuple(e.xreplace(on_q) for e in angles)),),
                 ("eq34",) + (("zxz-explicit",) if s == "ZXZ" else ("xyz-explicit",) if s == "XYZ" else ()),
                 "04_angles", "symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler",
-                notes=(f"any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle "
+                notes=(f"q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of "
+                       f"components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle "
                        f"in {'[0, π]' if seq[0] == seq[2] else '[−π/2, π/2]'}; gimbal lock (the middle angle "
                        f"within {GIMBAL_TOL:g} of {'0 or π' if seq[0] == seq[2] else '±π/2'}): the third "
                        f"angle is 0, the first carries the whole turn (as symquat.euler.to_euler)",),
