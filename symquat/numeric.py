@@ -318,12 +318,23 @@ def _quat_rotate(q, v, out):
     t0 = 2*q1
     t1 = 2*q2
     t2 = 2*q3
-    x0 = t1*v2 - t2*v1
-    x1 = t0*v1 - t1*v0
-    x2 = t2*v0 - t0*v2
-    np.add(q0*x0 + q2*x1 - q3*x2, v0, out=out[:, 0])
-    np.add(q0*x2 - q1*x1 + q3*x0, v1, out=out[:, 1])
-    np.add(q0*x1 + q1*x2 - q2*x0, v2, out=out[:, 2])
+    P0 = q0**2
+    P1 = q1**2
+    P2 = q2**2
+    P3 = q3**2
+    D0 = P0 - P3
+    D1 = P1 - P2
+    D2 = P0 + P3
+    D3 = P1 + P2
+    y0 = q0*t0
+    y1 = q0*t1
+    y2 = q0*t2
+    y3 = q1*t1
+    y4 = q1*t2
+    y5 = q2*t2
+    np.add(v0*(D0 + D1) + v1*(y3 - y2), v2*(y1 + y4), out=out[:, 0])
+    np.add(v0*(y2 + y3) + v1*(D0 - D1), v2*(y5 - y0), out=out[:, 1])
+    np.add(v0*(y4 - y1) + v1*(y0 + y5), v2*(D2 - D3), out=out[:, 2])
 
 
 def quat_rotate(q, v, out=None):
@@ -345,10 +356,10 @@ def quat_rotate(q, v, out=None):
 
     Notes
     -----
-    Generated from the catalog: eq18, eq10 (notebook 02_rotation);
-    source: derive("eq18").result, vector part, r0 = 0.
-    Total ops: 30.
-    printed as v' = v + q0 t + q×t, t = 2 q×v (q the vector part), proved equal to vec(q∘v∘q̄) for |q| = 1; for |q| ≠ 1 the result is not |q| v'.
+    Generated from the catalog: eq18, rotation-coordinates (notebook 02_rotation);
+    source: derive("rotation-coordinates").result: the coefficients of x, y, z, times v: A_h v, proved equal to vec(Λ∘R∘Λ̄) of eq18.
+    Total ops: 41.
+    printed as v' = A_h v with the homogeneous matrix A_h of quat_to_matrix (diagonal q0² + qi² − qj² − qk²): exactly vec(q∘v∘q̄), so for |q| ≠ 1 the result is |q|² times the rotated vector (q0² + q1² + q2² + q3² = |q|²).
 
     Examples
     --------
@@ -365,24 +376,29 @@ def _quat_to_matrix(q, out, out_buf):
     t0 = 2*q1
     t1 = 2*q2
     t2 = 2*q3
+    P0 = q0**2
+    P1 = q1**2
+    P2 = q2**2
+    P3 = q3**2
+    D0 = P0 - P3
+    D1 = P1 - P2
+    D2 = P0 + P3
+    D3 = P1 + P2
     y0 = q0*t0
     y1 = q0*t1
     y2 = q0*t2
-    y3 = q1*t0
-    y4 = q1*t1
-    y5 = q1*t2
-    y6 = q2*t1
-    y7 = q2*t2
-    y8 = q3*t2
-    np.subtract(1 - y6, y8, out=out_[0])
-    np.subtract(y4, y2, out=out_[1])
-    np.add(y1, y5, out=out_[2])
-    np.add(y2, y4, out=out_[3])
-    np.subtract(1 - y3, y8, out=out_[4])
-    np.subtract(y7, y0, out=out_[5])
-    np.subtract(y5, y1, out=out_[6])
-    np.add(y0, y7, out=out_[7])
-    np.subtract(1 - y3, y6, out=out_[8])
+    y3 = q1*t1
+    y4 = q1*t2
+    y5 = q2*t2
+    np.add(D0, D1, out=out_[0])
+    np.subtract(y3, y2, out=out_[1])
+    np.add(y1, y4, out=out_[2])
+    np.add(y2, y3, out=out_[3])
+    np.subtract(D0, D1, out=out_[4])
+    np.subtract(y5, y0, out=out_[5])
+    np.subtract(y4, y1, out=out_[6])
+    np.add(y0, y5, out=out_[7])
+    np.subtract(D2, D3, out=out_[8])
     out[...] = out_.T
 
 
@@ -403,10 +419,10 @@ def quat_to_matrix(q, out=None):
 
     Notes
     -----
-    Generated from the catalog: quat-to-matrix (notebook 03_matrices);
-    source: derive("quat-to-matrix").result.
-    Total ops: 24.
-    diagonal 1 − 2(q_j² + q_k²): the lecture's 2(q0² + q_i²) − 1 with |q| = 1.
+    Generated from the catalog: rotation-coordinates, quat-to-matrix (notebook 03_matrices);
+    source: derive("rotation-coordinates").result: the coefficients of x, y, z.
+    Total ops: 26.
+    the homogeneous form: diagonal q0² + qi² − qj² − qk², off-diagonal 2(qi qj ± q0 qk); equal to the lecture's 2(q0² + qi²) − 1 for |q| = 1, and |q|² A(q/|q|) otherwise.
 
     Examples
     --------
@@ -569,19 +585,25 @@ def axis_angle_to_quat(axis, angle, out=None):
 
 def _quat_to_axis_angle(q, axis, angle):
     q0, q1, q2, q3 = q.T
-    x0 = np.sqrt(q1**2 + q2**2 + q3**2)
+    s = np.fmax(np.fmax(np.abs(q1), np.abs(q2)), np.abs(q3))
+    u1 = q1/s
+    u2 = q2/s
+    u3 = q3/s
+    x0 = np.sqrt(u1**2 + u2**2 + u3**2)
     x1 = np.copysign(1, q0)/x0
-    x2 = np.greater(x0, 0)
-    np.multiply(q1, x1, out=axis[:, 0])
+    x2 = np.greater(s, 0)
+    np.multiply(u1, x1, out=axis[:, 0])
     if not x2.all():
         axis[:, 0][~x2] = 1.0
-    np.multiply(q2, x1, out=axis[:, 1])
+    np.multiply(u2, x1, out=axis[:, 1])
     if not x2.all():
         axis[:, 1][~x2] = 0.0
-    np.multiply(q3, x1, out=axis[:, 2])
+    np.multiply(u3, x1, out=axis[:, 2])
     if not x2.all():
         axis[:, 2][~x2] = 0.0
-    np.multiply(2.0, np.arctan2(x0, np.abs(q0)), out=angle)
+    np.multiply(2.0, np.arctan2(s*x0, np.abs(q0)), out=angle)
+    if not x2.all():
+        angle[~x2] = 0.0
 
 
 def quat_to_axis_angle(q, out=None):
@@ -604,9 +626,9 @@ def quat_to_axis_angle(q, out=None):
     Notes
     -----
     Generated from the catalog: trig-form, eq28 (notebook 02_rotation);
-    source: inverse of the trig form: φ/2 = atan2(|q|, |q0|), e = sign(q0) q/|q| (vector part q).
-    Total ops: 18.
-    no arccos: accurate at tiny angles; any |q| > 0 (only the direction matters); for a zero vector part (no turn) the axis is (1, 0, 0) and the angle 0.
+    source: inverse of the trig form: φ/2 = atan2(|q|, |q0|), e = sign(q0) q/|q| (vector part q), with q scaled by 1/max|qk| before squaring.
+    Total ops: 28.
+    no arccos: accurate at tiny angles; any |q| > 0 (only the direction matters); the vector part is scaled by 1/max|qk| first, so no square underflows or overflows; for a zero vector part (no turn) the axis is (1, 0, 0) and the angle 0.
 
     Examples
     --------
@@ -1054,17 +1076,20 @@ def _euler_zyz_fixed_to_quat(angles, out):
 
 def _quat_to_euler_xyz(q, angles):
     q0, q1, q2, q3 = q.T
-    x0 = 2*q0
-    x1 = 2*q2
-    x2 = q3**2
-    x3 = q1**2
-    x4 = q0**2 - q2**2
-    x5 = 2*np.arctan2(np.sqrt((q0 + q2)**2 + (q1 + q3)**2), np.sqrt((q0 - q2)**2 + (q3 - q1)**2)) - 1.5707963267948966
-    c0 = np.less_equal(x5, -1.5707962267948967)
-    c1 = np.greater_equal(x5, 1.5707962267948967)
-    np.arctan2(q1*x0 - q3*x1, x2 - x3 + x4, out=angles[:, 0])
-    angles[:, 1] = x5
-    np.arctan2(q3*x0 - q1*x1, x3 - x2 + x4, out=angles[:, 2])
+    x0 = q1 + q3
+    x1 = q0 - q2
+    x2 = x0*x1
+    x3 = q0 + q2
+    x4 = q3 - q1
+    x5 = x3*x4
+    x6 = x1*x3
+    x7 = x0*x4
+    x8 = 2*np.arctan2(np.sqrt(x0**2 + x3**2), np.sqrt(x1**2 + x4**2)) - 1.5707963267948966
+    c0 = np.less_equal(x8, -1.5707962267948967)
+    c1 = np.greater_equal(x8, 1.5707962267948967)
+    np.arctan2(x2 - x5, x6 + x7, out=angles[:, 0])
+    angles[:, 1] = x8
+    np.arctan2(x2 + x5, x6 - x7, out=angles[:, 2])
     g = np.flatnonzero(c1)
     if g.size:
         q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
@@ -1083,17 +1108,19 @@ def _quat_to_euler_xyz(q, angles):
 
 def _quat_to_euler_xzy(q, angles):
     q0, q1, q2, q3 = q.T
-    x0 = 2*q0
-    x1 = 2*q3
-    x2 = q2**2
-    x3 = q1**2
-    x4 = q0**2 - q3**2
-    x5 = 2*np.arctan2(np.sqrt((q0 + q3)**2 + (q1 - q2)**2), np.sqrt((q0 - q3)**2 + (q1 + q2)**2)) - 1.5707963267948966
-    c0 = np.less_equal(x5, -1.5707962267948967)
-    c1 = np.greater_equal(x5, 1.5707962267948967)
-    np.arctan2(q1*x0 + q2*x1, x2 - x3 + x4, out=angles[:, 0])
-    angles[:, 1] = x5
-    np.arctan2(q1*x1 + q2*x0, x3 - x2 + x4, out=angles[:, 2])
+    x0 = q0 + q3
+    x1 = q1 + q2
+    x2 = q0 - q3
+    x3 = q1 - q2
+    x4 = x2*x3
+    x5 = x0*x2
+    x6 = x1*x3
+    x7 = 2*np.arctan2(np.sqrt(x0**2 + x3**2), np.sqrt(x1**2 + x2**2)) - 1.5707963267948966
+    c0 = np.less_equal(x7, -1.5707962267948967)
+    c1 = np.greater_equal(x7, 1.5707962267948967)
+    np.arctan2(x0*x1 + x4, x5 - x6, out=angles[:, 0])
+    angles[:, 1] = x7
+    np.arctan2(x0*x1 - x4, x5 + x6, out=angles[:, 2])
     g = np.flatnonzero(c1)
     if g.size:
         q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
@@ -1112,17 +1139,19 @@ def _quat_to_euler_xzy(q, angles):
 
 def _quat_to_euler_yxz(q, angles):
     q0, q1, q2, q3 = q.T
-    x0 = 2*q0
-    x1 = 2*q1
-    x2 = q3**2
-    x3 = q2**2
-    x4 = q0**2 - q1**2
-    x5 = 2*np.arctan2(np.sqrt((q0 + q1)**2 + (q2 - q3)**2), np.sqrt((q0 - q1)**2 + (q2 + q3)**2)) - 1.5707963267948966
-    c0 = np.less_equal(x5, -1.5707962267948967)
-    c1 = np.greater_equal(x5, 1.5707962267948967)
-    np.arctan2(q2*x0 + q3*x1, x2 - x3 + x4, out=angles[:, 0])
-    angles[:, 1] = x5
-    np.arctan2(q2*x1 + q3*x0, x3 - x2 + x4, out=angles[:, 2])
+    x0 = q0 + q1
+    x1 = q2 + q3
+    x2 = q0 - q1
+    x3 = q2 - q3
+    x4 = x2*x3
+    x5 = x0*x2
+    x6 = x1*x3
+    x7 = 2*np.arctan2(np.sqrt(x0**2 + x3**2), np.sqrt(x1**2 + x2**2)) - 1.5707963267948966
+    c0 = np.less_equal(x7, -1.5707962267948967)
+    c1 = np.greater_equal(x7, 1.5707962267948967)
+    np.arctan2(x0*x1 + x4, x5 - x6, out=angles[:, 0])
+    angles[:, 1] = x7
+    np.arctan2(x0*x1 - x4, x5 + x6, out=angles[:, 2])
     g = np.flatnonzero(c1)
     if g.size:
         q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
@@ -1141,17 +1170,20 @@ def _quat_to_euler_yxz(q, angles):
 
 def _quat_to_euler_yzx(q, angles):
     q0, q1, q2, q3 = q.T
-    x0 = 2*q0
-    x1 = 2*q3
-    x2 = q1**2
-    x3 = q2**2
-    x4 = q0**2 - q3**2
-    x5 = 2*np.arctan2(np.sqrt((q0 + q3)**2 + (q1 + q2)**2), np.sqrt((q0 - q3)**2 + (q1 - q2)**2)) - 1.5707963267948966
-    c0 = np.less_equal(x5, -1.5707962267948967)
-    c1 = np.greater_equal(x5, 1.5707962267948967)
-    np.arctan2(q2*x0 - q1*x1, x2 - x3 + x4, out=angles[:, 0])
-    angles[:, 1] = x5
-    np.arctan2(q1*x0 - q2*x1, x3 - x2 + x4, out=angles[:, 2])
+    x0 = q1 + q2
+    x1 = q0 - q3
+    x2 = x0*x1
+    x3 = q0 + q3
+    x4 = q1 - q2
+    x5 = x3*x4
+    x6 = x1*x3
+    x7 = x0*x4
+    x8 = 2*np.arctan2(np.sqrt(x0**2 + x3**2), np.sqrt(x1**2 + x4**2)) - 1.5707963267948966
+    c0 = np.less_equal(x8, -1.5707962267948967)
+    c1 = np.greater_equal(x8, 1.5707962267948967)
+    np.arctan2(x2 - x5, x6 + x7, out=angles[:, 0])
+    angles[:, 1] = x8
+    np.arctan2(x2 + x5, x6 - x7, out=angles[:, 2])
     g = np.flatnonzero(c1)
     if g.size:
         q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
@@ -1170,17 +1202,20 @@ def _quat_to_euler_yzx(q, angles):
 
 def _quat_to_euler_zxy(q, angles):
     q0, q1, q2, q3 = q.T
-    x0 = 2*q0
-    x1 = 2*q1
-    x2 = q2**2
-    x3 = q3**2
-    x4 = q0**2 - q1**2
-    x5 = 2*np.arctan2(np.sqrt((q0 + q1)**2 + (q2 + q3)**2), np.sqrt((q0 - q1)**2 + (q2 - q3)**2)) - 1.5707963267948966
-    c0 = np.less_equal(x5, -1.5707962267948967)
-    c1 = np.greater_equal(x5, 1.5707962267948967)
-    np.arctan2(q3*x0 - q2*x1, x2 - x3 + x4, out=angles[:, 0])
-    angles[:, 1] = x5
-    np.arctan2(q2*x0 - q3*x1, x3 - x2 + x4, out=angles[:, 2])
+    x0 = q2 + q3
+    x1 = q0 - q1
+    x2 = x0*x1
+    x3 = q0 + q1
+    x4 = q2 - q3
+    x5 = x3*x4
+    x6 = x1*x3
+    x7 = x0*x4
+    x8 = 2*np.arctan2(np.sqrt(x0**2 + x3**2), np.sqrt(x1**2 + x4**2)) - 1.5707963267948966
+    c0 = np.less_equal(x8, -1.5707962267948967)
+    c1 = np.greater_equal(x8, 1.5707962267948967)
+    np.arctan2(x2 - x5, x6 + x7, out=angles[:, 0])
+    angles[:, 1] = x8
+    np.arctan2(x2 + x5, x6 - x7, out=angles[:, 2])
     g = np.flatnonzero(c1)
     if g.size:
         q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
@@ -1199,17 +1234,19 @@ def _quat_to_euler_zxy(q, angles):
 
 def _quat_to_euler_zyx(q, angles):
     q0, q1, q2, q3 = q.T
-    x0 = 2*q0
-    x1 = 2*q2
-    x2 = q1**2
-    x3 = q3**2
-    x4 = q0**2 - q2**2
-    x5 = 2*np.arctan2(np.sqrt((q0 + q2)**2 + (q3 - q1)**2), np.sqrt((q0 - q2)**2 + (q1 + q3)**2)) - 1.5707963267948966
-    c0 = np.less_equal(x5, -1.5707962267948967)
-    c1 = np.greater_equal(x5, 1.5707962267948967)
-    np.arctan2(q1*x1 + q3*x0, x2 - x3 + x4, out=angles[:, 0])
-    angles[:, 1] = x5
-    np.arctan2(q1*x0 + q3*x1, x3 - x2 + x4, out=angles[:, 2])
+    x0 = q0 + q2
+    x1 = q1 + q3
+    x2 = q0 - q2
+    x3 = q3 - q1
+    x4 = x2*x3
+    x5 = x0*x2
+    x6 = x1*x3
+    x7 = 2*np.arctan2(np.sqrt(x0**2 + x3**2), np.sqrt(x1**2 + x2**2)) - 1.5707963267948966
+    c0 = np.less_equal(x7, -1.5707962267948967)
+    c1 = np.greater_equal(x7, 1.5707962267948967)
+    np.arctan2(x0*x1 + x4, x5 - x6, out=angles[:, 0])
+    angles[:, 1] = x7
+    np.arctan2(x0*x1 - x4, x5 + x6, out=angles[:, 2])
     g = np.flatnonzero(c1)
     if g.size:
         q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
@@ -1390,17 +1427,19 @@ def _quat_to_euler_zyz(q, angles):
 
 def _quat_to_euler_xyz_fixed(q, angles):
     q0, q1, q2, q3 = q.T
-    x0 = 2*q0
-    x1 = 2*q2
-    x2 = q3**2
-    x3 = q1**2
-    x4 = q0**2 - q2**2
-    x5 = 2*np.arctan2(np.sqrt((q0 + q2)**2 + (q3 - q1)**2), np.sqrt((q0 - q2)**2 + (q1 + q3)**2)) - 1.5707963267948966
-    c0 = np.less_equal(x5, -1.5707962267948967)
-    c1 = np.greater_equal(x5, 1.5707962267948967)
-    np.arctan2(q1*x0 + q3*x1, x2 - x3 + x4, out=angles[:, 0])
-    angles[:, 1] = x5
-    np.arctan2(q1*x1 + q3*x0, x3 - x2 + x4, out=angles[:, 2])
+    x0 = q0 + q2
+    x1 = q1 + q3
+    x2 = q0 - q2
+    x3 = q3 - q1
+    x4 = x2*x3
+    x5 = x0*x2
+    x6 = x1*x3
+    x7 = 2*np.arctan2(np.sqrt(x0**2 + x3**2), np.sqrt(x1**2 + x2**2)) - 1.5707963267948966
+    c0 = np.less_equal(x7, -1.5707962267948967)
+    c1 = np.greater_equal(x7, 1.5707962267948967)
+    np.arctan2(x0*x1 - x4, x5 + x6, out=angles[:, 0])
+    angles[:, 1] = x7
+    np.arctan2(x0*x1 + x4, x5 - x6, out=angles[:, 2])
     g = np.flatnonzero(c1)
     if g.size:
         q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
@@ -1419,17 +1458,20 @@ def _quat_to_euler_xyz_fixed(q, angles):
 
 def _quat_to_euler_xzy_fixed(q, angles):
     q0, q1, q2, q3 = q.T
-    x0 = 2*q0
-    x1 = 2*q3
-    x2 = q2**2
-    x3 = q1**2
-    x4 = q0**2 - q3**2
-    x5 = 2*np.arctan2(np.sqrt((q0 + q3)**2 + (q1 + q2)**2), np.sqrt((q0 - q3)**2 + (q1 - q2)**2)) - 1.5707963267948966
-    c0 = np.less_equal(x5, -1.5707962267948967)
-    c1 = np.greater_equal(x5, 1.5707962267948967)
-    np.arctan2(q1*x0 - q2*x1, x2 - x3 + x4, out=angles[:, 0])
-    angles[:, 1] = x5
-    np.arctan2(q2*x0 - q1*x1, x3 - x2 + x4, out=angles[:, 2])
+    x0 = q1 + q2
+    x1 = q0 - q3
+    x2 = x0*x1
+    x3 = q0 + q3
+    x4 = q1 - q2
+    x5 = x3*x4
+    x6 = x1*x3
+    x7 = x0*x4
+    x8 = 2*np.arctan2(np.sqrt(x0**2 + x3**2), np.sqrt(x1**2 + x4**2)) - 1.5707963267948966
+    c0 = np.less_equal(x8, -1.5707962267948967)
+    c1 = np.greater_equal(x8, 1.5707962267948967)
+    np.arctan2(x2 + x5, x6 - x7, out=angles[:, 0])
+    angles[:, 1] = x8
+    np.arctan2(x2 - x5, x6 + x7, out=angles[:, 2])
     g = np.flatnonzero(c1)
     if g.size:
         q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
@@ -1448,17 +1490,20 @@ def _quat_to_euler_xzy_fixed(q, angles):
 
 def _quat_to_euler_yxz_fixed(q, angles):
     q0, q1, q2, q3 = q.T
-    x0 = 2*q0
-    x1 = 2*q1
-    x2 = q3**2
-    x3 = q2**2
-    x4 = q0**2 - q1**2
-    x5 = 2*np.arctan2(np.sqrt((q0 + q1)**2 + (q2 + q3)**2), np.sqrt((q0 - q1)**2 + (q2 - q3)**2)) - 1.5707963267948966
-    c0 = np.less_equal(x5, -1.5707962267948967)
-    c1 = np.greater_equal(x5, 1.5707962267948967)
-    np.arctan2(q2*x0 - q3*x1, x2 - x3 + x4, out=angles[:, 0])
-    angles[:, 1] = x5
-    np.arctan2(q3*x0 - q2*x1, x3 - x2 + x4, out=angles[:, 2])
+    x0 = q2 + q3
+    x1 = q0 - q1
+    x2 = x0*x1
+    x3 = q0 + q1
+    x4 = q2 - q3
+    x5 = x3*x4
+    x6 = x1*x3
+    x7 = x0*x4
+    x8 = 2*np.arctan2(np.sqrt(x0**2 + x3**2), np.sqrt(x1**2 + x4**2)) - 1.5707963267948966
+    c0 = np.less_equal(x8, -1.5707962267948967)
+    c1 = np.greater_equal(x8, 1.5707962267948967)
+    np.arctan2(x2 + x5, x6 - x7, out=angles[:, 0])
+    angles[:, 1] = x8
+    np.arctan2(x2 - x5, x6 + x7, out=angles[:, 2])
     g = np.flatnonzero(c1)
     if g.size:
         q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
@@ -1477,17 +1522,19 @@ def _quat_to_euler_yxz_fixed(q, angles):
 
 def _quat_to_euler_yzx_fixed(q, angles):
     q0, q1, q2, q3 = q.T
-    x0 = 2*q0
-    x1 = 2*q3
-    x2 = q1**2
-    x3 = q2**2
-    x4 = q0**2 - q3**2
-    x5 = 2*np.arctan2(np.sqrt((q0 + q3)**2 + (q1 - q2)**2), np.sqrt((q0 - q3)**2 + (q1 + q2)**2)) - 1.5707963267948966
-    c0 = np.less_equal(x5, -1.5707962267948967)
-    c1 = np.greater_equal(x5, 1.5707962267948967)
-    np.arctan2(q1*x1 + q2*x0, x2 - x3 + x4, out=angles[:, 0])
-    angles[:, 1] = x5
-    np.arctan2(q1*x0 + q2*x1, x3 - x2 + x4, out=angles[:, 2])
+    x0 = q0 + q3
+    x1 = q1 + q2
+    x2 = q0 - q3
+    x3 = q1 - q2
+    x4 = x2*x3
+    x5 = x0*x2
+    x6 = x1*x3
+    x7 = 2*np.arctan2(np.sqrt(x0**2 + x3**2), np.sqrt(x1**2 + x2**2)) - 1.5707963267948966
+    c0 = np.less_equal(x7, -1.5707962267948967)
+    c1 = np.greater_equal(x7, 1.5707962267948967)
+    np.arctan2(x0*x1 - x4, x5 + x6, out=angles[:, 0])
+    angles[:, 1] = x7
+    np.arctan2(x0*x1 + x4, x5 - x6, out=angles[:, 2])
     g = np.flatnonzero(c1)
     if g.size:
         q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
@@ -1506,17 +1553,19 @@ def _quat_to_euler_yzx_fixed(q, angles):
 
 def _quat_to_euler_zxy_fixed(q, angles):
     q0, q1, q2, q3 = q.T
-    x0 = 2*q0
-    x1 = 2*q1
-    x2 = q2**2
-    x3 = q3**2
-    x4 = q0**2 - q1**2
-    x5 = 2*np.arctan2(np.sqrt((q0 + q1)**2 + (q2 - q3)**2), np.sqrt((q0 - q1)**2 + (q2 + q3)**2)) - 1.5707963267948966
-    c0 = np.less_equal(x5, -1.5707962267948967)
-    c1 = np.greater_equal(x5, 1.5707962267948967)
-    np.arctan2(q2*x1 + q3*x0, x2 - x3 + x4, out=angles[:, 0])
-    angles[:, 1] = x5
-    np.arctan2(q2*x0 + q3*x1, x3 - x2 + x4, out=angles[:, 2])
+    x0 = q0 + q1
+    x1 = q2 + q3
+    x2 = q0 - q1
+    x3 = q2 - q3
+    x4 = x2*x3
+    x5 = x0*x2
+    x6 = x1*x3
+    x7 = 2*np.arctan2(np.sqrt(x0**2 + x3**2), np.sqrt(x1**2 + x2**2)) - 1.5707963267948966
+    c0 = np.less_equal(x7, -1.5707962267948967)
+    c1 = np.greater_equal(x7, 1.5707962267948967)
+    np.arctan2(x0*x1 - x4, x5 + x6, out=angles[:, 0])
+    angles[:, 1] = x7
+    np.arctan2(x0*x1 + x4, x5 - x6, out=angles[:, 2])
     g = np.flatnonzero(c1)
     if g.size:
         q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
@@ -1535,17 +1584,20 @@ def _quat_to_euler_zxy_fixed(q, angles):
 
 def _quat_to_euler_zyx_fixed(q, angles):
     q0, q1, q2, q3 = q.T
-    x0 = 2*q0
-    x1 = 2*q2
-    x2 = q1**2
-    x3 = q3**2
-    x4 = q0**2 - q2**2
-    x5 = 2*np.arctan2(np.sqrt((q0 + q2)**2 + (q1 + q3)**2), np.sqrt((q0 - q2)**2 + (q3 - q1)**2)) - 1.5707963267948966
-    c0 = np.less_equal(x5, -1.5707962267948967)
-    c1 = np.greater_equal(x5, 1.5707962267948967)
-    np.arctan2(q3*x0 - q1*x1, x2 - x3 + x4, out=angles[:, 0])
-    angles[:, 1] = x5
-    np.arctan2(q1*x0 - q3*x1, x3 - x2 + x4, out=angles[:, 2])
+    x0 = q1 + q3
+    x1 = q0 - q2
+    x2 = x0*x1
+    x3 = q0 + q2
+    x4 = q3 - q1
+    x5 = x3*x4
+    x6 = x1*x3
+    x7 = x0*x4
+    x8 = 2*np.arctan2(np.sqrt(x0**2 + x3**2), np.sqrt(x1**2 + x4**2)) - 1.5707963267948966
+    c0 = np.less_equal(x8, -1.5707962267948967)
+    c1 = np.greater_equal(x8, 1.5707962267948967)
+    np.arctan2(x2 + x5, x6 - x7, out=angles[:, 0])
+    angles[:, 1] = x8
+    np.arctan2(x2 - x5, x6 + x7, out=angles[:, 2])
     g = np.flatnonzero(c1)
     if g.size:
         q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
@@ -1910,24 +1962,24 @@ def quat_to_euler(q, seq, out=None):
     source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
     Total ops per sequence:
 
-    - ``XYZ``: 46
-    - ``XZY``: 46
-    - ``YXZ``: 46
-    - ``YZX``: 46
-    - ``ZXY``: 46
-    - ``ZYX``: 46
+    - ``XYZ``: 37
+    - ``XZY``: 38
+    - ``YXZ``: 38
+    - ``YZX``: 37
+    - ``ZXY``: 37
+    - ``ZYX``: 38
     - ``XYX``: 31
     - ``XZX``: 32
     - ``YXY``: 32
     - ``YZY``: 31
     - ``ZXZ``: 31
     - ``ZYZ``: 32
-    - ``xyz``: 46
-    - ``xzy``: 46
-    - ``yxz``: 46
-    - ``yzx``: 46
-    - ``zxy``: 46
-    - ``zyx``: 46
+    - ``xyz``: 38
+    - ``xzy``: 37
+    - ``yxz``: 37
+    - ``yzx``: 38
+    - ``zxy``: 38
+    - ``zyx``: 37
     - ``xyx``: 32
     - ``xzx``: 31
     - ``yxy``: 31

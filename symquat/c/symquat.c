@@ -140,10 +140,10 @@ void symquat_quat_inv_n(size_t n, const double *restrict q, double *restrict out
 }
 
 /* quat_rotate: The rotated vector v' = vec(q∘v∘q̄) of a unit quaternion q (active view).
- * Catalog: eq18, eq10 (notebook 02_rotation); source: derive("eq18").result, vector part, r0 = 0.
- * Total ops: 30.
+ * Catalog: eq18, rotation-coordinates (notebook 02_rotation); source: derive("rotation-coordinates").result: the coefficients of x, y, z, times v: A_h v, proved equal to vec(Λ∘R∘Λ̄) of eq18.
+ * Total ops: 41.
  * Arrays: q[4], v[3] -> out[3] per element.
- * printed as v' = v + q0 t + q×t, t = 2 q×v (q the vector part), proved equal to vec(q∘v∘q̄) for |q| = 1; for |q| ≠ 1 the result is not |q| v'.
+ * printed as v' = A_h v with the homogeneous matrix A_h of quat_to_matrix (diagonal q0² + qi² − qj² − qk²): exactly vec(q∘v∘q̄), so for |q| ≠ 1 the result is |q|² times the rotated vector (q0² + q1² + q2² + q3² = |q|²).
  */
 static void quat_rotate_kernel(const double *q, const double *v, double *out)
 {
@@ -157,12 +157,23 @@ static void quat_rotate_kernel(const double *q, const double *v, double *out)
     const double t0 = 2.0*q1;
     const double t1 = 2.0*q2;
     const double t2 = 2.0*q3;
-    const double x0 = t1*v2 - t2*v1;
-    const double x1 = t0*v1 - t1*v0;
-    const double x2 = t2*v0 - t0*v2;
-    out[0] = q0*x0 + q2*x1 - q3*x2 + v0;
-    out[1] = q0*x2 - q1*x1 + q3*x0 + v1;
-    out[2] = q0*x1 + q1*x2 - q2*x0 + v2;
+    const double P0 = (q0*q0);
+    const double P1 = (q1*q1);
+    const double P2 = (q2*q2);
+    const double P3 = (q3*q3);
+    const double D0 = P0 - P3;
+    const double D1 = P1 - P2;
+    const double D2 = P0 + P3;
+    const double D3 = P1 + P2;
+    const double y0 = q0*t0;
+    const double y1 = q0*t1;
+    const double y2 = q0*t2;
+    const double y3 = q1*t1;
+    const double y4 = q1*t2;
+    const double y5 = q2*t2;
+    out[0] = v0*(D0 + D1) + v1*(y3 - y2) + v2*(y1 + y4);
+    out[1] = v0*(y2 + y3) + v1*(D0 - D1) + v2*(y5 - y0);
+    out[2] = v0*(y4 - y1) + v1*(y0 + y5) + v2*(D2 - D3);
 }
 
 void symquat_quat_rotate(const double *q, const double *v, double *out)
@@ -178,10 +189,10 @@ void symquat_quat_rotate_n(size_t n, const double *restrict q, const double *res
 }
 
 /* quat_to_matrix: The rotation matrix A of v ↦ q∘v∘q̄ (v' = A v) for a unit quaternion q.
- * Catalog: quat-to-matrix (notebook 03_matrices); source: derive("quat-to-matrix").result.
- * Total ops: 24.
+ * Catalog: rotation-coordinates, quat-to-matrix (notebook 03_matrices); source: derive("rotation-coordinates").result: the coefficients of x, y, z.
+ * Total ops: 26.
  * Arrays: q[4] -> out[9] per element.
- * diagonal 1 − 2(q_j² + q_k²): the lecture's 2(q0² + q_i²) − 1 with |q| = 1.
+ * the homogeneous form: diagonal q0² + qi² − qj² − qk², off-diagonal 2(qi qj ± q0 qk); equal to the lecture's 2(q0² + qi²) − 1 for |q| = 1, and |q|² A(q/|q|) otherwise.
  */
 static void quat_to_matrix_kernel(const double *q, double *out)
 {
@@ -192,24 +203,29 @@ static void quat_to_matrix_kernel(const double *q, double *out)
     const double t0 = 2.0*q1;
     const double t1 = 2.0*q2;
     const double t2 = 2.0*q3;
+    const double P0 = (q0*q0);
+    const double P1 = (q1*q1);
+    const double P2 = (q2*q2);
+    const double P3 = (q3*q3);
+    const double D0 = P0 - P3;
+    const double D1 = P1 - P2;
+    const double D2 = P0 + P3;
+    const double D3 = P1 + P2;
     const double y0 = q0*t0;
     const double y1 = q0*t1;
     const double y2 = q0*t2;
-    const double y3 = q1*t0;
-    const double y4 = q1*t1;
-    const double y5 = q1*t2;
-    const double y6 = q2*t1;
-    const double y7 = q2*t2;
-    const double y8 = q3*t2;
-    out[0] = 1.0 - y6 - y8;
-    out[1] = y4 - y2;
-    out[2] = y1 + y5;
-    out[3] = y2 + y4;
-    out[4] = 1.0 - y3 - y8;
-    out[5] = y7 - y0;
-    out[6] = y5 - y1;
-    out[7] = y0 + y7;
-    out[8] = 1.0 - y3 - y6;
+    const double y3 = q1*t1;
+    const double y4 = q1*t2;
+    const double y5 = q2*t2;
+    out[0] = D0 + D1;
+    out[1] = y3 - y2;
+    out[2] = y1 + y4;
+    out[3] = y2 + y3;
+    out[4] = D0 - D1;
+    out[5] = y5 - y0;
+    out[6] = y4 - y1;
+    out[7] = y0 + y5;
+    out[8] = D2 - D3;
 }
 
 void symquat_quat_to_matrix(const double *q, double *out)
@@ -328,10 +344,10 @@ void symquat_axis_angle_to_quat_n(size_t n, const double *restrict axis, const d
 }
 
 /* quat_to_axis_angle: The unit axis e and the angle φ ∈ [0, π] with q ∝ ±(cos(φ/2) + e sin(φ/2)).
- * Catalog: trig-form, eq28 (notebook 02_rotation); source: inverse of the trig form: φ/2 = atan2(|q|, |q0|), e = sign(q0) q/|q| (vector part q).
- * Total ops: 18.
+ * Catalog: trig-form, eq28 (notebook 02_rotation); source: inverse of the trig form: φ/2 = atan2(|q|, |q0|), e = sign(q0) q/|q| (vector part q), with q scaled by 1/max|qk| before squaring.
+ * Total ops: 28.
  * Arrays: q[4] -> axis[3], angle[1] per element.
- * no arccos: accurate at tiny angles; any |q| > 0 (only the direction matters); for a zero vector part (no turn) the axis is (1, 0, 0) and the angle 0.
+ * no arccos: accurate at tiny angles; any |q| > 0 (only the direction matters); the vector part is scaled by 1/max|qk| first, so no square underflows or overflows; for a zero vector part (no turn) the axis is (1, 0, 0) and the angle 0.
  */
 static void quat_to_axis_angle_kernel(const double *q, double *axis, double *angle)
 {
@@ -339,13 +355,17 @@ static void quat_to_axis_angle_kernel(const double *q, double *axis, double *ang
     const double q1 = q[1];
     const double q2 = q[2];
     const double q3 = q[3];
-    const double x0 = sqrt((q1*q1) + (q2*q2) + (q3*q3));
+    const double s = fmax(fmax(fabs(q1), fabs(q2)), fabs(q3));
+    const double u1 = q1/s;
+    const double u2 = q2/s;
+    const double u3 = q3/s;
+    const double x0 = sqrt((u1*u1) + (u2*u2) + (u3*u3));
     const double x1 = copysign(1.0, q0)/x0;
-    const int x2 = x0 > 0.0;
-    axis[0] = ((x2) ? (q1*x1) : (1.0));
-    axis[1] = ((x2) ? (q2*x1) : (0.0));
-    axis[2] = ((x2) ? (q3*x1) : (0.0));
-    angle[0] = 2.0*atan2(x0, fabs(q0));
+    const int x2 = s > 0.0;
+    axis[0] = ((x2) ? (u1*x1) : (1.0));
+    axis[1] = ((x2) ? (u2*x1) : (0.0));
+    axis[2] = ((x2) ? (u3*x1) : (0.0));
+    angle[0] = ((x2) ? (2.0*atan2(s*x0, fabs(q0))) : (0.0));
 }
 
 void symquat_quat_to_axis_angle(const double *q, double *axis, double *angle)
@@ -1274,9 +1294,9 @@ void symquat_euler_zyz_fixed_to_quat_n(size_t n, const double *restrict angles, 
 
 /* quat_to_euler_xyz: The angles of the X-Y-Z turns about the turned axes (intrinsic) that give the rotation of q.
  * Catalog: eq34, xyz-explicit (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 46.
+ * Total ops: 37.
  * Arrays: q[4] -> angles[3] per element.
- * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
+ * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
 static void quat_to_euler_xyz_kernel(const double *q, double *angles)
 {
@@ -1284,17 +1304,20 @@ static void quat_to_euler_xyz_kernel(const double *q, double *angles)
     const double q1 = q[1];
     const double q2 = q[2];
     const double q3 = q[3];
-    const double x0 = 2.0*q0;
-    const double x1 = 2.0*q2;
-    const double x2 = (q3*q3);
-    const double x3 = (q1*q1);
-    const double x4 = (q0*q0) - (q2*q2);
-    const double x5 = 2.0*atan2(sqrt(((q0 + q2)*(q0 + q2)) + ((q1 + q3)*(q1 + q3))), sqrt(((q0 - q2)*(q0 - q2)) + ((q3 - q1)*(q3 - q1)))) - 1.5707963267948966;
-    const int c0 = x5 <= -1.5707962267948967;
-    const int c1 = x5 >= 1.5707962267948967;
-    angles[0] = atan2(q1*x0 - q3*x1, x2 - x3 + x4);
-    angles[1] = x5;
-    angles[2] = atan2(q3*x0 - q1*x1, x3 - x2 + x4);
+    const double x0 = q1 + q3;
+    const double x1 = q0 - q2;
+    const double x2 = x0*x1;
+    const double x3 = q0 + q2;
+    const double x4 = q3 - q1;
+    const double x5 = x3*x4;
+    const double x6 = x1*x3;
+    const double x7 = x0*x4;
+    const double x8 = 2.0*atan2(sqrt((x0*x0) + (x3*x3)), sqrt((x1*x1) + (x4*x4))) - 1.5707963267948966;
+    const int c0 = x8 <= -1.5707962267948967;
+    const int c1 = x8 >= 1.5707962267948967;
+    angles[0] = atan2(x2 - x5, x6 + x7);
+    angles[1] = x8;
+    angles[2] = atan2(x2 + x5, x6 - x7);
     if (c0) {
         const double g0_0 = atan2(q1 - q3, q0 - q2);
         const double g0_1 = 2.0*g0_0;
@@ -1322,9 +1345,9 @@ void symquat_quat_to_euler_xyz_n(size_t n, const double *restrict q, double *res
 
 /* quat_to_euler_xzy: The angles of the X-Z-Y turns about the turned axes (intrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 46.
+ * Total ops: 38.
  * Arrays: q[4] -> angles[3] per element.
- * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
+ * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
 static void quat_to_euler_xzy_kernel(const double *q, double *angles)
 {
@@ -1332,17 +1355,19 @@ static void quat_to_euler_xzy_kernel(const double *q, double *angles)
     const double q1 = q[1];
     const double q2 = q[2];
     const double q3 = q[3];
-    const double x0 = 2.0*q0;
-    const double x1 = 2.0*q3;
-    const double x2 = (q2*q2);
-    const double x3 = (q1*q1);
-    const double x4 = (q0*q0) - (q3*q3);
-    const double x5 = 2.0*atan2(sqrt(((q0 + q3)*(q0 + q3)) + ((q1 - q2)*(q1 - q2))), sqrt(((q0 - q3)*(q0 - q3)) + ((q1 + q2)*(q1 + q2)))) - 1.5707963267948966;
-    const int c0 = x5 <= -1.5707962267948967;
-    const int c1 = x5 >= 1.5707962267948967;
-    angles[0] = atan2(q1*x0 + q2*x1, x2 - x3 + x4);
-    angles[1] = x5;
-    angles[2] = atan2(q1*x1 + q2*x0, x3 - x2 + x4);
+    const double x0 = q0 + q3;
+    const double x1 = q1 + q2;
+    const double x2 = q0 - q3;
+    const double x3 = q1 - q2;
+    const double x4 = x2*x3;
+    const double x5 = x0*x2;
+    const double x6 = x1*x3;
+    const double x7 = 2.0*atan2(sqrt((x0*x0) + (x3*x3)), sqrt((x1*x1) + (x2*x2))) - 1.5707963267948966;
+    const int c0 = x7 <= -1.5707962267948967;
+    const int c1 = x7 >= 1.5707962267948967;
+    angles[0] = atan2(x0*x1 + x4, x5 - x6);
+    angles[1] = x7;
+    angles[2] = atan2(x0*x1 - x4, x5 + x6);
     if (c0) {
         const double g0_0 = atan2(q1 + q2, q0 - q3);
         const double g0_1 = 2.0*g0_0;
@@ -1370,9 +1395,9 @@ void symquat_quat_to_euler_xzy_n(size_t n, const double *restrict q, double *res
 
 /* quat_to_euler_yxz: The angles of the Y-X-Z turns about the turned axes (intrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 46.
+ * Total ops: 38.
  * Arrays: q[4] -> angles[3] per element.
- * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
+ * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
 static void quat_to_euler_yxz_kernel(const double *q, double *angles)
 {
@@ -1380,17 +1405,19 @@ static void quat_to_euler_yxz_kernel(const double *q, double *angles)
     const double q1 = q[1];
     const double q2 = q[2];
     const double q3 = q[3];
-    const double x0 = 2.0*q0;
-    const double x1 = 2.0*q1;
-    const double x2 = (q3*q3);
-    const double x3 = (q2*q2);
-    const double x4 = (q0*q0) - (q1*q1);
-    const double x5 = 2.0*atan2(sqrt(((q0 + q1)*(q0 + q1)) + ((q2 - q3)*(q2 - q3))), sqrt(((q0 - q1)*(q0 - q1)) + ((q2 + q3)*(q2 + q3)))) - 1.5707963267948966;
-    const int c0 = x5 <= -1.5707962267948967;
-    const int c1 = x5 >= 1.5707962267948967;
-    angles[0] = atan2(q2*x0 + q3*x1, x2 - x3 + x4);
-    angles[1] = x5;
-    angles[2] = atan2(q2*x1 + q3*x0, x3 - x2 + x4);
+    const double x0 = q0 + q1;
+    const double x1 = q2 + q3;
+    const double x2 = q0 - q1;
+    const double x3 = q2 - q3;
+    const double x4 = x2*x3;
+    const double x5 = x0*x2;
+    const double x6 = x1*x3;
+    const double x7 = 2.0*atan2(sqrt((x0*x0) + (x3*x3)), sqrt((x1*x1) + (x2*x2))) - 1.5707963267948966;
+    const int c0 = x7 <= -1.5707962267948967;
+    const int c1 = x7 >= 1.5707962267948967;
+    angles[0] = atan2(x0*x1 + x4, x5 - x6);
+    angles[1] = x7;
+    angles[2] = atan2(x0*x1 - x4, x5 + x6);
     if (c0) {
         const double g0_0 = atan2(q2 + q3, q0 - q1);
         const double g0_1 = 2.0*g0_0;
@@ -1418,9 +1445,9 @@ void symquat_quat_to_euler_yxz_n(size_t n, const double *restrict q, double *res
 
 /* quat_to_euler_yzx: The angles of the Y-Z-X turns about the turned axes (intrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 46.
+ * Total ops: 37.
  * Arrays: q[4] -> angles[3] per element.
- * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
+ * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
 static void quat_to_euler_yzx_kernel(const double *q, double *angles)
 {
@@ -1428,17 +1455,20 @@ static void quat_to_euler_yzx_kernel(const double *q, double *angles)
     const double q1 = q[1];
     const double q2 = q[2];
     const double q3 = q[3];
-    const double x0 = 2.0*q0;
-    const double x1 = 2.0*q3;
-    const double x2 = (q1*q1);
-    const double x3 = (q2*q2);
-    const double x4 = (q0*q0) - (q3*q3);
-    const double x5 = 2.0*atan2(sqrt(((q0 + q3)*(q0 + q3)) + ((q1 + q2)*(q1 + q2))), sqrt(((q0 - q3)*(q0 - q3)) + ((q1 - q2)*(q1 - q2)))) - 1.5707963267948966;
-    const int c0 = x5 <= -1.5707962267948967;
-    const int c1 = x5 >= 1.5707962267948967;
-    angles[0] = atan2(q2*x0 - q1*x1, x2 - x3 + x4);
-    angles[1] = x5;
-    angles[2] = atan2(q1*x0 - q2*x1, x3 - x2 + x4);
+    const double x0 = q1 + q2;
+    const double x1 = q0 - q3;
+    const double x2 = x0*x1;
+    const double x3 = q0 + q3;
+    const double x4 = q1 - q2;
+    const double x5 = x3*x4;
+    const double x6 = x1*x3;
+    const double x7 = x0*x4;
+    const double x8 = 2.0*atan2(sqrt((x0*x0) + (x3*x3)), sqrt((x1*x1) + (x4*x4))) - 1.5707963267948966;
+    const int c0 = x8 <= -1.5707962267948967;
+    const int c1 = x8 >= 1.5707962267948967;
+    angles[0] = atan2(x2 - x5, x6 + x7);
+    angles[1] = x8;
+    angles[2] = atan2(x2 + x5, x6 - x7);
     if (c0) {
         const double g0_0 = atan2(q2 - q1, q0 - q3);
         const double g0_1 = 2.0*g0_0;
@@ -1466,9 +1496,9 @@ void symquat_quat_to_euler_yzx_n(size_t n, const double *restrict q, double *res
 
 /* quat_to_euler_zxy: The angles of the Z-X-Y turns about the turned axes (intrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 46.
+ * Total ops: 37.
  * Arrays: q[4] -> angles[3] per element.
- * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
+ * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
 static void quat_to_euler_zxy_kernel(const double *q, double *angles)
 {
@@ -1476,17 +1506,20 @@ static void quat_to_euler_zxy_kernel(const double *q, double *angles)
     const double q1 = q[1];
     const double q2 = q[2];
     const double q3 = q[3];
-    const double x0 = 2.0*q0;
-    const double x1 = 2.0*q1;
-    const double x2 = (q2*q2);
-    const double x3 = (q3*q3);
-    const double x4 = (q0*q0) - (q1*q1);
-    const double x5 = 2.0*atan2(sqrt(((q0 + q1)*(q0 + q1)) + ((q2 + q3)*(q2 + q3))), sqrt(((q0 - q1)*(q0 - q1)) + ((q2 - q3)*(q2 - q3)))) - 1.5707963267948966;
-    const int c0 = x5 <= -1.5707962267948967;
-    const int c1 = x5 >= 1.5707962267948967;
-    angles[0] = atan2(q3*x0 - q2*x1, x2 - x3 + x4);
-    angles[1] = x5;
-    angles[2] = atan2(q2*x0 - q3*x1, x3 - x2 + x4);
+    const double x0 = q2 + q3;
+    const double x1 = q0 - q1;
+    const double x2 = x0*x1;
+    const double x3 = q0 + q1;
+    const double x4 = q2 - q3;
+    const double x5 = x3*x4;
+    const double x6 = x1*x3;
+    const double x7 = x0*x4;
+    const double x8 = 2.0*atan2(sqrt((x0*x0) + (x3*x3)), sqrt((x1*x1) + (x4*x4))) - 1.5707963267948966;
+    const int c0 = x8 <= -1.5707962267948967;
+    const int c1 = x8 >= 1.5707962267948967;
+    angles[0] = atan2(x2 - x5, x6 + x7);
+    angles[1] = x8;
+    angles[2] = atan2(x2 + x5, x6 - x7);
     if (c0) {
         const double g0_0 = atan2(q3 - q2, q0 - q1);
         const double g0_1 = 2.0*g0_0;
@@ -1514,9 +1547,9 @@ void symquat_quat_to_euler_zxy_n(size_t n, const double *restrict q, double *res
 
 /* quat_to_euler_zyx: The angles of the Z-Y-X turns about the turned axes (intrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 46.
+ * Total ops: 38.
  * Arrays: q[4] -> angles[3] per element.
- * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
+ * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
 static void quat_to_euler_zyx_kernel(const double *q, double *angles)
 {
@@ -1524,17 +1557,19 @@ static void quat_to_euler_zyx_kernel(const double *q, double *angles)
     const double q1 = q[1];
     const double q2 = q[2];
     const double q3 = q[3];
-    const double x0 = 2.0*q0;
-    const double x1 = 2.0*q2;
-    const double x2 = (q1*q1);
-    const double x3 = (q3*q3);
-    const double x4 = (q0*q0) - (q2*q2);
-    const double x5 = 2.0*atan2(sqrt(((q0 + q2)*(q0 + q2)) + ((q3 - q1)*(q3 - q1))), sqrt(((q0 - q2)*(q0 - q2)) + ((q1 + q3)*(q1 + q3)))) - 1.5707963267948966;
-    const int c0 = x5 <= -1.5707962267948967;
-    const int c1 = x5 >= 1.5707962267948967;
-    angles[0] = atan2(q1*x1 + q3*x0, x2 - x3 + x4);
-    angles[1] = x5;
-    angles[2] = atan2(q1*x0 + q3*x1, x3 - x2 + x4);
+    const double x0 = q0 + q2;
+    const double x1 = q1 + q3;
+    const double x2 = q0 - q2;
+    const double x3 = q3 - q1;
+    const double x4 = x2*x3;
+    const double x5 = x0*x2;
+    const double x6 = x1*x3;
+    const double x7 = 2.0*atan2(sqrt((x0*x0) + (x3*x3)), sqrt((x1*x1) + (x2*x2))) - 1.5707963267948966;
+    const int c0 = x7 <= -1.5707962267948967;
+    const int c1 = x7 >= 1.5707962267948967;
+    angles[0] = atan2(x0*x1 + x4, x5 - x6);
+    angles[1] = x7;
+    angles[2] = atan2(x0*x1 - x4, x5 + x6);
     if (c0) {
         const double g0_0 = atan2(q1 + q3, q0 - q2);
         const double g0_1 = 2.0*g0_0;
@@ -1564,7 +1599,7 @@ void symquat_quat_to_euler_zyx_n(size_t n, const double *restrict q, double *res
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
  * Total ops: 31.
  * Arrays: q[4] -> angles[3] per element.
- * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
+ * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
 static void quat_to_euler_xyx_kernel(const double *q, double *angles)
 {
@@ -1610,7 +1645,7 @@ void symquat_quat_to_euler_xyx_n(size_t n, const double *restrict q, double *res
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
  * Total ops: 32.
  * Arrays: q[4] -> angles[3] per element.
- * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
+ * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
 static void quat_to_euler_xzx_kernel(const double *q, double *angles)
 {
@@ -1656,7 +1691,7 @@ void symquat_quat_to_euler_xzx_n(size_t n, const double *restrict q, double *res
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
  * Total ops: 32.
  * Arrays: q[4] -> angles[3] per element.
- * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
+ * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
 static void quat_to_euler_yxy_kernel(const double *q, double *angles)
 {
@@ -1702,7 +1737,7 @@ void symquat_quat_to_euler_yxy_n(size_t n, const double *restrict q, double *res
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
  * Total ops: 31.
  * Arrays: q[4] -> angles[3] per element.
- * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
+ * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
 static void quat_to_euler_yzy_kernel(const double *q, double *angles)
 {
@@ -1748,7 +1783,7 @@ void symquat_quat_to_euler_yzy_n(size_t n, const double *restrict q, double *res
  * Catalog: eq34, zxz-explicit (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
  * Total ops: 31.
  * Arrays: q[4] -> angles[3] per element.
- * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
+ * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
 static void quat_to_euler_zxz_kernel(const double *q, double *angles)
 {
@@ -1794,7 +1829,7 @@ void symquat_quat_to_euler_zxz_n(size_t n, const double *restrict q, double *res
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
  * Total ops: 32.
  * Arrays: q[4] -> angles[3] per element.
- * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
+ * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
 static void quat_to_euler_zyz_kernel(const double *q, double *angles)
 {
@@ -1838,9 +1873,9 @@ void symquat_quat_to_euler_zyz_n(size_t n, const double *restrict q, double *res
 
 /* quat_to_euler_xyz_fixed: The angles of the X-Y-Z turns about the fixed axes (extrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 46.
+ * Total ops: 38.
  * Arrays: q[4] -> angles[3] per element.
- * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
+ * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
 static void quat_to_euler_xyz_fixed_kernel(const double *q, double *angles)
 {
@@ -1848,17 +1883,19 @@ static void quat_to_euler_xyz_fixed_kernel(const double *q, double *angles)
     const double q1 = q[1];
     const double q2 = q[2];
     const double q3 = q[3];
-    const double x0 = 2.0*q0;
-    const double x1 = 2.0*q2;
-    const double x2 = (q3*q3);
-    const double x3 = (q1*q1);
-    const double x4 = (q0*q0) - (q2*q2);
-    const double x5 = 2.0*atan2(sqrt(((q0 + q2)*(q0 + q2)) + ((q3 - q1)*(q3 - q1))), sqrt(((q0 - q2)*(q0 - q2)) + ((q1 + q3)*(q1 + q3)))) - 1.5707963267948966;
-    const int c0 = x5 <= -1.5707962267948967;
-    const int c1 = x5 >= 1.5707962267948967;
-    angles[0] = atan2(q1*x0 + q3*x1, x2 - x3 + x4);
-    angles[1] = x5;
-    angles[2] = atan2(q1*x1 + q3*x0, x3 - x2 + x4);
+    const double x0 = q0 + q2;
+    const double x1 = q1 + q3;
+    const double x2 = q0 - q2;
+    const double x3 = q3 - q1;
+    const double x4 = x2*x3;
+    const double x5 = x0*x2;
+    const double x6 = x1*x3;
+    const double x7 = 2.0*atan2(sqrt((x0*x0) + (x3*x3)), sqrt((x1*x1) + (x2*x2))) - 1.5707963267948966;
+    const int c0 = x7 <= -1.5707962267948967;
+    const int c1 = x7 >= 1.5707962267948967;
+    angles[0] = atan2(x0*x1 - x4, x5 + x6);
+    angles[1] = x7;
+    angles[2] = atan2(x0*x1 + x4, x5 - x6);
     if (c0) {
         const double g0_0 = atan2(q1 + q3, q0 - q2);
         const double g0_1 = 2.0*g0_0;
@@ -1886,9 +1923,9 @@ void symquat_quat_to_euler_xyz_fixed_n(size_t n, const double *restrict q, doubl
 
 /* quat_to_euler_xzy_fixed: The angles of the X-Z-Y turns about the fixed axes (extrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 46.
+ * Total ops: 37.
  * Arrays: q[4] -> angles[3] per element.
- * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
+ * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
 static void quat_to_euler_xzy_fixed_kernel(const double *q, double *angles)
 {
@@ -1896,17 +1933,20 @@ static void quat_to_euler_xzy_fixed_kernel(const double *q, double *angles)
     const double q1 = q[1];
     const double q2 = q[2];
     const double q3 = q[3];
-    const double x0 = 2.0*q0;
-    const double x1 = 2.0*q3;
-    const double x2 = (q2*q2);
-    const double x3 = (q1*q1);
-    const double x4 = (q0*q0) - (q3*q3);
-    const double x5 = 2.0*atan2(sqrt(((q0 + q3)*(q0 + q3)) + ((q1 + q2)*(q1 + q2))), sqrt(((q0 - q3)*(q0 - q3)) + ((q1 - q2)*(q1 - q2)))) - 1.5707963267948966;
-    const int c0 = x5 <= -1.5707962267948967;
-    const int c1 = x5 >= 1.5707962267948967;
-    angles[0] = atan2(q1*x0 - q2*x1, x2 - x3 + x4);
-    angles[1] = x5;
-    angles[2] = atan2(q2*x0 - q1*x1, x3 - x2 + x4);
+    const double x0 = q1 + q2;
+    const double x1 = q0 - q3;
+    const double x2 = x0*x1;
+    const double x3 = q0 + q3;
+    const double x4 = q1 - q2;
+    const double x5 = x3*x4;
+    const double x6 = x1*x3;
+    const double x7 = x0*x4;
+    const double x8 = 2.0*atan2(sqrt((x0*x0) + (x3*x3)), sqrt((x1*x1) + (x4*x4))) - 1.5707963267948966;
+    const int c0 = x8 <= -1.5707962267948967;
+    const int c1 = x8 >= 1.5707962267948967;
+    angles[0] = atan2(x2 + x5, x6 - x7);
+    angles[1] = x8;
+    angles[2] = atan2(x2 - x5, x6 + x7);
     if (c0) {
         const double g0_0 = atan2(q1 - q2, q0 - q3);
         const double g0_1 = 2.0*g0_0;
@@ -1934,9 +1974,9 @@ void symquat_quat_to_euler_xzy_fixed_n(size_t n, const double *restrict q, doubl
 
 /* quat_to_euler_yxz_fixed: The angles of the Y-X-Z turns about the fixed axes (extrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 46.
+ * Total ops: 37.
  * Arrays: q[4] -> angles[3] per element.
- * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
+ * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
 static void quat_to_euler_yxz_fixed_kernel(const double *q, double *angles)
 {
@@ -1944,17 +1984,20 @@ static void quat_to_euler_yxz_fixed_kernel(const double *q, double *angles)
     const double q1 = q[1];
     const double q2 = q[2];
     const double q3 = q[3];
-    const double x0 = 2.0*q0;
-    const double x1 = 2.0*q1;
-    const double x2 = (q3*q3);
-    const double x3 = (q2*q2);
-    const double x4 = (q0*q0) - (q1*q1);
-    const double x5 = 2.0*atan2(sqrt(((q0 + q1)*(q0 + q1)) + ((q2 + q3)*(q2 + q3))), sqrt(((q0 - q1)*(q0 - q1)) + ((q2 - q3)*(q2 - q3)))) - 1.5707963267948966;
-    const int c0 = x5 <= -1.5707962267948967;
-    const int c1 = x5 >= 1.5707962267948967;
-    angles[0] = atan2(q2*x0 - q3*x1, x2 - x3 + x4);
-    angles[1] = x5;
-    angles[2] = atan2(q3*x0 - q2*x1, x3 - x2 + x4);
+    const double x0 = q2 + q3;
+    const double x1 = q0 - q1;
+    const double x2 = x0*x1;
+    const double x3 = q0 + q1;
+    const double x4 = q2 - q3;
+    const double x5 = x3*x4;
+    const double x6 = x1*x3;
+    const double x7 = x0*x4;
+    const double x8 = 2.0*atan2(sqrt((x0*x0) + (x3*x3)), sqrt((x1*x1) + (x4*x4))) - 1.5707963267948966;
+    const int c0 = x8 <= -1.5707962267948967;
+    const int c1 = x8 >= 1.5707962267948967;
+    angles[0] = atan2(x2 + x5, x6 - x7);
+    angles[1] = x8;
+    angles[2] = atan2(x2 - x5, x6 + x7);
     if (c0) {
         const double g0_0 = atan2(q2 - q3, q0 - q1);
         const double g0_1 = 2.0*g0_0;
@@ -1982,9 +2025,9 @@ void symquat_quat_to_euler_yxz_fixed_n(size_t n, const double *restrict q, doubl
 
 /* quat_to_euler_yzx_fixed: The angles of the Y-Z-X turns about the fixed axes (extrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 46.
+ * Total ops: 38.
  * Arrays: q[4] -> angles[3] per element.
- * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
+ * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
 static void quat_to_euler_yzx_fixed_kernel(const double *q, double *angles)
 {
@@ -1992,17 +2035,19 @@ static void quat_to_euler_yzx_fixed_kernel(const double *q, double *angles)
     const double q1 = q[1];
     const double q2 = q[2];
     const double q3 = q[3];
-    const double x0 = 2.0*q0;
-    const double x1 = 2.0*q3;
-    const double x2 = (q1*q1);
-    const double x3 = (q2*q2);
-    const double x4 = (q0*q0) - (q3*q3);
-    const double x5 = 2.0*atan2(sqrt(((q0 + q3)*(q0 + q3)) + ((q1 - q2)*(q1 - q2))), sqrt(((q0 - q3)*(q0 - q3)) + ((q1 + q2)*(q1 + q2)))) - 1.5707963267948966;
-    const int c0 = x5 <= -1.5707962267948967;
-    const int c1 = x5 >= 1.5707962267948967;
-    angles[0] = atan2(q1*x1 + q2*x0, x2 - x3 + x4);
-    angles[1] = x5;
-    angles[2] = atan2(q1*x0 + q2*x1, x3 - x2 + x4);
+    const double x0 = q0 + q3;
+    const double x1 = q1 + q2;
+    const double x2 = q0 - q3;
+    const double x3 = q1 - q2;
+    const double x4 = x2*x3;
+    const double x5 = x0*x2;
+    const double x6 = x1*x3;
+    const double x7 = 2.0*atan2(sqrt((x0*x0) + (x3*x3)), sqrt((x1*x1) + (x2*x2))) - 1.5707963267948966;
+    const int c0 = x7 <= -1.5707962267948967;
+    const int c1 = x7 >= 1.5707962267948967;
+    angles[0] = atan2(x0*x1 - x4, x5 + x6);
+    angles[1] = x7;
+    angles[2] = atan2(x0*x1 + x4, x5 - x6);
     if (c0) {
         const double g0_0 = atan2(q1 + q2, q0 - q3);
         const double g0_1 = 2.0*g0_0;
@@ -2030,9 +2075,9 @@ void symquat_quat_to_euler_yzx_fixed_n(size_t n, const double *restrict q, doubl
 
 /* quat_to_euler_zxy_fixed: The angles of the Z-X-Y turns about the fixed axes (extrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 46.
+ * Total ops: 38.
  * Arrays: q[4] -> angles[3] per element.
- * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
+ * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
 static void quat_to_euler_zxy_fixed_kernel(const double *q, double *angles)
 {
@@ -2040,17 +2085,19 @@ static void quat_to_euler_zxy_fixed_kernel(const double *q, double *angles)
     const double q1 = q[1];
     const double q2 = q[2];
     const double q3 = q[3];
-    const double x0 = 2.0*q0;
-    const double x1 = 2.0*q1;
-    const double x2 = (q2*q2);
-    const double x3 = (q3*q3);
-    const double x4 = (q0*q0) - (q1*q1);
-    const double x5 = 2.0*atan2(sqrt(((q0 + q1)*(q0 + q1)) + ((q2 - q3)*(q2 - q3))), sqrt(((q0 - q1)*(q0 - q1)) + ((q2 + q3)*(q2 + q3)))) - 1.5707963267948966;
-    const int c0 = x5 <= -1.5707962267948967;
-    const int c1 = x5 >= 1.5707962267948967;
-    angles[0] = atan2(q2*x1 + q3*x0, x2 - x3 + x4);
-    angles[1] = x5;
-    angles[2] = atan2(q2*x0 + q3*x1, x3 - x2 + x4);
+    const double x0 = q0 + q1;
+    const double x1 = q2 + q3;
+    const double x2 = q0 - q1;
+    const double x3 = q2 - q3;
+    const double x4 = x2*x3;
+    const double x5 = x0*x2;
+    const double x6 = x1*x3;
+    const double x7 = 2.0*atan2(sqrt((x0*x0) + (x3*x3)), sqrt((x1*x1) + (x2*x2))) - 1.5707963267948966;
+    const int c0 = x7 <= -1.5707962267948967;
+    const int c1 = x7 >= 1.5707962267948967;
+    angles[0] = atan2(x0*x1 - x4, x5 + x6);
+    angles[1] = x7;
+    angles[2] = atan2(x0*x1 + x4, x5 - x6);
     if (c0) {
         const double g0_0 = atan2(q2 + q3, q0 - q1);
         const double g0_1 = 2.0*g0_0;
@@ -2078,9 +2125,9 @@ void symquat_quat_to_euler_zxy_fixed_n(size_t n, const double *restrict q, doubl
 
 /* quat_to_euler_zyx_fixed: The angles of the Z-Y-X turns about the fixed axes (extrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 46.
+ * Total ops: 37.
  * Arrays: q[4] -> angles[3] per element.
- * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
+ * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
 static void quat_to_euler_zyx_fixed_kernel(const double *q, double *angles)
 {
@@ -2088,17 +2135,20 @@ static void quat_to_euler_zyx_fixed_kernel(const double *q, double *angles)
     const double q1 = q[1];
     const double q2 = q[2];
     const double q3 = q[3];
-    const double x0 = 2.0*q0;
-    const double x1 = 2.0*q2;
-    const double x2 = (q1*q1);
-    const double x3 = (q3*q3);
-    const double x4 = (q0*q0) - (q2*q2);
-    const double x5 = 2.0*atan2(sqrt(((q0 + q2)*(q0 + q2)) + ((q1 + q3)*(q1 + q3))), sqrt(((q0 - q2)*(q0 - q2)) + ((q3 - q1)*(q3 - q1)))) - 1.5707963267948966;
-    const int c0 = x5 <= -1.5707962267948967;
-    const int c1 = x5 >= 1.5707962267948967;
-    angles[0] = atan2(q3*x0 - q1*x1, x2 - x3 + x4);
-    angles[1] = x5;
-    angles[2] = atan2(q1*x0 - q3*x1, x3 - x2 + x4);
+    const double x0 = q1 + q3;
+    const double x1 = q0 - q2;
+    const double x2 = x0*x1;
+    const double x3 = q0 + q2;
+    const double x4 = q3 - q1;
+    const double x5 = x3*x4;
+    const double x6 = x1*x3;
+    const double x7 = x0*x4;
+    const double x8 = 2.0*atan2(sqrt((x0*x0) + (x3*x3)), sqrt((x1*x1) + (x4*x4))) - 1.5707963267948966;
+    const int c0 = x8 <= -1.5707962267948967;
+    const int c1 = x8 >= 1.5707962267948967;
+    angles[0] = atan2(x2 + x5, x6 - x7);
+    angles[1] = x8;
+    angles[2] = atan2(x2 - x5, x6 + x7);
     if (c0) {
         const double g0_0 = atan2(q3 - q1, q0 - q2);
         const double g0_1 = 2.0*g0_0;
@@ -2128,7 +2178,7 @@ void symquat_quat_to_euler_zyx_fixed_n(size_t n, const double *restrict q, doubl
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
  * Total ops: 32.
  * Arrays: q[4] -> angles[3] per element.
- * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
+ * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
 static void quat_to_euler_xyx_fixed_kernel(const double *q, double *angles)
 {
@@ -2174,7 +2224,7 @@ void symquat_quat_to_euler_xyx_fixed_n(size_t n, const double *restrict q, doubl
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
  * Total ops: 31.
  * Arrays: q[4] -> angles[3] per element.
- * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
+ * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
 static void quat_to_euler_xzx_fixed_kernel(const double *q, double *angles)
 {
@@ -2220,7 +2270,7 @@ void symquat_quat_to_euler_xzx_fixed_n(size_t n, const double *restrict q, doubl
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
  * Total ops: 31.
  * Arrays: q[4] -> angles[3] per element.
- * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
+ * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
 static void quat_to_euler_yxy_fixed_kernel(const double *q, double *angles)
 {
@@ -2266,7 +2316,7 @@ void symquat_quat_to_euler_yxy_fixed_n(size_t n, const double *restrict q, doubl
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
  * Total ops: 32.
  * Arrays: q[4] -> angles[3] per element.
- * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
+ * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
 static void quat_to_euler_yzy_fixed_kernel(const double *q, double *angles)
 {
@@ -2312,7 +2362,7 @@ void symquat_quat_to_euler_yzy_fixed_n(size_t n, const double *restrict q, doubl
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
  * Total ops: 32.
  * Arrays: q[4] -> angles[3] per element.
- * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
+ * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
 static void quat_to_euler_zxz_fixed_kernel(const double *q, double *angles)
 {
@@ -2358,7 +2408,7 @@ void symquat_quat_to_euler_zxz_fixed_n(size_t n, const double *restrict q, doubl
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
  * Total ops: 31.
  * Arrays: q[4] -> angles[3] per element.
- * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
+ * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
 static void quat_to_euler_zyz_fixed_kernel(const double *q, double *angles)
 {

@@ -61,19 +61,19 @@ void symquat_quat_inv(const double *q, double *out);
 void symquat_quat_inv_n(size_t n, const double *q, double *out);
 
 /* quat_rotate: The rotated vector v' = vec(q∘v∘q̄) of a unit quaternion q (active view).
- * Catalog: eq18, eq10 (notebook 02_rotation); source: derive("eq18").result, vector part, r0 = 0.
- * Total ops: 30.
+ * Catalog: eq18, rotation-coordinates (notebook 02_rotation); source: derive("rotation-coordinates").result: the coefficients of x, y, z, times v: A_h v, proved equal to vec(Λ∘R∘Λ̄) of eq18.
+ * Total ops: 41.
  * Arrays: q[4], v[3] -> out[3] per element.
- * printed as v' = v + q0 t + q×t, t = 2 q×v (q the vector part), proved equal to vec(q∘v∘q̄) for |q| = 1; for |q| ≠ 1 the result is not |q| v'.
+ * printed as v' = A_h v with the homogeneous matrix A_h of quat_to_matrix (diagonal q0² + qi² − qj² − qk²): exactly vec(q∘v∘q̄), so for |q| ≠ 1 the result is |q|² times the rotated vector (q0² + q1² + q2² + q3² = |q|²).
  */
 void symquat_quat_rotate(const double *q, const double *v, double *out);
 void symquat_quat_rotate_n(size_t n, const double *q, const double *v, double *out);
 
 /* quat_to_matrix: The rotation matrix A of v ↦ q∘v∘q̄ (v' = A v) for a unit quaternion q.
- * Catalog: quat-to-matrix (notebook 03_matrices); source: derive("quat-to-matrix").result.
- * Total ops: 24.
+ * Catalog: rotation-coordinates, quat-to-matrix (notebook 03_matrices); source: derive("rotation-coordinates").result: the coefficients of x, y, z.
+ * Total ops: 26.
  * Arrays: q[4] -> out[9] per element.
- * diagonal 1 − 2(q_j² + q_k²): the lecture's 2(q0² + q_i²) − 1 with |q| = 1.
+ * the homogeneous form: diagonal q0² + qi² − qj² − qk², off-diagonal 2(qi qj ± q0 qk); equal to the lecture's 2(q0² + qi²) − 1 for |q| = 1, and |q|² A(q/|q|) otherwise.
  */
 void symquat_quat_to_matrix(const double *q, double *out);
 void symquat_quat_to_matrix_n(size_t n, const double *q, double *out);
@@ -97,10 +97,10 @@ void symquat_axis_angle_to_quat(const double *axis, const double *angle, double 
 void symquat_axis_angle_to_quat_n(size_t n, const double *axis, const double *angle, double *out);
 
 /* quat_to_axis_angle: The unit axis e and the angle φ ∈ [0, π] with q ∝ ±(cos(φ/2) + e sin(φ/2)).
- * Catalog: trig-form, eq28 (notebook 02_rotation); source: inverse of the trig form: φ/2 = atan2(|q|, |q0|), e = sign(q0) q/|q| (vector part q).
- * Total ops: 18.
+ * Catalog: trig-form, eq28 (notebook 02_rotation); source: inverse of the trig form: φ/2 = atan2(|q|, |q0|), e = sign(q0) q/|q| (vector part q), with q scaled by 1/max|qk| before squaring.
+ * Total ops: 28.
  * Arrays: q[4] -> axis[3], angle[1] per element.
- * no arccos: accurate at tiny angles; any |q| > 0 (only the direction matters); for a zero vector part (no turn) the axis is (1, 0, 0) and the angle 0.
+ * no arccos: accurate at tiny angles; any |q| > 0 (only the direction matters); the vector part is scaled by 1/max|qk| first, so no square underflows or overflows; for a zero vector part (no turn) the axis is (1, 0, 0) and the angle 0.
  */
 void symquat_quat_to_axis_angle(const double *q, double *axis, double *angle);
 void symquat_quat_to_axis_angle_n(size_t n, const double *q, double *axis, double *angle);
@@ -299,54 +299,54 @@ void symquat_euler_zyz_fixed_to_quat_n(size_t n, const double *angles, double *o
 
 /* quat_to_euler_xyz: The angles of the X-Y-Z turns about the turned axes (intrinsic) that give the rotation of q.
  * Catalog: eq34, xyz-explicit (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 46.
+ * Total ops: 37.
  * Arrays: q[4] -> angles[3] per element.
- * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
+ * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
 void symquat_quat_to_euler_xyz(const double *q, double *angles);
 void symquat_quat_to_euler_xyz_n(size_t n, const double *q, double *angles);
 
 /* quat_to_euler_xzy: The angles of the X-Z-Y turns about the turned axes (intrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 46.
+ * Total ops: 38.
  * Arrays: q[4] -> angles[3] per element.
- * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
+ * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
 void symquat_quat_to_euler_xzy(const double *q, double *angles);
 void symquat_quat_to_euler_xzy_n(size_t n, const double *q, double *angles);
 
 /* quat_to_euler_yxz: The angles of the Y-X-Z turns about the turned axes (intrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 46.
+ * Total ops: 38.
  * Arrays: q[4] -> angles[3] per element.
- * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
+ * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
 void symquat_quat_to_euler_yxz(const double *q, double *angles);
 void symquat_quat_to_euler_yxz_n(size_t n, const double *q, double *angles);
 
 /* quat_to_euler_yzx: The angles of the Y-Z-X turns about the turned axes (intrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 46.
+ * Total ops: 37.
  * Arrays: q[4] -> angles[3] per element.
- * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
+ * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
 void symquat_quat_to_euler_yzx(const double *q, double *angles);
 void symquat_quat_to_euler_yzx_n(size_t n, const double *q, double *angles);
 
 /* quat_to_euler_zxy: The angles of the Z-X-Y turns about the turned axes (intrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 46.
+ * Total ops: 37.
  * Arrays: q[4] -> angles[3] per element.
- * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
+ * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
 void symquat_quat_to_euler_zxy(const double *q, double *angles);
 void symquat_quat_to_euler_zxy_n(size_t n, const double *q, double *angles);
 
 /* quat_to_euler_zyx: The angles of the Z-Y-X turns about the turned axes (intrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 46.
+ * Total ops: 38.
  * Arrays: q[4] -> angles[3] per element.
- * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
+ * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
 void symquat_quat_to_euler_zyx(const double *q, double *angles);
 void symquat_quat_to_euler_zyx_n(size_t n, const double *q, double *angles);
@@ -355,7 +355,7 @@ void symquat_quat_to_euler_zyx_n(size_t n, const double *q, double *angles);
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
  * Total ops: 31.
  * Arrays: q[4] -> angles[3] per element.
- * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
+ * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
 void symquat_quat_to_euler_xyx(const double *q, double *angles);
 void symquat_quat_to_euler_xyx_n(size_t n, const double *q, double *angles);
@@ -364,7 +364,7 @@ void symquat_quat_to_euler_xyx_n(size_t n, const double *q, double *angles);
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
  * Total ops: 32.
  * Arrays: q[4] -> angles[3] per element.
- * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
+ * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
 void symquat_quat_to_euler_xzx(const double *q, double *angles);
 void symquat_quat_to_euler_xzx_n(size_t n, const double *q, double *angles);
@@ -373,7 +373,7 @@ void symquat_quat_to_euler_xzx_n(size_t n, const double *q, double *angles);
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
  * Total ops: 32.
  * Arrays: q[4] -> angles[3] per element.
- * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
+ * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
 void symquat_quat_to_euler_yxy(const double *q, double *angles);
 void symquat_quat_to_euler_yxy_n(size_t n, const double *q, double *angles);
@@ -382,7 +382,7 @@ void symquat_quat_to_euler_yxy_n(size_t n, const double *q, double *angles);
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
  * Total ops: 31.
  * Arrays: q[4] -> angles[3] per element.
- * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
+ * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
 void symquat_quat_to_euler_yzy(const double *q, double *angles);
 void symquat_quat_to_euler_yzy_n(size_t n, const double *q, double *angles);
@@ -391,7 +391,7 @@ void symquat_quat_to_euler_yzy_n(size_t n, const double *q, double *angles);
  * Catalog: eq34, zxz-explicit (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
  * Total ops: 31.
  * Arrays: q[4] -> angles[3] per element.
- * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
+ * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
 void symquat_quat_to_euler_zxz(const double *q, double *angles);
 void symquat_quat_to_euler_zxz_n(size_t n, const double *q, double *angles);
@@ -400,61 +400,61 @@ void symquat_quat_to_euler_zxz_n(size_t n, const double *q, double *angles);
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
  * Total ops: 32.
  * Arrays: q[4] -> angles[3] per element.
- * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
+ * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
 void symquat_quat_to_euler_zyz(const double *q, double *angles);
 void symquat_quat_to_euler_zyz_n(size_t n, const double *q, double *angles);
 
 /* quat_to_euler_xyz_fixed: The angles of the X-Y-Z turns about the fixed axes (extrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 46.
+ * Total ops: 38.
  * Arrays: q[4] -> angles[3] per element.
- * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
+ * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
 void symquat_quat_to_euler_xyz_fixed(const double *q, double *angles);
 void symquat_quat_to_euler_xyz_fixed_n(size_t n, const double *q, double *angles);
 
 /* quat_to_euler_xzy_fixed: The angles of the X-Z-Y turns about the fixed axes (extrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 46.
+ * Total ops: 37.
  * Arrays: q[4] -> angles[3] per element.
- * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
+ * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
 void symquat_quat_to_euler_xzy_fixed(const double *q, double *angles);
 void symquat_quat_to_euler_xzy_fixed_n(size_t n, const double *q, double *angles);
 
 /* quat_to_euler_yxz_fixed: The angles of the Y-X-Z turns about the fixed axes (extrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 46.
+ * Total ops: 37.
  * Arrays: q[4] -> angles[3] per element.
- * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
+ * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
 void symquat_quat_to_euler_yxz_fixed(const double *q, double *angles);
 void symquat_quat_to_euler_yxz_fixed_n(size_t n, const double *q, double *angles);
 
 /* quat_to_euler_yzx_fixed: The angles of the Y-Z-X turns about the fixed axes (extrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 46.
+ * Total ops: 38.
  * Arrays: q[4] -> angles[3] per element.
- * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
+ * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
 void symquat_quat_to_euler_yzx_fixed(const double *q, double *angles);
 void symquat_quat_to_euler_yzx_fixed_n(size_t n, const double *q, double *angles);
 
 /* quat_to_euler_zxy_fixed: The angles of the Z-X-Y turns about the fixed axes (extrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 46.
+ * Total ops: 38.
  * Arrays: q[4] -> angles[3] per element.
- * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
+ * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
 void symquat_quat_to_euler_zxy_fixed(const double *q, double *angles);
 void symquat_quat_to_euler_zxy_fixed_n(size_t n, const double *q, double *angles);
 
 /* quat_to_euler_zyx_fixed: The angles of the Z-Y-X turns about the fixed axes (extrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 46.
+ * Total ops: 37.
  * Arrays: q[4] -> angles[3] per element.
- * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
+ * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
 void symquat_quat_to_euler_zyx_fixed(const double *q, double *angles);
 void symquat_quat_to_euler_zyx_fixed_n(size_t n, const double *q, double *angles);
@@ -463,7 +463,7 @@ void symquat_quat_to_euler_zyx_fixed_n(size_t n, const double *q, double *angles
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
  * Total ops: 32.
  * Arrays: q[4] -> angles[3] per element.
- * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
+ * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
 void symquat_quat_to_euler_xyx_fixed(const double *q, double *angles);
 void symquat_quat_to_euler_xyx_fixed_n(size_t n, const double *q, double *angles);
@@ -472,7 +472,7 @@ void symquat_quat_to_euler_xyx_fixed_n(size_t n, const double *q, double *angles
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
  * Total ops: 31.
  * Arrays: q[4] -> angles[3] per element.
- * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
+ * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
 void symquat_quat_to_euler_xzx_fixed(const double *q, double *angles);
 void symquat_quat_to_euler_xzx_fixed_n(size_t n, const double *q, double *angles);
@@ -481,7 +481,7 @@ void symquat_quat_to_euler_xzx_fixed_n(size_t n, const double *q, double *angles
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
  * Total ops: 31.
  * Arrays: q[4] -> angles[3] per element.
- * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
+ * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
 void symquat_quat_to_euler_yxy_fixed(const double *q, double *angles);
 void symquat_quat_to_euler_yxy_fixed_n(size_t n, const double *q, double *angles);
@@ -490,7 +490,7 @@ void symquat_quat_to_euler_yxy_fixed_n(size_t n, const double *q, double *angles
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
  * Total ops: 32.
  * Arrays: q[4] -> angles[3] per element.
- * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
+ * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
 void symquat_quat_to_euler_yzy_fixed(const double *q, double *angles);
 void symquat_quat_to_euler_yzy_fixed_n(size_t n, const double *q, double *angles);
@@ -499,7 +499,7 @@ void symquat_quat_to_euler_yzy_fixed_n(size_t n, const double *q, double *angles
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
  * Total ops: 32.
  * Arrays: q[4] -> angles[3] per element.
- * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
+ * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
 void symquat_quat_to_euler_zxz_fixed(const double *q, double *angles);
 void symquat_quat_to_euler_zxz_fixed_n(size_t n, const double *q, double *angles);
@@ -508,7 +508,7 @@ void symquat_quat_to_euler_zxz_fixed_n(size_t n, const double *q, double *angles
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
  * Total ops: 31.
  * Arrays: q[4] -> angles[3] per element.
- * any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
+ * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
 void symquat_quat_to_euler_zyz_fixed(const double *q, double *angles);
 void symquat_quat_to_euler_zyz_fixed_n(size_t n, const double *q, double *angles);

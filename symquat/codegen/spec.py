@@ -3,9 +3,9 @@ r"""Which derived result becomes which generated function, with its catalog ID.
 Every function is built here from the symbolic results of the catalog
 (``symquat.derivations.derive(id).result``) or of the library modules built on them
 (:mod:`symquat.euler`, :mod:`symquat.matrix_form`) — never from a hand-typed closed form.
-Where a faster form is printed instead of the catalog's result (the unit-norm diagonal of the
-matrix, the cross-product form of the rotation, the branches of matrix → quaternion), the form
-is *computed* here with the algebra and :func:`prove` checks it equal to the catalog's result
+Where a faster or more accurate form is printed instead of the catalog's result (the named
+sums of the homogeneous matrix, the branches of matrix → quaternion, the factored outer Euler
+angles, the scaled axis), the form is *computed* here with the algebra and :func:`prove` checks it equal to the catalog's result
 (with :mod:`symquat.checks`) before anything is printed; a form that fails raises.
 
 Each :class:`Function` names its arguments (with the code symbols of their components, in the
@@ -35,6 +35,7 @@ __all__ = [
     "functions",
     "prove",
     "copysign",
+    "fmax",
     "SEQUENCES",
     "SHAPES",
 ]
@@ -62,6 +63,22 @@ class copysign(sympy.Function):
         x, y = (a.evalf(prec) for a in self.args)
         if x.is_number and y.is_number:
             return abs(x) if y >= 0 else -abs(x)
+        return None
+
+
+class fmax(sympy.Function):
+    """The larger of x and y (C99 ``fmax``, ``numpy.fmax``), for the generated code only.
+
+    Two arguments, so that the operation count is one per call (SymPy's ``Max`` flattens
+    ``Max(Max(a, b), c)`` into one call of three arguments).
+    """
+
+    nargs = 2
+
+    def _eval_evalf(self, prec):
+        x, y = (a.evalf(prec) for a in self.args)
+        if x.is_number and y.is_number:
+            return max(x, y)
         return None
 
 
@@ -246,7 +263,6 @@ def _algebra_functions():
 
 
 def _rotation_functions():
-    from symquat.algebra import Quaternion
     from symquat.derivations import unit_norm
 
     S = _lecture_symbols()
@@ -256,50 +272,90 @@ def _rotation_functions():
     on_q = dict(zip(L, qa.symbols))
     out = []
 
-    # --- rotate: R' = Λ∘R∘Λ̄ (eq18), printed in the cross-product form ------------------------
-    comps = _components(_derived("eq18").result)
+    # --- the matrix of the rotation, homogeneous (rotation-coordinates) ---------------------
+    # The catalog's rotation-coordinates are R' = vec(Λ∘R∘Λ̄) as quadratic forms in Λ, linear
+    # in R, with no assumption on |Λ|: their coefficients are the homogeneous matrix
+    # A_h = |Λ| A(Λ/|Λ|) (diagonal λ0² + λi² − λj² − λk²).  It is printed as it is: the unit-norm
+    # reduction 1 − 2(λj² + λk²) saves operations but passes |Λ|² − 1 of an input normalised in
+    # floating point on doubled (4.9 ulp against the rotation of q/|q|, 2.1 for A_h).
     r0, x, y, z = S.r0, S.x, S.y, S.z
-    reference = [sympy.expand(c).subs(r0, 0) for c in comps[1:]]
-    src = 'derive("eq18").result, vector part, r0 = 0'
-    # The faster form, computed with the algebra: with t = vec((0 + 2λ)∘(0 + r)) = 2 λ×r (eq10),
-    # r' = r + λ0 t + vec((0 + λ)∘(0 + t)).  `T` stands for 2λ (a pre-assignment of the code).
-    T = _syms("t", 3)
-    lam = Quaternion(0, *L[1:])
-    r = Quaternion(0, x, y, z)
-    t = (Quaternion(0, *T) * r).vector
-    rprime = Matrix([x, y, z]) + L[0] * t + (lam * Quaternion(0, *t)).vector
-    two_lam = {T[k]: 2 * L[k + 1] for k in range(3)}
-    prove([sympy.expand(c.xreplace(two_lam)) for c in rprime], reference, [unit],
-          what="cross-product form of Λ∘R∘Λ̄ (|Λ| = 1)")
+    X = (x, y, z)
+    RC = _derived("rotation-coordinates").result
+    Ah = Matrix(3, 3, lambda i, j: sympy.expand(RC[i]).coeff(X[j]))
+    prove([sympy.expand(sum(Ah[i, j] * X[j] for j in range(3))) for i in range(3)], list(RC),
+          what="rotation-coordinates = A_h (x, y, z)")
+    comps = _components(_derived("eq18").result)
+    prove(list(RC), [sympy.expand(c).subs(r0, 0) for c in comps[1:]],
+          what="rotation-coordinates = vec(Λ∘R∘Λ̄) (eq18, r0 = 0)")
+    A = _derived("quat-to-matrix").result.applyfunc(sympy.expand)
+    prove(list(Ah), list(A), [unit], what="A_h = quat-to-matrix for |Λ| = 1")
+    # code: t = 2λ (every off-diagonal 2λiλj is λi t_j), the squares P_k = λk², and the sums
+    # and differences of squares that the three diagonal entries share (P0 ∓ P3, P1 ∓ P2)
+    T, P = _syms("t", 3), _syms("P", 4)
+    D = _syms("D", 4)
+    pairs = (P[0] - P[3], P[1] - P[2], P[0] + P[3], P[1] + P[2])
+    on_P = {L[k] ** 2: P[k] for k in range(4)}
+    coeffs = sympy.symbols("k0:4")
+
+    def diagonal(entry):
+        # entry (in the squares P) as the combination of the shared sums D it equals
+        target = sympy.expand(entry).xreplace(on_P)
+        eqs = sympy.Poly(sum(k * d for k, d in zip(coeffs, pairs)) - target, *P).coeffs()
+        (sol,) = sympy.linsolve(eqs, coeffs)
+        return sum(k * d for k, d in zip(sol, D))
+
+    entries = [diagonal(Ah[i, j]) if i == j else _absorb_two(Ah[i, j], L, T)
+               for i in range(3) for j in range(3)]
+    back = {**{T[k]: 2 * L[k + 1] for k in range(3)}, **dict(zip(D, pairs)),
+            **{P[k]: L[k] ** 2 for k in range(4)}}
+    prove([sympy.expand(e.xreplace(back).xreplace(back)) for e in entries], list(Ah),
+          what="A_h with t = 2λ, λk² and their shared sums named")
+    pre = (tuple((T[k], 2 * qa.symbols[k + 1]) for k in range(3))
+           + tuple((P[k], qa.symbols[k] ** 2) for k in range(4))
+           + tuple((d, v.xreplace(dict(zip(P, P)))) for d, v in zip(D, pairs)))
+    entries_q = [e.xreplace(on_q) for e in entries]
+    # the six products q_i t_j of the off-diagonal entries, each shared by two entries, named
+    # once (so that v' = A_h v costs the matrix plus 9 products and 6 additions)
+    products = sorted({-t if t.could_extract_minus_sign() else t
+                       for i, e in enumerate(entries_q) if i % 4 for t in sympy.Add.make_args(e)},
+                      key=sympy.default_sort_key)
+    Y = _syms("y", len(products))
+    named = dict(zip(products, Y))
+    entries_q = [sympy.Add(*(-named[-t] if -t in named else named.get(t, t) for t in sympy.Add.make_args(e)))
+                 for e in entries_q]
+    pre += tuple(zip(Y, products))
+    src = 'derive("rotation-coordinates").result: the coefficients of x, y, z'
+    ids = ("rotation-coordinates", "quat-to-matrix")
+
+    # --- rotate: v' = A_h v (eq18 exactly, with no assumption on |Λ|) -------------------------
+    rprime = [sum(entries_q[3 * i + j] * va.symbols[j] for j in range(3)) for i in range(3)]
+    code_back = {**{y: sympy.expand(p.xreplace({T[k]: 2 * qa.symbols[k + 1] for k in range(3)}))
+                    for y, p in zip(Y, products)},
+                 **{T[k]: 2 * qa.symbols[k + 1] for k in range(3)},
+                 **dict(zip(D, [d.xreplace({P[k]: qa.symbols[k] ** 2 for k in range(4)}) for d in pairs])),
+                 **{P[k]: qa.symbols[k] ** 2 for k in range(4)}}
     code = {**on_q, x: va.symbols[0], y: va.symbols[1], z: va.symbols[2]}
+    prove([sympy.expand(c.xreplace(code_back)) for c in rprime], [c.xreplace(code) for c in RC],
+          what="A_h v = rotation-coordinates = vec(Λ∘R∘Λ̄)")
     out.append(Function(
         "quat_rotate", "The rotated vector v' = vec(q∘v∘q̄) of a unit quaternion q (active view).",
-        (qa, va), (Output("out", "vec", tuple(c.xreplace(code) for c in rprime)),),
-        ("eq18", "eq10"), "02_rotation", src,
-        notes=("printed as v' = v + q0 t + q×t, t = 2 q×v (q the vector part), proved equal to "
-               "vec(q∘v∘q̄) for |q| = 1; for |q| ≠ 1 the result is not |q| v'",),
-        pre=tuple((T[k], 2 * qa.symbols[k + 1]) for k in range(3)),
+        (qa, va), (Output("out", "vec", tuple(rprime)),),
+        ("eq18", "rotation-coordinates"), "02_rotation",
+        src + ", times v: A_h v, proved equal to vec(Λ∘R∘Λ̄) of eq18",
+        notes=("printed as v' = A_h v with the homogeneous matrix A_h of quat_to_matrix (diagonal "
+               "q0² + qi² − qj² − qk²): exactly vec(q∘v∘q̄), so for |q| ≠ 1 the result is |q|² "
+               "times the rotated vector (q0² + q1² + q2² + q3² = |q|²)",),
+        pre=pre,
     ))
 
-    # --- quaternion → matrix (quat-to-matrix), diagonal reduced by |Λ| = 1 --------------------
-    A = _derived("quat-to-matrix").result
-    src = 'derive("quat-to-matrix").result'
-    ids = ("quat-to-matrix",)
-    A = A.applyfunc(sympy.expand)
-    reduced = A.applyfunc(lambda a: sympy.expand(sympy.rem(a, unit.relation, L[0])))
-    prove(list(reduced), list(A), [unit], what="quat-to-matrix reduced by |Λ| = 1")
-    # every monomial carries an even coefficient: write 2 λi λj as λi (2 λj), 2λj computed once
-    T = _syms("t", 3)
-    scaled = reduced.applyfunc(lambda a: _absorb_two(a, L, T))
-    two_lam = {T[k]: 2 * L[k + 1] for k in range(3)}
-    prove([sympy.expand(a.xreplace(two_lam)) for a in scaled], list(A), [unit],
-          what="quat-to-matrix with 2λk computed once")
+    # --- quaternion → matrix: A_h ---------------------------------------------------------------
     out.append(Function(
         "quat_to_matrix", "The rotation matrix A of v ↦ q∘v∘q̄ (v' = A v) for a unit quaternion q.",
-        (qa,), (Output("out", "mat", tuple(a.xreplace(on_q) for a in scaled)),),
+        (qa,), (Output("out", "mat", tuple(entries_q)),),
         ids, "03_matrices", src,
-        notes=("diagonal 1 − 2(q_j² + q_k²): the lecture's 2(q0² + q_i²) − 1 with |q| = 1",),
-        pre=tuple((T[k], 2 * qa.symbols[k + 1]) for k in range(3)),
+        notes=("the homogeneous form: diagonal q0² + qi² − qj² − qk², off-diagonal 2(qi qj ± q0 qk); "
+               "equal to the lecture's 2(q0² + qi²) − 1 for |q| = 1, and |q|² A(q/|q|) otherwise",),
+        pre=pre,
     ))
     out.append(_matrix_to_quat(A, L, unit))
     out.extend(_axis_angle_functions())
@@ -402,22 +458,39 @@ def _axis_angle_functions():
 
     # inverse of the trig form: λ0 = cos(φ/2), |λ| = sin(φ/2); atan2 keeps full accuracy at
     # tiny angles where arccos(λ0) loses it.  q and −q give the same (axis, angle), angle ∈ [0, π].
+    # The vector part is scaled by s = max |λk| before it is squared, so that |λ| neither
+    # underflows (a turn by 1e-160 rad: λk² < 1e-308) nor overflows (|q| = 1e200): u = λ/s has
+    # max |uk| = 1, e = sign(λ0) u/|u| and |λ| = s |u|.
     qa = _quat_arg("q")
     q0, q1, q2, q3 = qa.symbols
-    n = sqrt(q1**2 + q2**2 + q3**2)
+    smax = fmax(fmax(sympy.Abs(q1), sympy.Abs(q2)), sympy.Abs(q3))
+    # s = max |λk| and u = λ/s are pre-assignments of the code: u is computed before squaring
+    s = Symbol("s", real=True)
+    u = _syms("u", 4)[1:]
+    S_ = Symbol("s", positive=True)  # s in the proof
+    n = sqrt(sum(c**2 for c in u))
     g = copysign(1, q0) / n
-    axis = tuple(sympy.Piecewise((c * g, n > 0), (default, True))
-                 for c, default in zip((q1, q2, q3), (1, 0, 0)))
-    angle = 2 * atan2(n, sympy.Abs(q0))
-    # check on the trig form: at q = Λ(e, φ) with 0 < φ < π the inverse gives back (e, φ)
+    # proof of the scaling: with u = λ/s (s > 0), (s |u|)² = λ1² + λ2² + λ3² (both sides ≥ 0)
+    # and e = sign(λ0) u/|u| = sign(λ0) λ/|λ|
+    n_S = sqrt(sum((c / S_) ** 2 for c in (q1, q2, q3)))
+    prove([sympy.expand((S_ * n_S) ** 2)], [q1**2 + q2**2 + q3**2], what="|λ| = s |λ/s|")
+    prove([sympy.expand((c / S_) ** 2 / n_S**2) for c in (q1, q2, q3)],
+          [sympy.expand(c**2 / (q1**2 + q2**2 + q3**2)) for c in (q1, q2, q3)],
+          what="(λk/s)/|λ/s| = λk/|λ|")
+    axis = tuple(sympy.Piecewise((c * g, s > 0), (default, True))
+                 for c, default in zip(u, (1, 0, 0)))
+    angle = sympy.Piecewise((2 * atan2(n * s, sympy.Abs(q0)), s > 0), (0, True))
     out.append(Function(
         "quat_to_axis_angle",
         "The unit axis e and the angle φ ∈ [0, π] with q ∝ ±(cos(φ/2) + e sin(φ/2)).",
         (qa,), (Output("axis", "vec", axis), Output("angle", "scalar", (angle,))),
         ("trig-form", "eq28"), "02_rotation",
-        "inverse of the trig form: φ/2 = atan2(|q|, |q0|), e = sign(q0) q/|q| (vector part q)",
+        "inverse of the trig form: φ/2 = atan2(|q|, |q0|), e = sign(q0) q/|q| (vector part q), "
+        "with q scaled by 1/max|qk| before squaring",
         notes=("no arccos: accurate at tiny angles; any |q| > 0 (only the direction matters); "
+               "the vector part is scaled by 1/max|qk| first, so no square underflows or overflows; "
                "for a zero vector part (no turn) the axis is (1, 0, 0) and the angle 0",),
+        pre=((s, smax),) + tuple((uk, c / s) for uk, c in zip(u, (q1, q2, q3))),
     ))
     return out
 
@@ -469,8 +542,13 @@ def _euler_inverse_functions():
     for case in ("upper", "lower"):
         for seq in SEQUENCES:
             s = seq if case == "upper" else seq.lower()
-            regular = [_radicands_as_squares(sympy.sympify(e), L).xreplace({pi: PI})
-                       for e in to_euler(L, s)]
+            regular = [_radicands_as_squares(sympy.sympify(e), L) for e in to_euler(L, s)]
+            # the outer angles: atan2 of quadratic forms, factored into products of the linear
+            # forms of the reduction to a symmetric sequence (well-conditioned near gimbal lock)
+            for k in (0, 2):
+                regular[k] = _factored_atan2(regular[k], L)
+                _prove_outer_angle(regular[k], L, s, k)
+            regular = [e.xreplace({pi: PI}) for e in regular]
             beta = regular[1]
             locks = (0, pi) if seq[0] == seq[2] else (-pi / 2, pi / 2)
             firsts = []
@@ -507,13 +585,111 @@ def _euler_inverse_functions():
                 (qa,), (Output("angles", "angles", tuple(e.xreplace(on_q) for e in angles)),),
                 ("eq34",) + (("zxz-explicit",) if s == "ZXZ" else ("xyz-explicit",) if s == "XYZ" else ()),
                 "04_angles", "symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler",
-                notes=(f"any |q| > 0 and q, −q alike; ranges: first and third angle in [−π, π], the middle "
+                notes=(f"q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of "
+                       f"components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle "
                        f"in {'[0, π]' if seq[0] == seq[2] else '[−π/2, π/2]'}; gimbal lock (the middle angle "
                        f"within {GIMBAL_TOL:g} of {'0 or π' if seq[0] == seq[2] else '±π/2'}): the third "
                        f"angle is 0, the first carries the whole turn (as symquat.euler.to_euler)",),
                 family="quat_to_euler", seq=s, guarded=True,
             ))
     return out
+
+
+def _linear_forms(L):
+    """Candidate coordinates: the components of Λ, (1 ± i_j)∘Λ and Λ∘(1 ± i_j), j = 1, 2, 3.
+
+    (1 + i_j)∘Λ ∝ Λ_j(π/2)∘Λ is the constant turn that reduces an asymmetric sequence to a
+    symmetric one (Bernardes & Viollet 2022; :func:`symquat.euler.to_euler`); Λ∘(1 ± i_j) the
+    same for the turned-axes order.
+    """
+    from symquat.algebra import Quaternion
+
+    candidates = [tuple(L)]
+    for j in (1, 2, 3):
+        for sign in (1, -1):
+            turn = Quaternion(1) + sign * Quaternion.basis(j)
+            candidates += [tuple(sympy.expand(c) for c in turn * L), tuple(sympy.expand(c) for c in L * turn)]
+    return candidates
+
+
+def _factored_atan2(expr, L):
+    """``atan2(P, Q)`` with P, Q quadratic forms in Λ → the same with P, Q written in the linear
+    forms w of :func:`_linear_forms` with the fewest terms, as products of the (unexpanded) w.
+
+    The library's outer angles of an asymmetric sequence come out expanded, e.g. X-Y-Z's
+    atan2(2λ0λ1 − 2λ2λ3, λ0² − λ1² − λ2² + λ3²): near gimbal lock both arguments are small
+    differences of O(1) products, and rounding the products costs up to κ = 1/cos β ulp.  In the
+    coordinates w = (1 + i_j)∘Λ of the reduction to a symmetric sequence the same arguments
+    are w0 w1 − w2 w3 and w0 w2 + w1 w3: every product is of one component of each of the
+    pairs (w0, w3) and (w1, w2), the polar pairs of θ±, so the rounding is relative to the
+    size of the result and the angle is accurate to a few ulp up to the lock.  w is computed
+    with one addition per component, exactly where two components nearly cancel (Sterbenz).
+    A common positive factor of P and Q (atan2 is homogeneous) is dropped.  Each rewrite is
+    proved by expansion.
+    """
+    if not isinstance(expr, sympy.atan2):
+        return expr
+    P, Q = (sympy.expand(a) for a in expr.args)
+    W = sympy.symbols("w0:4")
+    best = None
+    for w in _linear_forms(L):
+        M = Matrix([[c.coeff(l) for l in L] for c in w])
+        back = dict(zip(L, M.inv() * Matrix(W)))
+        Pw, Qw = (sympy.expand(X.xreplace(back)) for X in (P, Q))
+        n = len(sympy.Add.make_args(Pw)) + len(sympy.Add.make_args(Qw))
+        if best is None or n < best[0]:
+            best = (n, Pw, Qw, w)
+    _, Pw, Qw, w = best
+    # the common positive factor of the coefficients (atan2(cP, cQ) = atan2(P, Q), c > 0)
+    coeffs = [abs(t.as_coeff_Mul()[0]) for t in sympy.Add.make_args(Pw) + sympy.Add.make_args(Qw)]
+    c = min(coeffs)
+    if all((x / c).is_Integer for x in coeffs):
+        Pw, Qw = sympy.expand(Pw / c), sympy.expand(Qw / c)
+    else:
+        c = 1
+    on = dict(zip(W, w))
+    Pf, Qf = Pw.xreplace(on), Qw.xreplace(on)
+    prove([sympy.expand(c * Pf), sympy.expand(c * Qf)], [P, Q],
+          what="outer Euler angle: atan2 arguments as products of linear forms")
+    return sympy.atan2(Pf, Qf)
+
+
+def _prove_outer_angle(expr, L, seq, k):
+    """Prove that ``expr`` = atan2(P, Q) gives back angle k of ``from_euler(angles, seq)``.
+
+    With Λ = from_euler([a1, a2, a3], seq) (symbols): Q sin a_k − P cos a_k = 0 and
+    P sin a_k + Q cos a_k = c m(a2), c > 0 a constant, m(a2) = sin a2 (symmetric sequence,
+    a2 ∈ [0, π]) or cos a2 (asymmetric, a2 ∈ [−π/2, π/2]), both ≥ 0 on the middle angle's range
+    and 0 only at gimbal lock — so (Q, P) = c m(a2) (cos a_k, sin a_k) and atan2(P, Q) = a_k
+    off gimbal lock.  The procedure of the ``trig`` strategy of :mod:`symquat.checks` (half
+    angles, sin/cos → s, c reduced modulo s² + c² − 1), written out so that it runs in the fast
+    polynomial ring of the ``poly`` strategy: 48 of these proofs run at every generation.
+    """
+    from symquat.derivations import Assumption
+    from symquat.euler import from_euler
+
+    if not isinstance(expr, sympy.atan2):
+        raise AssertionError(f"{seq}: outer angle {k} is not an atan2: {expr}")
+    a = _syms("a", 3)
+    c_, s_ = _syms("c", 3), _syms("s", 3)
+    half = {**{sympy.cos(x / 2): c for x, c in zip(a, c_)}, **{sympy.sin(x / 2): v for x, v in zip(a, s_)}}
+    comps = [sympy.expand(sympy.expand_trig(x).xreplace(half)) for x in from_euler(list(a), seq)]
+    if any(x.has(sympy.sin, sympy.cos) for x in comps):
+        raise AssertionError(f"{seq}: from_euler not polynomial in the half-angle sines and cosines")
+    P, Q = (x.xreplace(dict(zip(L, comps))) for x in expr.args)
+    sin_k, cos_k = 2 * s_[k] * c_[k], c_[k] ** 2 - s_[k] ** 2
+    m = 2 * s_[1] * c_[1] if seq[0].lower() == seq[2].lower() else c_[1] ** 2 - s_[1] ** 2
+    K = P * sin_k + Q * cos_k
+    # c from one exact point on the circles (cos, sin) = (3/5, 4/5), (5/13, 12/13), (8/17, 15/17)
+    point = dict(zip(c_ + s_, [sympy.Rational(n, d) for n, d in
+                               ((3, 5), (5, 13), (8, 17), (4, 5), (12, 13), (15, 17))]))
+    c = sympy.nsimplify((K / m).xreplace(point))
+    if not c.is_positive:
+        raise AssertionError(f"{seq}: outer angle {k}: factor {c} is not positive")
+    circles = [Assumption(f"cos² + sin² = 1 (a{i + 1}/2)", "", s_[i] ** 2 + c_[i] ** 2 - 1, s_[i])
+               for i in range(3)]
+    prove([Q * sin_k - P * cos_k, K - c * m], [0, 0], circles, strategy="poly",
+          what=f"{seq}: atan2 of the outer angle {k} inverts from_euler")
 
 
 def _radicands_as_squares(expr, L):
@@ -524,13 +700,7 @@ def _radicands_as_squares(expr, L):
     cannot.  The linear forms are the components of Λ, (1 ± i_j)∘Λ and Λ∘(1 ± i_j) (the constant
     turn of the reduction to a symmetric sequence); each rewrite is proved by expansion.
     """
-    from symquat.algebra import Quaternion
-
-    candidates = [tuple(L)]
-    for j in (1, 2, 3):
-        for sign in (1, -1):
-            turn = Quaternion(1) + sign * Quaternion.basis(j)
-            candidates += [tuple(sympy.expand(c) for c in turn * L), tuple(sympy.expand(c) for c in L * turn)]
+    candidates = _linear_forms(L)
     replace = {}
     for root in sorted(expr.atoms(sympy.Pow), key=sympy.default_sort_key):
         if root.exp != Rational(1, 2):
