@@ -7,7 +7,7 @@ import warnings
 import numpy as np
 import pytest
 import sympy
-from hypothesis import given, settings
+from hypothesis import example, given, settings
 from hypothesis import strategies as st
 from scipy.spatial.transform import Rotation
 from sympy import cos, pi, sin
@@ -271,14 +271,18 @@ def test_to_euler_symbolic_gives_atan2_that_evaluate_to_the_numeric_angles(seq):
     ),
     st.sampled_from(ALL),
 )
+@example([0.0, 5e-8, 1.0, 1.0], "YXZ")  # 5e-8 from the lock of Y-X-Z: snapped by the convention
 def test_round_trip_property(components, seq):
+    """Round trip to 1e-9; inside the gimbal-lock band (a GimbalLockWarning) the convention moves
+    the middle angle onto its lock value, so the rotation comes back only to about gimbal_tol."""
     q = Quaternion(*components)
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore", GimbalLockWarning)
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always", GimbalLockWarning)
         angles = to_euler(q, seq)
+    locked = any(issubclass(w.category, GimbalLockWarning) for w in caught)
     back = as_array(from_euler(list(angles), seq))
     ref = np.array(components) / np.linalg.norm(components)
-    assert same_rotation(back, ref, tol=1e-9)
+    assert same_rotation(back, ref, tol=1e-6 if locked else 1e-9)
 
 
 def test_to_euler_nan_gives_nan_without_a_warning():
