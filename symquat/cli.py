@@ -70,7 +70,7 @@ def _verify(args) -> int:
                 if r.status == "erratum":
                     print(f"  printed:   {r.printed}\n  derived:   {r.derived}\n  corrected: {r.corrected}")
         summary = ", ".join(f"{counts[s]} {s}" for s in STATUSES)
-        print(f"\n{len(results)} formulas: {summary} ({total:.2f} s)")
+        print(f"\n{len(results)} formula{'' if len(results) == 1 else 's'}: {summary} ({total:.2f} s)")
     return 0 if counts["missing"] == 0 and counts["failed"] == 0 else 1
 
 
