@@ -82,7 +82,21 @@ def _print_add(printer, expr, order=None) -> str:
     return ("" if sign == "+" else sign) + " ".join(parts)
 
 
-class NumpyPrinter(NumPyPrinter):
+
+class _DoubleLiterals:
+    """Every number printed as a double literal (``0.5``, not ``1/2`` or ``S.Half``), alike in
+    both languages, so that the two print the same arithmetic."""
+
+    def _print_Rational(self, expr):
+        return literal(expr)
+
+    def _print_Half(self, expr):
+        return literal(expr)
+
+    def _print_Float(self, expr):
+        return literal(expr)
+
+class NumpyPrinter(_DoubleLiterals, NumPyPrinter):
     """NumPy code for expressions of arrays (``np`` module prefix)."""
 
     def doprint(self, expr, *args, **kwargs):
@@ -98,15 +112,6 @@ class NumpyPrinter(NumPyPrinter):
     def _module_format(self, fqn, register=True):
         name = super()._module_format(fqn, register)
         return "np." + name[len("numpy."):] if name.startswith("numpy.") else name
-
-    def _print_Rational(self, expr):
-        return literal(expr)
-
-    def _print_Half(self, expr):
-        return literal(expr)
-
-    def _print_Float(self, expr):
-        return literal(expr)
 
     def _print_copysign(self, expr):
         return "np.copysign({}, {})".format(*(self._print(a) for a in expr.args))
@@ -124,7 +129,7 @@ class NumpyPrinter(NumPyPrinter):
         return f"np.abs({self._print(expr.args[0])})"
 
 
-class CPrinter(C99CodePrinter):
+class CPrinter(_DoubleLiterals, C99CodePrinter):
     """C99 code for double expressions."""
 
     def _print_Add(self, expr, order=None):
@@ -132,15 +137,6 @@ class CPrinter(C99CodePrinter):
 
     def doprint(self, expr, *args, **kwargs):
         return _unparen(super().doprint(expr, *args, **kwargs))
-
-    def _print_Rational(self, expr):
-        return literal(expr)
-
-    def _print_Half(self, expr):
-        return literal(expr)
-
-    def _print_Float(self, expr):
-        return literal(expr)
 
     def _print_Integer(self, expr):
         return literal(expr) if expr != 0 else "0.0"
