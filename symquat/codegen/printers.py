@@ -82,7 +82,6 @@ def _print_add(printer, expr, order=None) -> str:
     return ("" if sign == "+" else sign) + " ".join(parts)
 
 
-
 class _DoubleLiterals:
     """Every number printed as a double literal (``0.5``, not ``1/2`` or ``S.Half``), alike in
     both languages, so that the two print the same arithmetic."""
@@ -95,6 +94,7 @@ class _DoubleLiterals:
 
     def _print_Float(self, expr):
         return literal(expr)
+
 
 class NumpyPrinter(_DoubleLiterals, NumPyPrinter):
     """NumPy code for expressions of arrays (``np`` module prefix)."""
