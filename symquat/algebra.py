@@ -180,24 +180,10 @@ class Quaternion:
         ...
         ValueError: components must have 4 entries (λ0, λ1, λ2, λ3), got 3
         """
-        if isinstance(components, (str, bytes)):
-            raise TypeError("components must be a sequence of 4 numbers, not a string")
         if isinstance(components, Quaternion):
             return components
-        if isinstance(components, (Mapping, Set)):  # no order: which entry would be λ0?
-            raise TypeError(
-                f"components must be an ordered sequence of 4 numbers, not {type(components).__name__}"
-            )
-        if isinstance(components, MatrixBase):
-            components = list(components)
-        try:
-            items = list(components)
-        except TypeError:
-            raise TypeError(
-                f"components must be a sequence of 4 numbers, not {type(components).__name__}"
-            ) from None
-        if len(items) != 4:
-            raise ValueError(f"components must have 4 entries (λ0, λ1, λ2, λ3), got {len(items)}")
+        items = sequence_entries(components, 4, "components", "a sequence of 4 numbers",
+                                 "4 entries (λ0, λ1, λ2, λ3)")
         return cls(*items)
 
     @classmethod
@@ -708,29 +694,46 @@ def _as_quaternion(value, name: str) -> Quaternion:
     return Quaternion(scalar)
 
 
+def sequence_entries(value, n: int, name: str, expected: str, count: str) -> list:
+    """The ``n`` entries of a sequence argument, or an error naming ``name`` and the form.
+
+    One rule for every sequence symquat takes (components, vectors, angles): a list, tuple,
+    SymPy Matrix or numpy array, a row or a column of ``n``; never a string (it would be read
+    character by character), a Quaternion, or an unordered mapping or set.  ``expected`` and
+    ``count`` complete "name must be …" and "name must have …, got k".
+
+    >>> sequence_entries([1, 2, 3], 3, "v", "a 3-vector", "3 entries")
+    [1, 2, 3]
+    >>> sequence_entries("xyz", 3, "v", "a 3-vector", "3 entries")
+    Traceback (most recent call last):
+    ...
+    TypeError: v must be a 3-vector, not a string
+    """
+    if isinstance(value, (str, bytes)):
+        raise TypeError(f"{name} must be {expected}, not a string")
+    if isinstance(value, Quaternion):
+        raise TypeError(f"{name} must be {expected}, not a Quaternion")
+    if isinstance(value, (Mapping, Set)):  # no order: which entry would come first?
+        raise TypeError(f"{name} must be an ordered {expected.removeprefix('a ')}, not {type(value).__name__}")
+    shape = tuple(value.shape) if isinstance(value, MatrixBase) or getattr(value, "ndim", 1) != 1 else None
+    if shape is not None:  # a matrix or an array: a row or a column of n, or a clear error
+        if shape not in ((n, 1), (1, n), (n,)):
+            kind = "a matrix" if isinstance(value, MatrixBase) else "an array"
+            raise ValueError(f"{name} must be {expected}, got {kind} of shape {shape}")
+        return list(value.reshape(n, 1) if isinstance(value, MatrixBase) else value.reshape(-1))
+    try:
+        items = list(value)
+    except TypeError:
+        raise TypeError(f"{name} must be {expected}, not {type(value).__name__}") from None
+    if len(items) != n:
+        raise ValueError(f"{name} must have {count}, got {len(items)}")
+    return items
+
+
 def _as_vector3(v, name: str) -> list[Expr]:
-    if isinstance(v, (str, bytes)):
-        raise TypeError(f"{name} must be a 3-vector (3 numbers or a 3×1 Matrix), not a string")
     if isinstance(v, Quaternion):
         raise TypeError(f"{name} must be a 3-vector, not a Quaternion (use q.vector)")
-    if isinstance(v, MatrixBase):
-        if v.shape not in ((3, 1), (1, 3)):
-            raise ValueError(f"{name} must be a 3-vector, got a matrix of shape {v.shape}")
-        items = list(v)
-    elif getattr(v, "ndim", 1) != 1:  # a numpy array: a row or column of 3, or a clear error
-        shape = tuple(v.shape)
-        if shape not in ((3, 1), (1, 3)):
-            raise ValueError(f"{name} must be a 3-vector, got an array of shape {shape}")
-        items = list(v.reshape(-1))
-    else:
-        try:
-            items = list(v)
-        except TypeError:
-            raise TypeError(
-                f"{name} must be a 3-vector (3 numbers or a 3×1 Matrix), not {type(v).__name__}"
-            ) from None
-    if len(items) != 3:
-        raise ValueError(f"{name} must be a 3-vector, got {len(items)} entries")
+    items = sequence_entries(v, 3, name, "a 3-vector (3 numbers or a 3×1 Matrix)", "3 entries (a 3-vector)")
     return [_real_component(x, f"{name}[{k}]") for k, x in enumerate(items)]
 
 

@@ -45,9 +45,8 @@ import warnings
 
 import sympy
 from sympy import Float, cos, pi, sin, sqrt
-from sympy.matrices import MatrixBase
 
-from symquat.algebra import BASIS_PRODUCTS, Quaternion, as_scalar
+from symquat.algebra import BASIS_PRODUCTS, Quaternion, as_scalar, sequence_entries
 
 __all__ = [
     "SEQUENCES",
@@ -121,20 +120,8 @@ def parse_sequence(seq) -> tuple[tuple[int, int, int], bool]:
 
 
 def _angles3(angles) -> list:
-    if isinstance(angles, (str, bytes)):
-        raise TypeError("angles must be a sequence of 3 numbers or SymPy expressions, not a string")
-    if isinstance(angles, Quaternion):
-        raise TypeError("angles must be a sequence of 3 numbers or SymPy expressions, not a Quaternion")
-    if isinstance(angles, MatrixBase):
-        angles = list(angles)
-    try:
-        items = list(angles)
-    except TypeError:
-        raise TypeError(
-            f"angles must be a sequence of 3 numbers or SymPy expressions, not {type(angles).__name__}"
-        ) from None
-    if len(items) != 3:
-        raise ValueError(f"angles must have exactly 3 entries, one per axis of the sequence, got {len(items)}")
+    items = sequence_entries(angles, 3, "angles", "a sequence of 3 numbers or SymPy expressions",
+                             "exactly 3 entries, one per axis of the sequence")
     values = [as_scalar(a, f"angles[{k}]") for k, a in enumerate(items)]
     for k, a in enumerate(values):
         if a.has(sympy.I) and a.is_extended_real is False:
