@@ -60,8 +60,10 @@ def test_noncommutative_is_an_inequality():
 # the specification, kept in the repository (docs/lecture/) so that this test runs everywhere
 LECTURE = Path(__file__).resolve().parent.parent / "docs" / "lecture" / "quaternions-lecture.ru.txt"
 # members whose LaTeX is a deliberate restructuring of a printed line, said so in the module:
-# eq9's sixteen-term line is split at its underbrace (the six terms, and the brace as λ × b)
-RESTRUCTURED = {("eq9", 2), ("eq9", 3)}
+# eq9's sixteen-term line is split at its underbrace (the six terms, and the brace as λ × b);
+# x-axis-basis and compose-active gather printed lines
+# into one tuple (i', j', k'; C∘R∘C̄ with C = B∘A), and eq26 names its three printed equations
+RESTRUCTURED = {("eq9", 2), ("eq9", 3), ("x-axis-basis", 0), ("compose-active", 1), ("eq26", 0)}
 
 
 def _normal_tex(s: str) -> str:
@@ -78,7 +80,7 @@ def _normal_tex(s: str) -> str:
     return re.sub(r"\++", "+", s)
 
 
-@pytest.mark.parametrize("part", ["algebra", "angles", "matrix_form"])
+@pytest.mark.parametrize("part", ["definition", "algebra", "rotation", "matrices", "angles", "matrix_form"])
 def test_displayed_latex_is_the_lectures(part):
     """Every Written member's LaTeX (what `printed` shows) occurs in the lecture text: the value
     is checked by the catalog, the LaTeX beside it only by this test."""
