@@ -1,9 +1,6 @@
 """The catalog entries of the parts «definition», «rotation» and «matrices»: their statuses, that
-the checks catch misprints (mutated transcriptions must give `erratum`), and the rules that keep
-printed forms apart from derivations."""
-
-import ast
-import pathlib
+the checks catch misprints (mutated transcriptions must give `erratum`).  The rule that keeps
+printed forms apart from derivations is tested for every part in tests/test_lecture.py."""
 
 import pytest
 import sympy
@@ -17,7 +14,6 @@ from symquat.derivations.rotation import half_to_full, poly_expand, reduce_unit
 from symquat.lecture import Formula, Property, Written, printed_form
 from symquat.symbols import A, Amat, B, L, R, e, phi, r0, x, y, z
 
-ROOT = pathlib.Path(__file__).resolve().parent.parent
 
 VERIFIED = [
     "eq1", "eq2", "eq18", "adjoint-scalar", "eq19", "trig-form", "eq20", "rotation-by-angle",
@@ -137,18 +133,6 @@ def test_poly_strategy_equals_expand_strategy_on_a_product():
     assert checks.canonical(expr, "poly", [unit_norm(L)]) == 0
     assert checks.canonical(expr, "poly") == checks.canonical(expr, "expand")
     assert checks.canonical(sqrt(2) * x - sqrt(2) * x, "poly") == 0  # not over QQ: falls back
-
-
-# -- printed forms stand apart ---------------------------------------------------------------
-@pytest.mark.parametrize("part", ["definition", "rotation", "matrices"])
-def test_printed_modules_import_only_the_vocabulary(part):
-    tree = ast.parse((ROOT / "symquat" / "lecture" / f"{part}.py").read_text())
-    allowed = {"sympy", "symquat.algebra", "symquat.symbols", "symquat.lecture"}
-    for node in ast.walk(tree):
-        if isinstance(node, ast.ImportFrom):
-            assert node.module in allowed, node.module
-        elif isinstance(node, ast.Import):
-            assert all(a.name in allowed for a in node.names)
 
 
 def test_x_axis_example_units():

@@ -1,7 +1,5 @@
 """Catalog entries eq31–eq34, zxz-explicit, xyz-explicit: verified, fast, and able to fail."""
 
-import ast
-from pathlib import Path
 
 import pytest
 import sympy
@@ -24,12 +22,6 @@ def test_entry_is_verified_quickly(id):
     r = check(id)
     assert r.status == "verified", r.detail
     assert r.source.startswith("symquat/lecture/angles.py:")
-
-
-def test_printed_module_imports_only_the_vocabulary():
-    tree = ast.parse((Path(__file__).resolve().parents[1] / "symquat/lecture/angles.py").read_text(encoding="utf-8"))
-    modules = {n.module for n in ast.walk(tree) if isinstance(n, ast.ImportFrom)}
-    assert modules <= {"sympy", "symquat.algebra", "symquat.lecture", "symquat.symbols"}
 
 
 def test_zxz_misprint_would_be_caught():
