@@ -2,6 +2,8 @@
 
 import os
 
+import pytest
+
 # SymPy's printing and the notebooks' outputs must not depend on the hash seed; the tests that
 # check this run subprocesses with other seeds explicitly.
 os.environ.setdefault("PYTHONHASHSEED", "0")
@@ -16,3 +18,14 @@ try:
         settings.load_profile("ci")
 except ImportError:  # the package itself does not need hypothesis
     pass
+
+
+@pytest.fixture
+def fresh_derivations():
+    """Derivations are cached; a test that patches what they use sees fresh ones, and leaves
+    none of its patched results behind.  Yields the function that clears the cache."""
+    from symquat.derivations import derive
+
+    derive.cache_clear()
+    yield derive.cache_clear
+    derive.cache_clear()

@@ -65,7 +65,7 @@ def test_generic_rotation_is_not_a_quaternion_formula():
     assert all(sympy.Poly(entry).total_degree() <= 3 for entry in Rot)
 
 
-def test_issue_eq11_is_not_derived_from_the_conjugate_it_checks(monkeypatch):
+def test_issue_eq11_is_not_derived_from_the_conjugate_it_checks(monkeypatch, fresh_derivations):
     """eq11's derivation used to be ``L.conjugate()``, i.e. eq11 as typed into the algebra: the
     check compared the formula with itself.  It is now derived from the product alone, so a
     broken ``Quaternion.conjugate`` fails the derivation instead of passing or blaming the lecture."""
@@ -73,8 +73,4 @@ def test_issue_eq11_is_not_derived_from_the_conjugate_it_checks(monkeypatch):
     from symquat.catalog import check
 
     monkeypatch.setattr(Quaternion, "conjugate", lambda self: Quaternion(*self))
-    derive.cache_clear()
-    try:
-        assert check("eq11").status == "failed"
-    finally:
-        derive.cache_clear()
+    assert check("eq11").status == "failed"

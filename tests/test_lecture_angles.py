@@ -72,12 +72,11 @@ def test_elementary_turn_fixes_its_axis(id, axis):
     assert turned[axis - 1] == Quaternion.basis(axis)
 
 
-def test_issue_a_wrong_elementary_turn_is_not_blamed_on_the_lecture(monkeypatch):
+def test_issue_a_wrong_elementary_turn_is_not_blamed_on_the_lecture(monkeypatch, fresh_derivations):
     """eq31–eq33 only displayed q∘iₖ∘q̄: a broken axis_quaternion (full instead of half angles)
     made the correct printed forms errata.  The derivation now proves the turn against Rodrigues'
     formula, so the library's bug is `failed`."""
     import symquat.derivations.angles as angles_derivations
-    from symquat.derivations import derive
 
     def full_angle(axis, angle):
         comps = [cos(angle), 0, 0, 0]
@@ -85,14 +84,10 @@ def test_issue_a_wrong_elementary_turn_is_not_blamed_on_the_lecture(monkeypatch)
         return Quaternion(*comps)
 
     monkeypatch.setattr(angles_derivations, "axis_quaternion", full_angle)
-    derive.cache_clear()
-    try:
-        assert check("eq31").status == "failed"
-    finally:
-        derive.cache_clear()
+    assert check("eq31").status == "failed"
 
 
-def test_issue_a_wrong_zxz_rewrite_is_not_blamed_on_the_lecture(monkeypatch):
+def test_issue_a_wrong_zxz_rewrite_is_not_blamed_on_the_lecture(monkeypatch, fresh_derivations):
     """zxz-explicit took from_euler's sums and differences of half angles on trust: a sign slip
     there made the correct printed form an erratum.  The rewrite is now proved equal to
     Λψ∘Λθ∘Λφ inside the derivation, so the slip is `failed`."""
@@ -105,14 +100,10 @@ def test_issue_a_wrong_zxz_rewrite_is_not_blamed_on_the_lecture(monkeypatch):
         return real([c, b, a], seq)
 
     monkeypatch.setattr(angles_derivations, "from_euler", slipped)
-    derive.cache_clear()
-    try:
-        assert check("zxz-explicit").status == "failed"
-    finally:
-        derive.cache_clear()
+    assert check("zxz-explicit").status == "failed"
 
 
-def test_issue_xyz_explicit_does_not_rest_on_from_euler(monkeypatch):
+def test_issue_xyz_explicit_does_not_rest_on_from_euler(monkeypatch, fresh_derivations):
     """xyz-explicit's result used to be from_euler(…, "XYZ"), i.e. the direct-order rule that
     eq34 proves for Z-X-Z only; it is now the turns composed in the fixed basis with carried
     axes, so a from_euler in the wrong order is `failed`, not an erratum of the lecture."""
@@ -120,10 +111,7 @@ def test_issue_xyz_explicit_does_not_rest_on_from_euler(monkeypatch):
 
     real = angles_derivations.from_euler
     monkeypatch.setattr(angles_derivations, "from_euler", lambda angles, seq: real(angles, seq.lower()))
-    derive.cache_clear()
-    try:
-        assert check("xyz-explicit").status == "failed"
-    finally:
-        monkeypatch.undo()
-        derive.cache_clear()
+    assert check("xyz-explicit").status == "failed"
+    monkeypatch.undo()
+    fresh_derivations()
     assert derive("xyz-explicit").result == real(ANGLES, "XYZ")
