@@ -517,7 +517,8 @@ def _family(name, members) -> list[str]:
 
 def module_text() -> str:
     """The text of ``symquat/numeric.py``."""
-    progs = [(f, lower(f)) for f in functions()]
+    # a function with a numpy form (proved equal to it) is printed in that form here
+    progs = [(f.numpy_form or f, lower(f.numpy_form or f)) for f in functions()]
     public = []
     for f, _ in progs:
         if f.numpy_name not in public:

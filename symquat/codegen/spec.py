@@ -131,6 +131,9 @@ class Function:
     family: str = ""  # the numpy function the C function belongs to ("euler_to_quat", ...)
     seq: str = ""  # the angle sequence, for the Euler families
     numpy_only: bool = False
+    # the form the numpy printer prints instead (proved equal to this one), where numpy's
+    # ufuncs make another form faster than the C one; None: both print this function
+    numpy_form: "Function | None" = None
 
     @property
     def numpy_name(self) -> str:
@@ -449,11 +452,14 @@ def _axis_angle_functions():
     on = {S.ex: ea.symbols[0], S.ey: ea.symbols[1], S.ez: ea.symbols[2], S.phi: ang.symbols[0]}
     out = []
     comps, src = _components(_derived("trig-form").result), 'derive("trig-form").result'
+    trig = tuple(sympy.sympify(c).xreplace(on) for c in comps)
+    summary = "The quaternion cos(φ/2) + e sin(φ/2) of a turn by φ about the unit axis e."
     out.append(Function(
-        "axis_angle_to_quat", "The quaternion cos(φ/2) + e sin(φ/2) of a turn by φ about the unit axis e.",
-        (ea, ang), (Output("out", "quat", tuple(sympy.sympify(c).xreplace(on) for c in comps)),),
+        "axis_angle_to_quat", summary,
+        (ea, ang), (Output("out", "quat", trig),),
         ("trig-form", "eq28"), "02_rotation", src,
         notes=("axis must be a unit vector (it is not normalised)",),
+        numpy_form=_axis_angle_tan_form(summary, ea, ang, trig, src),
     ))
 
     # inverse of the trig form: λ0 = cos(φ/2), |λ| = sin(φ/2); atan2 keeps full accuracy at
@@ -493,6 +499,41 @@ def _axis_angle_functions():
         pre=((s, smax),) + tuple((uk, c / s) for uk, c in zip(u, (q1, q2, q3))),
     ))
     return out
+
+
+def _axis_angle_tan_form(summary, ea, ang, trig, src):
+    """The numpy form of the trig form: cos(φ/2), sin(φ/2) from t = tan(φ/4) alone.
+
+    numpy's float64 sin and cos are scalar libm calls (about 8 ns each, 16 ms per 10⁶ values
+    here) while its tan is vectorised (SIMD, about 2.5 ms per 10⁶, within 0.6 ulp): one tan
+    and a few products beat two calls.  cos(φ/2) = (1 − t²)/(1 + t²) and
+    sin(φ/2) = 2t/(1 + t²) are proved from the trig form (denominators cleared, φ = 4ψ so
+    that the trig strategy sees whole multiples of ψ).  t is finite for every finite φ
+    (φ/4 is never a double-exact odd multiple of π/2) and t² cannot overflow (|t| < 1e17),
+    so the form holds for any finite angle; at φ = ±2π it gives (−1, ±1.2e-16 e), as the
+    trig form does.  The C code keeps sin and cos: libm's sincos is one call there.
+    """
+    phi = ang.symbols[0]
+    t, psi = Symbol("t", real=True), Symbol("psi", real=True)
+    tan_form = ((1 - t**2) / (1 + t**2),) + tuple(c * 2 * t / (1 + t**2) for c in ea.symbols)
+    half = {t: sympy.sin(psi) / sympy.cos(psi)}
+    # each entry, t = tan ψ, minus the trig form at φ = 4ψ, over a common denominator: its
+    # numerator must reduce to 0 (the denominators cos²ψ (1 + tan²ψ) are positive)
+    numerators = [sympy.fraction(sympy.together(c.xreplace(half) - r.xreplace({phi: 4 * psi})))[0]
+                  for c, r in zip(tan_form, trig, strict=True)]
+    prove(numerators, [0] * len(numerators), strategy="trig",
+          what="(1 − t², 2t e)/(1 + t²) = (cos(φ/2), e sin(φ/2)) with t = tan(φ/4)")
+    return Function(
+        "axis_angle_to_quat", summary,
+        (ea, ang), (Output("out", "quat", tan_form),),
+        ("trig-form", "eq28"), "02_rotation",
+        src + ", with cos(φ/2) = (1 − t²)/(1 + t²), sin(φ/2) = 2t/(1 + t²), t = tan(φ/4) "
+        "(proved equal)",
+        notes=("axis must be a unit vector (it is not normalised)",
+               "one tan instead of sin and cos: numpy's tan is vectorised, its sin and cos "
+               "are not"),
+        pre=((t, sympy.tan(phi / 4)),),
+    )
 
 
 def _euler_functions():
