@@ -271,14 +271,15 @@ def quat_norm(q, out=None):
     return _run(_quat_norm, 'quat_norm', ((q, 'q', 'quat'), ), (('scalar', _F64), ), out)
 
 
-def _quat_inv(q, out):
-    q0, q1, q2, q3 = q.T
-    r = (q0**2 + q1**2 + q2**2 + q3**2)**(-1.0)
-    nr = -r
-    np.multiply(q0, r, out=out[:, 0])
-    np.multiply(nr, q1, out=out[:, 1])
-    np.multiply(nr, q2, out=out[:, 2])
-    np.multiply(nr, q3, out=out[:, 3])
+#: (x∘x) @ W puts ±(the sum of squares) on every component: quat_inv is x / that
+_QUAT_INV_W = np.array([[1.0, -1.0, -1.0, -1.0], [1.0, -1.0, -1.0, -1.0], [1.0, -1.0, -1.0, -1.0], [1.0, -1.0, -1.0, -1.0]])
+
+
+def _quat_inv(q, out, out_buf):
+    # the squares go into the output block, the denominators into the buffer
+    d = np.matmul(np.multiply(q, q, out=out), _QUAT_INV_W,
+                  out=out_buf.reshape(-1, 4)[:len(q)])
+    np.divide(q, d, out=out)
 
 
 def quat_inv(q, out=None):
@@ -309,7 +310,7 @@ def quat_inv(q, out=None):
     >>> np.round(quat_inv([1, 1, 1, 1]), 12) + 0.0
     array([ 0.25, -0.25, -0.25, -0.25])
     """
-    return _run(_quat_inv, 'quat_inv', ((q, 'q', 'quat'), ), (('quat', _F64), ), out)
+    return _run(_quat_inv, 'quat_inv', ((q, 'q', 'quat'), ), (('quat', _F64), ), out, rows=4)
 
 
 def _quat_rotate(q, v, out):

@@ -256,6 +256,41 @@ def _signs(fn, prog):
     return signs
 
 
+def _quadratic_scale(fn, prog):
+    """W when output component k is s_k x_k / (Σ_j a_j x_j²) (s_k = ±1), else None.
+
+    Such a function (the inverse: q̄ / |q|) is three operations on the interleaved block:
+    the squares, (x∘x) @ W with W[j][k] = a_j s_k (every component gets its own ±|q|, by a
+    BLAS product of the block with a 4×4 matrix) and one division.  Componentwise code
+    costs a strided pass per component, and numpy's broadcast ``q / n[:, None]`` loops over
+    rows of 4.
+    """
+    if prog.body is None or prog.guards or len(fn.args) != 1 or len(fn.outputs) != 1:
+        return None
+    (arg,), (out,) = fn.args, fn.outputs
+    if arg.kind != out.kind or arg.kind == "scalar":
+        return None
+    defs = {}
+    for sym, e in prog.body.assignments:
+        defs[sym] = sympy.sympify(e).xreplace(defs)
+    xs = arg.symbols
+    W = []
+    denominator = None
+    for e, x in zip(prog.body.outputs, xs):
+        d = sympy.cancel(x / sympy.sympify(e).xreplace(defs))  # s_k Σ a_j x_j²
+        sign = 1 if denominator is None or sympy.expand(d - denominator) == 0 else -1
+        if denominator is None:
+            denominator = d
+        if sympy.expand(d - sign * denominator) != 0:
+            return None
+        W.append(sign)
+    poly = sympy.Poly(denominator, *xs)
+    a = [poly.coeff_monomial(x**2) for x in xs]
+    if sympy.expand(sum(c * x**2 for c, x in zip(a, xs)) - denominator) != 0:
+        return None
+    return [[float(c * sk) for sk in W] for c in a]
+
+
 def _real_parts(fn, prog):
     """The real and imaginary parts (interleaved) of a complex output of real arguments, else None."""
     if prog.body is None or prog.guards or len(fn.outputs) != 1 or fn.outputs[0].kind != "cmat":
@@ -285,6 +320,18 @@ def _kernel(fn, prog) -> list[str]:
                 f"{row} = np.tile({signs!r}, _BLOCK)", "", "",
                 f"def {name}({', '.join(params)}):",
                 f"    np.multiply({arg.name}.reshape(-1), {row}[:{arg.name}.size], out={out.name}.reshape(-1))"]
+    scale = _quadratic_scale(fn, prog)
+    if scale is not None:
+        (arg,), (out,) = fn.args, fn.outputs
+        w = f"_{fn.name.upper()}_W"
+        k = len(arg.symbols)
+        return [f"#: (x∘x) @ W puts ±(the sum of squares) on every component: {fn.name} is x / that",
+                f"{w} = np.array({scale!r})", "", "",
+                f"def {name}({', '.join(params)}, {out.name}_buf):",
+                f"    # the squares go into the output block, the denominators into the buffer",
+                f"    d = np.matmul(np.multiply({arg.name}, {arg.name}, out={out.name}), {w},",
+                f"                  out={out.name}_buf.reshape(-1, {k})[:len({arg.name})])",
+                f"    np.divide({arg.name}, d, out={out.name})"]
     rows = _rows(fn, prog)
     if rows:
         params.append(f"{fn.outputs[0].name}_buf")
@@ -497,6 +544,8 @@ def _public(fn, prog) -> list[str]:
     q = ", quiet=True" if _quiet(fn) else ""
     q += f", block={WIDE_BLOCK}" if _wide(fn) else ""
     q += f", rows={_rows(fn, prog)}" if _rows(fn, prog) else ""
+    scale = _quadratic_scale(fn, prog)
+    q += f", rows={len(scale)}" if scale is not None else ""
     lines.append(f"    return _run(_{fn.name}, {fn.name!r}, {_call_inputs(fn)}, {_call_outputs(fn)}, out{q})")
     return lines
 
