@@ -120,7 +120,7 @@ def _run(kernel, fname, inputs, outputs, out, quiet=False, block=_BLOCK, rows=0)
         targets.append(r.reshape(shape) if direct else np.empty(shape, r.dtype))
         copies.append(not direct)
     buffers = [np.empty((rows, min(n, block)))] if rows else []
-    with np.errstate(divide="ignore", invalid="ignore") if quiet else nullcontext():
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore") if quiet else nullcontext():
         if n <= block:
             kernel(*flat, *targets, *buffers)
         else:
@@ -590,25 +590,28 @@ def axis_angle_to_quat(axis, angle, out=None):
 
 def _quat_to_axis_angle(q, axis, angle):
     q0, q1, q2, q3 = q.T
-    s = np.fmax(np.fmax(np.abs(q1), np.abs(q2)), np.abs(q3))
-    u1 = q1/s
-    u2 = q2/s
-    u3 = q3/s
-    x0 = np.sqrt(u1**2 + u2**2 + u3**2)
-    x1 = np.copysign(1, q0)/x0
-    x2 = np.greater(s, 0)
-    np.multiply(u1, x1, out=axis[:, 0])
-    if not x2.all():
-        axis[:, 0][~x2] = 1.0
-    np.multiply(u2, x1, out=axis[:, 1])
-    if not x2.all():
-        axis[:, 1][~x2] = 0.0
-    np.multiply(u3, x1, out=axis[:, 2])
-    if not x2.all():
-        axis[:, 2][~x2] = 0.0
-    np.multiply(2.0, np.arctan2(s*x0, np.abs(q0)), out=angle)
-    if not x2.all():
-        angle[~x2] = 0.0
+    x0 = q1**2 + q2**2 + q3**2
+    x1 = np.sqrt(x0)
+    y0 = np.copysign(1, q0)/x1
+    c0 = np.logical_or(np.greater(x0, 1.0715086071862673e+301), np.less(x0, 4.008336720017946e-292))
+    np.multiply(q1, y0, out=axis[:, 0])
+    np.multiply(q2, y0, out=axis[:, 1])
+    np.multiply(q3, y0, out=axis[:, 2])
+    np.multiply(2.0, np.arctan2(x1, np.abs(q0)), out=angle)
+    g = np.flatnonzero(c0)
+    if g.size:
+        q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
+        s = np.fmax(np.fmax(np.abs(q1_), np.abs(q2_)), np.abs(q3_))
+        u1 = q1_/s
+        u2 = q2_/s
+        u3 = q3_/s
+        g0_0 = np.sqrt(u1**2 + u2**2 + u3**2)
+        g0_1 = np.copysign(1, q0_)/g0_0
+        g0_2 = np.greater(s, 0)
+        axis[g, 0] = np.where(g0_2, g0_1*u1, 1)
+        axis[g, 1] = np.where(g0_2, g0_1*u2, 0)
+        axis[g, 2] = np.where(g0_2, g0_1*u3, 0)
+        angle[g] = np.where(g0_2, 2*np.arctan2(g0_0*s, np.abs(q0_)), 0)
 
 
 def quat_to_axis_angle(q, out=None):
@@ -631,9 +634,9 @@ def quat_to_axis_angle(q, out=None):
     Notes
     -----
     Generated from the catalog: trig-form, eq28 (notebook 02_rotation);
-    source: inverse of the trig form: φ/2 = atan2(|q|, |q0|), e = sign(q0) q/|q| (vector part q), with q scaled by 1/max|qk| before squaring.
-    Total ops: 28.
-    no arccos: accurate at tiny angles; any |q| > 0 (only the direction matters); the vector part is scaled by 1/max|qk| first, so no square underflows or overflows; for a zero vector part (no turn) the axis is (1, 0, 0) and the angle 0.
+    source: inverse of the trig form: φ/2 = atan2(|q|, |q0|), e = sign(q0) q/|q| (vector part q); where |q|² underflows or overflows, q scaled by 1/max|qk| before squaring.
+    Total ops: 45.
+    no arccos: accurate at tiny angles; any |q| > 0 (only the direction matters); where the squares of the vector part would underflow or overflow it is scaled by 1/max|qk| first; for a zero vector part (no turn) the axis is (1, 0, 0) and the angle 0.
 
     Examples
     --------

@@ -344,10 +344,10 @@ void symquat_axis_angle_to_quat_n(size_t n, const double *restrict axis, const d
 }
 
 /* quat_to_axis_angle: The unit axis e and the angle φ ∈ [0, π] with q ∝ ±(cos(φ/2) + e sin(φ/2)).
- * Catalog: trig-form, eq28 (notebook 02_rotation); source: inverse of the trig form: φ/2 = atan2(|q|, |q0|), e = sign(q0) q/|q| (vector part q), with q scaled by 1/max|qk| before squaring.
- * Total ops: 28.
+ * Catalog: trig-form, eq28 (notebook 02_rotation); source: inverse of the trig form: φ/2 = atan2(|q|, |q0|), e = sign(q0) q/|q| (vector part q); where |q|² underflows or overflows, q scaled by 1/max|qk| before squaring.
+ * Total ops: 45.
  * Arrays: q[4] -> axis[3], angle[1] per element.
- * no arccos: accurate at tiny angles; any |q| > 0 (only the direction matters); the vector part is scaled by 1/max|qk| first, so no square underflows or overflows; for a zero vector part (no turn) the axis is (1, 0, 0) and the angle 0.
+ * no arccos: accurate at tiny angles; any |q| > 0 (only the direction matters); where the squares of the vector part would underflow or overflow it is scaled by 1/max|qk| first; for a zero vector part (no turn) the axis is (1, 0, 0) and the angle 0.
  */
 static void quat_to_axis_angle_kernel(const double *q, double *axis, double *angle)
 {
@@ -355,17 +355,27 @@ static void quat_to_axis_angle_kernel(const double *q, double *axis, double *ang
     const double q1 = q[1];
     const double q2 = q[2];
     const double q3 = q[3];
-    const double s = fmax(fmax(fabs(q1), fabs(q2)), fabs(q3));
-    const double u1 = q1/s;
-    const double u2 = q2/s;
-    const double u3 = q3/s;
-    const double x0 = sqrt((u1*u1) + (u2*u2) + (u3*u3));
-    const double x1 = copysign(1.0, q0)/x0;
-    const int x2 = s > 0.0;
-    axis[0] = ((x2) ? (u1*x1) : (1.0));
-    axis[1] = ((x2) ? (u2*x1) : (0.0));
-    axis[2] = ((x2) ? (u3*x1) : (0.0));
-    angle[0] = ((x2) ? (2.0*atan2(s*x0, fabs(q0))) : (0.0));
+    const double x0 = (q1*q1) + (q2*q2) + (q3*q3);
+    const double x1 = sqrt(x0);
+    const double y0 = copysign(1.0, q0)/x1;
+    const int c0 = x0 > 1.0715086071862673e+301 || x0 < 4.008336720017946e-292;
+    axis[0] = q1*y0;
+    axis[1] = q2*y0;
+    axis[2] = q3*y0;
+    angle[0] = 2.0*atan2(x1, fabs(q0));
+    if (c0) {
+        const double s = fmax(fmax(fabs(q1), fabs(q2)), fabs(q3));
+        const double u1 = q1/s;
+        const double u2 = q2/s;
+        const double u3 = q3/s;
+        const double g0_0 = sqrt((u1*u1) + (u2*u2) + (u3*u3));
+        const double g0_1 = copysign(1.0, q0)/g0_0;
+        const int g0_2 = s > 0.0;
+        axis[0] = ((g0_2) ? (g0_1*u1) : (1.0));
+        axis[1] = ((g0_2) ? (g0_1*u2) : (0.0));
+        axis[2] = ((g0_2) ? (g0_1*u3) : (0.0));
+        angle[0] = ((g0_2) ? (2.0*atan2(g0_0*s, fabs(q0))) : (0.0));
+    }
 }
 
 void symquat_quat_to_axis_angle(const double *q, double *axis, double *angle)

@@ -97,10 +97,10 @@ void symquat_axis_angle_to_quat(const double *axis, const double *angle, double 
 void symquat_axis_angle_to_quat_n(size_t n, const double *axis, const double *angle, double *out);
 
 /* quat_to_axis_angle: The unit axis e and the angle φ ∈ [0, π] with q ∝ ±(cos(φ/2) + e sin(φ/2)).
- * Catalog: trig-form, eq28 (notebook 02_rotation); source: inverse of the trig form: φ/2 = atan2(|q|, |q0|), e = sign(q0) q/|q| (vector part q), with q scaled by 1/max|qk| before squaring.
- * Total ops: 28.
+ * Catalog: trig-form, eq28 (notebook 02_rotation); source: inverse of the trig form: φ/2 = atan2(|q|, |q0|), e = sign(q0) q/|q| (vector part q); where |q|² underflows or overflows, q scaled by 1/max|qk| before squaring.
+ * Total ops: 45.
  * Arrays: q[4] -> axis[3], angle[1] per element.
- * no arccos: accurate at tiny angles; any |q| > 0 (only the direction matters); the vector part is scaled by 1/max|qk| first, so no square underflows or overflows; for a zero vector part (no turn) the axis is (1, 0, 0) and the angle 0.
+ * no arccos: accurate at tiny angles; any |q| > 0 (only the direction matters); where the squares of the vector part would underflow or overflow it is scaled by 1/max|qk| first; for a zero vector part (no turn) the axis is (1, 0, 0) and the angle 0.
  */
 void symquat_quat_to_axis_angle(const double *q, double *axis, double *angle);
 void symquat_quat_to_axis_angle_n(size_t n, const double *q, double *axis, double *angle);

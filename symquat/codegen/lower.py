@@ -135,7 +135,8 @@ def _split_guards(exprs):
     # Piecewise under "c_k holds, the earlier conditions do not"
     longest = max((e for _, e in pieces), key=lambda e: len(e.args))
     conditions = tuple(c for _, c in longest.args[:-1])
-    if longest.args[-1].cond != sympy.true or not all(isinstance(c, Relational) for c in conditions):
+    relational = (Relational, sympy.Or, sympy.And)  # a comparison, or comparisons joined
+    if longest.args[-1].cond != sympy.true or not all(isinstance(c, relational) for c in conditions):
         return None
 
     def under(e, k):
@@ -191,7 +192,8 @@ def _factors(term):
 
 def lower(fn) -> Program:
     """CSE the outputs of ``fn`` (after its pre-assignments) into a :class:`Program`."""
-    taken = {s.name for a in fn.args for s in a.symbols} | {s.name for s, _ in fn.pre}
+    taken = ({s.name for a in fn.args for s in a.symbols} | {s.name for s, _ in fn.pre}
+             | {s.name for s, _ in fn.guard_pre})
     if not fn.cases:
         exprs = [sympy.sympify(e) for o in fn.outputs for e in o.exprs]
         split = _split_guards(exprs) if fn.guarded else None
@@ -215,7 +217,8 @@ def lower(fn) -> Program:
         body = _topological(list(fn.pre) + list(block.assignments) + named)
         guards = []
         for k, (indices, values) in enumerate(branches if split is not None else ()):
-            guards.append((csyms[k], tuple(indices), _cse(values, f"g{k}_", taken)))
+            g = _cse(values, f"g{k}_", taken)
+            guards.append((csyms[k], tuple(indices), Block(tuple(fn.guard_pre) + g.assignments, g.outputs)))
         return Program(Block(tuple(body), outs), guards=tuple(guards))
     sel = _cse(fn.selectors, "s", taken)
     dsyms = tuple(sympy.Symbol(f"d{k}", real=True) for k in range(len(fn.selectors)))

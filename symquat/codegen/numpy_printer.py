@@ -144,7 +144,7 @@ def _run(kernel, fname, inputs, outputs, out, quiet=False, block=_BLOCK, rows=0)
         targets.append(r.reshape(shape) if direct else np.empty(shape, r.dtype))
         copies.append(not direct)
     buffers = [np.empty((rows, min(n, block)))] if rows else []
-    with np.errstate(divide="ignore", invalid="ignore") if quiet else nullcontext():
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore") if quiet else nullcontext():
         if n <= block:
             kernel(*flat, *targets, *buffers)
         else:

@@ -128,6 +128,11 @@ class NumpyPrinter(_DoubleLiterals, NumPyPrinter):
     def _print_Abs(self, expr):
         return f"np.abs({self._print(expr.args[0])})"
 
+    def _print_Or(self, expr):
+        if len(expr.args) == 2:
+            return "np.logical_or({}, {})".format(*(self._print(a) for a in expr.args))
+        return super()._print_Or(expr)
+
 
 class CPrinter(_DoubleLiterals, C99CodePrinter):
     """C99 code for double expressions."""

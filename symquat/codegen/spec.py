@@ -128,6 +128,9 @@ class Function:
     # the Piecewise outputs are rare branches (gimbal lock): computed where their condition
     # holds only, after the common case (numpy: on the gathered elements; C: if/else)
     guarded: bool = False
+    # assignments (symbol, expr) at the start of every rare branch, before its CSE'd body: values
+    # that must be computed as written (λ/s before it is squared: SymPy folds (λ/s)² into λ²/s²)
+    guard_pre: tuple = ()
     family: str = ""  # the numpy function the C function belongs to ("euler_to_quat", ...)
     seq: str = ""  # the angle sequence, for the Euler families
     numpy_only: bool = False
@@ -463,40 +466,49 @@ def _axis_angle_functions():
     ))
 
     # inverse of the trig form: λ0 = cos(φ/2), |λ| = sin(φ/2); atan2 keeps full accuracy at
-    # tiny angles where arccos(λ0) loses it.  q and −q give the same (axis, angle), angle ∈ [0, π].
-    # The vector part is scaled by s = max |λk| before it is squared, so that |λ| neither
-    # underflows (a turn by 1e-160 rad: λk² < 1e-308) nor overflows (|q| = 1e200): u = λ/s has
-    # max |uk| = 1, e = sign(λ0) u/|u| and |λ| = s |u|.
+    # tiny angles where arccos(λ0) loses it.  q and −q give the same (axis, angle), angle ∈ [0, π]:
+    # e = sign(λ0) λ/|λ|, φ = 2 atan2(|λ|, |λ0|) (λ the vector part).
     qa = _quat_arg("q")
     q0, q1, q2, q3 = qa.symbols
-    smax = fmax(fmax(sympy.Abs(q1), sympy.Abs(q2)), sympy.Abs(q3))
-    # s = max |λk| and u = λ/s are pre-assignments of the code: u is computed before squaring
+    n2 = q1**2 + q2**2 + q3**2
+    n = sqrt(n2)
+    common = tuple(c * copysign(1, q0) / n for c in (q1, q2, q3)) + (2 * atan2(n, sympy.Abs(q0)),)
+    # Where |λ|² underflows (a turn by 1e-160 rad: λk² < 1e-308, or no turn at all) or
+    # overflows (|q| = 1e200), a rare branch scales the vector part by s = max |λk| before it
+    # is squared: u = λ/s has max |uk| = 1, e = sign(λ0) u/|u| and |λ| = s |u|.  Elsewhere the
+    # squares are exact enough as they are (the largest is ≥ 2⁻⁹⁷⁰: no subnormal loses what
+    # matters), and the common path saves the maximum and three divisions.
     s = Symbol("s", real=True)
     u = _syms("u", 4)[1:]
     S_ = Symbol("s", positive=True)  # s in the proof
-    n = sqrt(sum(c**2 for c in u))
-    g = copysign(1, q0) / n
+    nu = sqrt(sum(c**2 for c in u))
+    g = copysign(1, q0) / nu
     # proof of the scaling: with u = λ/s (s > 0), (s |u|)² = λ1² + λ2² + λ3² (both sides ≥ 0)
     # and e = sign(λ0) u/|u| = sign(λ0) λ/|λ|
     n_S = sqrt(sum((c / S_) ** 2 for c in (q1, q2, q3)))
-    prove([sympy.expand((S_ * n_S) ** 2)], [q1**2 + q2**2 + q3**2], what="|λ| = s |λ/s|")
+    prove([sympy.expand((S_ * n_S) ** 2)], [n2], what="|λ| = s |λ/s|")
     prove([sympy.expand((c / S_) ** 2 / n_S**2) for c in (q1, q2, q3)],
-          [sympy.expand(c**2 / (q1**2 + q2**2 + q3**2)) for c in (q1, q2, q3)],
+          [sympy.expand(c**2 / n2) for c in (q1, q2, q3)],
           what="(λk/s)/|λ/s| = λk/|λ|")
-    axis = tuple(sympy.Piecewise((c * g, s > 0), (default, True))
-                 for c, default in zip(u, (1, 0, 0)))
-    angle = sympy.Piecewise((2 * atan2(n * s, sympy.Abs(q0)), s > 0), (0, True))
+    scaled = tuple(sympy.Piecewise((c * g, s > 0), (default, True))
+                   for c, default in zip(u, (1, 0, 0)))
+    scaled += (sympy.Piecewise((2 * atan2(nu * s, sympy.Abs(q0)), s > 0), (0, True)),)
+    rare = sympy.Or(n2 < Rational(1, 2**968), n2 > sympy.Float(2.0**1000))
+    outputs = tuple(sympy.Piecewise((r, rare), (c, True)) for r, c in zip(scaled, common))
     out.append(Function(
         "quat_to_axis_angle",
         "The unit axis e and the angle φ ∈ [0, π] with q ∝ ±(cos(φ/2) + e sin(φ/2)).",
-        (qa,), (Output("axis", "vec", axis), Output("angle", "scalar", (angle,))),
+        (qa,), (Output("axis", "vec", outputs[:3]), Output("angle", "scalar", outputs[3:])),
         ("trig-form", "eq28"), "02_rotation",
-        "inverse of the trig form: φ/2 = atan2(|q|, |q0|), e = sign(q0) q/|q| (vector part q), "
-        "with q scaled by 1/max|qk| before squaring",
+        "inverse of the trig form: φ/2 = atan2(|q|, |q0|), e = sign(q0) q/|q| (vector part q); "
+        "where |q|² underflows or overflows, q scaled by 1/max|qk| before squaring",
         notes=("no arccos: accurate at tiny angles; any |q| > 0 (only the direction matters); "
-               "the vector part is scaled by 1/max|qk| first, so no square underflows or overflows; "
-               "for a zero vector part (no turn) the axis is (1, 0, 0) and the angle 0",),
-        pre=((s, smax),) + tuple((uk, c / s) for uk, c in zip(u, (q1, q2, q3))),
+               "where the squares of the vector part would underflow or overflow it is scaled by "
+               "1/max|qk| first; for a zero vector part (no turn) the axis is (1, 0, 0) and the "
+               "angle 0",),
+        guarded=True,
+        guard_pre=((s, fmax(fmax(sympy.Abs(q1), sympy.Abs(q2)), sympy.Abs(q3))),)
+        + tuple((uk, c / s) for uk, c in zip(u, (q1, q2, q3))),
     ))
     return out
 
