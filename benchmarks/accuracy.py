@@ -8,9 +8,13 @@ The reference of every function is computed independently, from definitions, in 
 50 significant digits, from the float64 inputs taken as exact numbers:
 
 * product: the Hamilton table; conjugate, norm (sum of squares), inverse (conjugate / norm);
-* rotation functions take the rotation the input REPRESENTS: the quaternion is normalised in
-  mpmath first (q/|q|), the axis too (axis/|axis|): rotating a vector is Λ∘(0,v)∘Λ̄, the matrix
-  is made of the rotated basis vectors Λ∘i_k∘Λ̄ (its columns);
+* rotating a vector and the rotation matrix: what the functions are defined as, vec(Λ∘(0,v)∘Λ̄)
+  (eq18) and its matrix A_h (the rotated basis vectors Λ∘i_k∘Λ̄, its columns) AT THE GIVEN Λ,
+  which for a Λ rounded to float64 is |Λ|² = 1 + O(ε) times the rotation; and, as a second row,
+  against the rotation the input REPRESENTS (Λ normalised in mpmath first, Λ/|Λ|), which adds
+  the input's own |Λ|² − 1 to the function's error;
+* the other rotation functions take the rotation the input represents: the axis is normalised
+  in mpmath (axis/|axis|), quaternions where only their direction matters;
 * matrix → quaternion: the eigenvector of Bar-Itzhack's symmetric 4×4 matrix for its largest
   eigenvalue (mpmath.eigsy), i.e. the quaternion of the rotation nearest to the (float-rounded,
   so not exactly orthogonal) input; compared up to sign (Λ and −Λ are the same rotation);
@@ -60,7 +64,7 @@ TARGET = 4.0
 #: its lock value is treated as locked (third angle 0), so the first and third angles are a
 #: convention there and only the backward error (the rotation) is measured
 GIMBAL_TOL = 1e-7
-ROUNDING = "rounding only (homogeneous form at the given q)"
+NORMALISED = "against the rotation by q/|q| (adds the input's |q|² − 1)"
 
 # ---------------------------------------------------------------------------------------------
 # mpmath references (one sample at a time; inputs are exact float64 values)
@@ -99,17 +103,16 @@ def to_matrix(q):
 
 
 def rotate_poly(q, v):
-    """vec(Λ∘v∘Λ̄) at the GIVEN q, not normalised (= |q|² times the rotation): the homogeneous
-    form that the generated code evaluates, so its error is the rounding alone."""
+    """vec(Λ∘v∘Λ̄) at the GIVEN q, not normalised (= |q|² times the rotation): eq18, what
+    quat_rotate is defined as (its docstring), so its error is the function's own."""
     return hamilton(hamilton(q, [mpf(0)] + list(v)), conj(q))[1:]
 
 
 def to_matrix_poly(q):
-    """The homogeneous matrix (diagonal λ0² + λi² − λj² − λk²) at the GIVEN q, not normalised."""
-    w, x, y, z = q
-    return [w * w + x * x - y * y - z * z, 2 * (x * y - w * z), 2 * (x * z + w * y),
-            2 * (x * y + w * z), w * w - x * x + y * y - z * z, 2 * (y * z - w * x),
-            2 * (x * z - w * y), 2 * (y * z + w * x), w * w - x * x - y * y + z * z]
+    """The matrix of v ↦ vec(Λ∘v∘Λ̄) at the GIVEN q, not normalised (row-major): its columns are
+    the images of the basis vectors; what quat_to_matrix is defined as (diagonal λ0² + λi² − λj² − λk²)."""
+    cols = [rotate_poly(q, [mpf(int(i == k)) for i in range(3)]) for k in range(3)]
+    return [cols[c][r] for r in range(3) for c in range(3)]
 
 
 def from_matrix(m):
@@ -370,8 +373,8 @@ class Spec:
     outputs: tuple = ("",)
     condition: str = ""
     extra: dict = field(default_factory=dict)
-    #: a second reference (its error is the second output): the unit-norm form evaluated
-    #: exactly at the given, not exactly unit, float quaternion -- the rounding error alone
+    #: a second reference (its error is the second output): the rotation by the normalised
+    #: quaternion, for the functions defined at the given (not exactly unit) quaternion
     ref2: Callable | None = None
 
 
@@ -391,12 +394,12 @@ def specs(seqs):
         Spec("quat_inv", cases_general_quats,
              lambda q: [t / mpmath.fsum(s * s for s in M(q)) for t in conj(M(q))],
              lambda m, q: m.quat_inv(q), "symquat_quat_inv_n", ((4,),)),
-        Spec("quat_rotate", cases_rotate, lambda q, v: rotate(M(q), M(v)),
+        Spec("quat_rotate", cases_rotate, lambda q, v: rotate_poly(M(q), M(v)),
              lambda m, q, v: m.quat_rotate(q, v), "symquat_quat_rotate_n", ((3,),),
-             outputs=("", ROUNDING), ref2=lambda q, v: rotate_poly(M(q), M(v))),
-        Spec("quat_to_matrix", lambda rng, n: cases_quats(rng, n), lambda q: sum(to_matrix(M(q)), []),
+             outputs=("", NORMALISED), ref2=lambda q, v: rotate(M(q), M(v))),
+        Spec("quat_to_matrix", lambda rng, n: cases_quats(rng, n), lambda q: to_matrix_poly(M(q)),
              lambda m, q: m.quat_to_matrix(q), "symquat_quat_to_matrix_n", ((3, 3),),
-             outputs=("", ROUNDING), ref2=lambda q: to_matrix_poly(M(q))),
+             outputs=("", NORMALISED), ref2=lambda q: sum(to_matrix(M(q)), [])),
         Spec("matrix_to_quat", cases_matrix,
              lambda mat: from_matrix([M(row) for row in mat]),
              lambda m, mat: m.matrix_to_quat(mat), "symquat_matrix_to_quat_n", ((4,),), measure="sign"),

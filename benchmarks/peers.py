@@ -397,12 +397,17 @@ def build_ops(d, mods, sq, csym):
     op.notes.append("scipy: no equivalent")
     cols(op, "quat_norm", (q,), (n,), ["symquat_quat_norm_n"], [e((n,))])
 
+    # the same work in SciPy: its Rotations are unit, so inverting a quaternion of any norm is
+    # from_quat (which divides by the norm) then inv() (a conjugate); inv() of a Rotation built
+    # beforehand is only the conjugate (own row, and the conjugate row above)
     op = add("inverse",
-             scipy=(lambda: rq.inv()) if Rot else None,
+             scipy=(lambda: Rot.from_quat(q, scalar_first=True).inv()) if Rot else None,
              quaternion=(lambda: np.reciprocal(Qq)) if npq else None,
              quaternionic=(lambda: Hq.inverse) if qn else None,
              textbook=lambda: tb_inv(q))
-    op.notes.append("scipy: Rotation.inv() (a conjugate: Rotations are unit)")
+    if Rot:
+        op.calls["scipy (inv() of a built Rotation: a conjugate)"] = lambda: rq.inv()
+    op.notes.append("scipy: from_quat(q).inv(): the division by the norm, then the conjugate")
     cols(op, "quat_inv", (q,), (n, 4), ["symquat_quat_inv_n"], [e((n, 4))])
 
     op = add("matrix → quat",
