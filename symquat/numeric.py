@@ -544,14 +544,12 @@ def _axis_angle_to_quat(axis, angle, out):
     axis0, axis1, axis2 = axis.T
     angle0 = angle
     t = np.tan(0.25*angle0)
-    x0 = t**2
-    x1 = (x0 + 1)**(-1.0)
-    y0 = t*x1
-    x2 = 2*y0
-    np.multiply(x1, 1 - x0, out=out[:, 0])
-    np.multiply(axis0, x2, out=out[:, 1])
-    np.multiply(axis1, x2, out=out[:, 2])
-    np.multiply(axis2, x2, out=out[:, 3])
+    h = 2/(t**2 + 1)
+    y0 = h*t
+    np.subtract(h, 1, out=out[:, 0])
+    np.multiply(axis0, y0, out=out[:, 1])
+    np.multiply(axis1, y0, out=out[:, 2])
+    np.multiply(axis2, y0, out=out[:, 3])
 
 
 def axis_angle_to_quat(axis, angle, out=None):
@@ -574,8 +572,8 @@ def axis_angle_to_quat(axis, angle, out=None):
     Notes
     -----
     Generated from the catalog: trig-form, eq28 (notebook 02_rotation);
-    source: derive("trig-form").result, with cos(φ/2) = (1 − t²)/(1 + t²), sin(φ/2) = 2t/(1 + t²), t = tan(φ/4) (proved equal).
-    Total ops: 12.
+    source: derive("trig-form").result, with cos(φ/2) = h − 1, sin(φ/2) = t h, t = tan(φ/4), h = 2/(1 + t²) (proved equal).
+    Total ops: 10.
     axis must be a unit vector (it is not normalised).
     one tan instead of sin and cos: numpy's tan is vectorised, its sin and cos are not.
 

@@ -518,33 +518,36 @@ def _axis_angle_tan_form(summary, ea, ang, trig, src):
 
     numpy's float64 sin and cos are scalar libm calls (about 8 ns each, 16 ms per 10⁶ values
     here) while its tan is vectorised (SIMD, about 2.5 ms per 10⁶, within 0.6 ulp): one tan
-    and a few products beat two calls.  cos(φ/2) = (1 − t²)/(1 + t²) and
-    sin(φ/2) = 2t/(1 + t²) are proved from the trig form (denominators cleared, φ = 4ψ so
-    that the trig strategy sees whole multiples of ψ).  t is finite for every finite φ
+    and a few products beat two calls.  With h = 2/(1 + t²), cos(φ/2) = h − 1 and
+    sin(φ/2) = t h (proved from the trig form: denominators cleared, φ = 4ψ so that the trig
+    strategy sees whole multiples of ψ); h − 1 is exact for |t| ≤ 1 (Sterbenz: h ∈ [1, 2]) and
+    within an ulp of 1 beyond.  t is finite for every finite φ
     (φ/4 is never a double-exact odd multiple of π/2) and t² cannot overflow (|t| < 1e17),
     so the form holds for any finite angle; at φ = ±2π it gives (−1, ±1.2e-16 e), as the
     trig form does.  The C code keeps sin and cos: libm's sincos is one call there.
     """
     phi = ang.symbols[0]
-    t, psi = Symbol("t", real=True), Symbol("psi", real=True)
-    tan_form = ((1 - t**2) / (1 + t**2),) + tuple(c * 2 * t / (1 + t**2) for c in ea.symbols)
-    half = {t: sympy.sin(psi) / sympy.cos(psi)}
+    t, h, psi = Symbol("t", real=True), Symbol("h", real=True), Symbol("psi", real=True)
+    tan_form = (h - 1,) + tuple(c * (t * h) for c in ea.symbols)
+    half = {h: 2 / (1 + t**2)}
+    half = {**half, t: sympy.sin(psi) / sympy.cos(psi)}
     # each entry, t = tan ψ, minus the trig form at φ = 4ψ, over a common denominator: its
     # numerator must reduce to 0 (the denominators cos²ψ (1 + tan²ψ) are positive)
-    numerators = [sympy.fraction(sympy.together(c.xreplace(half) - r.xreplace({phi: 4 * psi})))[0]
+    numerators = [sympy.fraction(sympy.together(c.xreplace({h: half[h]}).xreplace({t: half[t]})
+                                                 - r.xreplace({phi: 4 * psi})))[0]
                   for c, r in zip(tan_form, trig, strict=True)]
     prove(numerators, [0] * len(numerators), strategy="trig",
-          what="(1 − t², 2t e)/(1 + t²) = (cos(φ/2), e sin(φ/2)) with t = tan(φ/4)")
+          what="(h − 1, t h e) = (cos(φ/2), e sin(φ/2)) with t = tan(φ/4), h = 2/(1 + t²)")
     return Function(
         "axis_angle_to_quat", summary,
         (ea, ang), (Output("out", "quat", tan_form),),
         ("trig-form", "eq28"), "02_rotation",
-        src + ", with cos(φ/2) = (1 − t²)/(1 + t²), sin(φ/2) = 2t/(1 + t²), t = tan(φ/4) "
+        src + ", with cos(φ/2) = h − 1, sin(φ/2) = t h, t = tan(φ/4), h = 2/(1 + t²) "
         "(proved equal)",
         notes=("axis must be a unit vector (it is not normalised)",
                "one tan instead of sin and cos: numpy's tan is vectorised, its sin and cos "
                "are not"),
-        pre=((t, sympy.tan(phi / 4)),),
+        pre=((t, sympy.tan(phi / 4)), (h, 2 / (1 + t**2))),
     )
 
 
