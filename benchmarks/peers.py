@@ -428,7 +428,8 @@ def build_ops(d, mods, sq, csym):
              textbook=lambda: tb_axis_angle_to_quat(ax, an))
     op.notes.append("peers take a rotation vector axis·angle (computed before timing)")
     cols(op, "axis_angle_to_quat", (ax, an), (n, 4), ["symquat_axis_angle_to_quat_n"], [e((n, 4))])
-    op.calls["libm floor"] = libm_floor([(np.sin, (an,)), (np.cos, (an,))])
+    # one tan of the angle: symquat's numpy form needs no sin or cos (the C kernel uses both)
+    op.calls["libm floor"] = libm_floor([(np.tan, (an,))])
 
     op = add("quat → axis-angle",
              scipy=(lambda: rq.as_rotvec()) if Rot else None,
