@@ -633,7 +633,7 @@ def quat_to_axis_angle(q, out=None):
     -----
     Generated from the catalog: trig-form, eq28 (notebook 02_rotation);
     source: inverse of the trig form: φ/2 = atan2(|q|, |q0|), e = sign(q0) q/|q| (vector part q); where |q|² underflows or overflows, q scaled by 1/max|qk| before squaring.
-    Total ops: 45.
+    Total ops: 45 (17 in the common case + 28 where a rare branch runs; 45 with every rare branch).
     no arccos: accurate at tiny angles; any |q| > 0 (only the direction matters); where the squares of the vector part would underflow or overflow it is scaled by 1/max|qk| first; for a zero vector part (no turn) the axis is (1, 0, 0) and the angle 0.
 
     Examples

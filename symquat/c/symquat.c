@@ -345,7 +345,7 @@ void symquat_axis_angle_to_quat_n(size_t n, const double *restrict axis, const d
 
 /* quat_to_axis_angle: The unit axis e and the angle φ ∈ [0, π] with q ∝ ±(cos(φ/2) + e sin(φ/2)).
  * Catalog: trig-form, eq28 (notebook 02_rotation); source: inverse of the trig form: φ/2 = atan2(|q|, |q0|), e = sign(q0) q/|q| (vector part q); where |q|² underflows or overflows, q scaled by 1/max|qk| before squaring.
- * Total ops: 45.
+ * Total ops: 45 (17 in the common case + 28 where a rare branch runs; 45 with every rare branch).
  * Arrays: q[4] -> axis[3], angle[1] per element.
  * no arccos: accurate at tiny angles; any |q| > 0 (only the direction matters); where the squares of the vector part would underflow or overflow it is scaled by 1/max|qk| first; for a zero vector part (no turn) the axis is (1, 0, 0) and the angle 0.
  */
@@ -1304,7 +1304,7 @@ void symquat_euler_zyz_fixed_to_quat_n(size_t n, const double *restrict angles, 
 
 /* quat_to_euler_xyz: The angles of the X-Y-Z turns about the turned axes (intrinsic) that give the rotation of q.
  * Catalog: eq34, xyz-explicit (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 37.
+ * Total ops: 37 (27 in the common case + 10 where a rare branch runs; 47 with every rare branch).
  * Arrays: q[4] -> angles[3] per element.
  * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
@@ -1355,7 +1355,7 @@ void symquat_quat_to_euler_xyz_n(size_t n, const double *restrict q, double *res
 
 /* quat_to_euler_xzy: The angles of the X-Z-Y turns about the turned axes (intrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 38.
+ * Total ops: 38 (28 in the common case + 10 where a rare branch runs; 48 with every rare branch).
  * Arrays: q[4] -> angles[3] per element.
  * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
@@ -1405,7 +1405,7 @@ void symquat_quat_to_euler_xzy_n(size_t n, const double *restrict q, double *res
 
 /* quat_to_euler_yxz: The angles of the Y-X-Z turns about the turned axes (intrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 38.
+ * Total ops: 38 (28 in the common case + 10 where a rare branch runs; 48 with every rare branch).
  * Arrays: q[4] -> angles[3] per element.
  * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
@@ -1455,7 +1455,7 @@ void symquat_quat_to_euler_yxz_n(size_t n, const double *restrict q, double *res
 
 /* quat_to_euler_yzx: The angles of the Y-Z-X turns about the turned axes (intrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 37.
+ * Total ops: 37 (27 in the common case + 10 where a rare branch runs; 47 with every rare branch).
  * Arrays: q[4] -> angles[3] per element.
  * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
@@ -1506,7 +1506,7 @@ void symquat_quat_to_euler_yzx_n(size_t n, const double *restrict q, double *res
 
 /* quat_to_euler_zxy: The angles of the Z-X-Y turns about the turned axes (intrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 37.
+ * Total ops: 37 (27 in the common case + 10 where a rare branch runs; 47 with every rare branch).
  * Arrays: q[4] -> angles[3] per element.
  * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
@@ -1557,7 +1557,7 @@ void symquat_quat_to_euler_zxy_n(size_t n, const double *restrict q, double *res
 
 /* quat_to_euler_zyx: The angles of the Z-Y-X turns about the turned axes (intrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 38.
+ * Total ops: 38 (28 in the common case + 10 where a rare branch runs; 48 with every rare branch).
  * Arrays: q[4] -> angles[3] per element.
  * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
@@ -1607,7 +1607,7 @@ void symquat_quat_to_euler_zyx_n(size_t n, const double *restrict q, double *res
 
 /* quat_to_euler_xyx: The angles of the X-Y-X turns about the turned axes (intrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 31.
+ * Total ops: 31 (23 in the common case + 8 where a rare branch runs; 39 with every rare branch).
  * Arrays: q[4] -> angles[3] per element.
  * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
@@ -1653,7 +1653,7 @@ void symquat_quat_to_euler_xyx_n(size_t n, const double *restrict q, double *res
 
 /* quat_to_euler_xzx: The angles of the X-Z-X turns about the turned axes (intrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 32.
+ * Total ops: 32 (23 in the common case + 9 where a rare branch runs; 40 with every rare branch).
  * Arrays: q[4] -> angles[3] per element.
  * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
@@ -1699,7 +1699,7 @@ void symquat_quat_to_euler_xzx_n(size_t n, const double *restrict q, double *res
 
 /* quat_to_euler_yxy: The angles of the Y-X-Y turns about the turned axes (intrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 32.
+ * Total ops: 32 (23 in the common case + 9 where a rare branch runs; 40 with every rare branch).
  * Arrays: q[4] -> angles[3] per element.
  * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
@@ -1745,7 +1745,7 @@ void symquat_quat_to_euler_yxy_n(size_t n, const double *restrict q, double *res
 
 /* quat_to_euler_yzy: The angles of the Y-Z-Y turns about the turned axes (intrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 31.
+ * Total ops: 31 (23 in the common case + 8 where a rare branch runs; 39 with every rare branch).
  * Arrays: q[4] -> angles[3] per element.
  * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
@@ -1791,7 +1791,7 @@ void symquat_quat_to_euler_yzy_n(size_t n, const double *restrict q, double *res
 
 /* quat_to_euler_zxz: The angles of the Z-X-Z turns about the turned axes (intrinsic) that give the rotation of q.
  * Catalog: eq34, zxz-explicit (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 31.
+ * Total ops: 31 (23 in the common case + 8 where a rare branch runs; 39 with every rare branch).
  * Arrays: q[4] -> angles[3] per element.
  * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
@@ -1837,7 +1837,7 @@ void symquat_quat_to_euler_zxz_n(size_t n, const double *restrict q, double *res
 
 /* quat_to_euler_zyz: The angles of the Z-Y-Z turns about the turned axes (intrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 32.
+ * Total ops: 32 (23 in the common case + 9 where a rare branch runs; 40 with every rare branch).
  * Arrays: q[4] -> angles[3] per element.
  * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
@@ -1883,7 +1883,7 @@ void symquat_quat_to_euler_zyz_n(size_t n, const double *restrict q, double *res
 
 /* quat_to_euler_xyz_fixed: The angles of the X-Y-Z turns about the fixed axes (extrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 38.
+ * Total ops: 38 (28 in the common case + 10 where a rare branch runs; 48 with every rare branch).
  * Arrays: q[4] -> angles[3] per element.
  * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
@@ -1933,7 +1933,7 @@ void symquat_quat_to_euler_xyz_fixed_n(size_t n, const double *restrict q, doubl
 
 /* quat_to_euler_xzy_fixed: The angles of the X-Z-Y turns about the fixed axes (extrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 37.
+ * Total ops: 37 (27 in the common case + 10 where a rare branch runs; 47 with every rare branch).
  * Arrays: q[4] -> angles[3] per element.
  * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
@@ -1984,7 +1984,7 @@ void symquat_quat_to_euler_xzy_fixed_n(size_t n, const double *restrict q, doubl
 
 /* quat_to_euler_yxz_fixed: The angles of the Y-X-Z turns about the fixed axes (extrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 37.
+ * Total ops: 37 (27 in the common case + 10 where a rare branch runs; 47 with every rare branch).
  * Arrays: q[4] -> angles[3] per element.
  * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
@@ -2035,7 +2035,7 @@ void symquat_quat_to_euler_yxz_fixed_n(size_t n, const double *restrict q, doubl
 
 /* quat_to_euler_yzx_fixed: The angles of the Y-Z-X turns about the fixed axes (extrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 38.
+ * Total ops: 38 (28 in the common case + 10 where a rare branch runs; 48 with every rare branch).
  * Arrays: q[4] -> angles[3] per element.
  * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
@@ -2085,7 +2085,7 @@ void symquat_quat_to_euler_yzx_fixed_n(size_t n, const double *restrict q, doubl
 
 /* quat_to_euler_zxy_fixed: The angles of the Z-X-Y turns about the fixed axes (extrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 38.
+ * Total ops: 38 (28 in the common case + 10 where a rare branch runs; 48 with every rare branch).
  * Arrays: q[4] -> angles[3] per element.
  * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
@@ -2135,7 +2135,7 @@ void symquat_quat_to_euler_zxy_fixed_n(size_t n, const double *restrict q, doubl
 
 /* quat_to_euler_zyx_fixed: The angles of the Z-Y-X turns about the fixed axes (extrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 37.
+ * Total ops: 37 (27 in the common case + 10 where a rare branch runs; 47 with every rare branch).
  * Arrays: q[4] -> angles[3] per element.
  * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
@@ -2186,7 +2186,7 @@ void symquat_quat_to_euler_zyx_fixed_n(size_t n, const double *restrict q, doubl
 
 /* quat_to_euler_xyx_fixed: The angles of the X-Y-X turns about the fixed axes (extrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 32.
+ * Total ops: 32 (23 in the common case + 9 where a rare branch runs; 40 with every rare branch).
  * Arrays: q[4] -> angles[3] per element.
  * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
@@ -2232,7 +2232,7 @@ void symquat_quat_to_euler_xyx_fixed_n(size_t n, const double *restrict q, doubl
 
 /* quat_to_euler_xzx_fixed: The angles of the X-Z-X turns about the fixed axes (extrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 31.
+ * Total ops: 31 (23 in the common case + 8 where a rare branch runs; 39 with every rare branch).
  * Arrays: q[4] -> angles[3] per element.
  * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
@@ -2278,7 +2278,7 @@ void symquat_quat_to_euler_xzx_fixed_n(size_t n, const double *restrict q, doubl
 
 /* quat_to_euler_yxy_fixed: The angles of the Y-X-Y turns about the fixed axes (extrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 31.
+ * Total ops: 31 (23 in the common case + 8 where a rare branch runs; 39 with every rare branch).
  * Arrays: q[4] -> angles[3] per element.
  * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
@@ -2324,7 +2324,7 @@ void symquat_quat_to_euler_yxy_fixed_n(size_t n, const double *restrict q, doubl
 
 /* quat_to_euler_yzy_fixed: The angles of the Y-Z-Y turns about the fixed axes (extrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 32.
+ * Total ops: 32 (23 in the common case + 9 where a rare branch runs; 40 with every rare branch).
  * Arrays: q[4] -> angles[3] per element.
  * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
@@ -2370,7 +2370,7 @@ void symquat_quat_to_euler_yzy_fixed_n(size_t n, const double *restrict q, doubl
 
 /* quat_to_euler_zxz_fixed: The angles of the Z-X-Z turns about the fixed axes (extrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 32.
+ * Total ops: 32 (23 in the common case + 9 where a rare branch runs; 40 with every rare branch).
  * Arrays: q[4] -> angles[3] per element.
  * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
@@ -2416,7 +2416,7 @@ void symquat_quat_to_euler_zxz_fixed_n(size_t n, const double *restrict q, doubl
 
 /* quat_to_euler_zyz_fixed: The angles of the Z-Y-Z turns about the fixed axes (extrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 31.
+ * Total ops: 31 (23 in the common case + 8 where a rare branch runs; 39 with every rare branch).
  * Arrays: q[4] -> angles[3] per element.
  * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
