@@ -244,18 +244,57 @@ say(ok)
 assert ok
 
 # %% [markdown]
+# ## trig-form — a numpy-only form (`axis_angle_to_quat`: one tan instead of sin and cos)
+#
+# Where numpy makes another form faster, the numpy module may print it instead of the C one,
+# once the generator has proved the two equal. numpy's float64 `sin` and `cos` are scalar libm
+# calls while its `tan` is vectorised, so the numpy code of the trig form
+# Λ = cos(φ/2) + e sin(φ/2) computes t = tan(φ/4) and h = 2/(1 + t²), then cos(φ/2) = h − 1 and
+# sin(φ/2) = t h. The generator proved these against the catalog's trig form before printing
+# (denominators cleared, φ = 4ψ, the `trig` strategy). The C code keeps sin and cos.
+
+# %%
+fn = FN["axis_angle_to_quat"]
+display(Math(latex(derive("trig-form").result)))
+for s, e in fn.numpy_form.pre:
+    display(Math(f"{sympy.latex(s)} = {sympy.latex(e)}"))
+display(Math(r"\left(" + r",\ ".join(sympy.latex(e) for e in fn.numpy_form.outputs[0].exprs) + r"\right)"))
+say("C:", lower(fn).ops, "ops | numpy:", lower(fn.numpy_form).ops, "ops")
+
+# %%
+show_code("axis_angle_to_quat")
+
+# %% [markdown]
+# **Numeric check** at seeded axes and angles, and at 0, ±π, ±2π and a large angle, against the
+# trig form evaluated in floating point (numpy's own sin and cos):
+
+# %%
+axes = rng.standard_normal((64, 3))
+axes /= np.linalg.norm(axes, axis=1, keepdims=True)
+angles = np.concatenate([rng.uniform(-4 * np.pi, 4 * np.pi, 58),
+                         [0.0, np.pi, -np.pi, 2 * np.pi, -2 * np.pi, 1e6]])
+trig = np.concatenate([np.cos(angles / 2)[:, None], axes * np.sin(angles / 2)[:, None]], axis=1)
+worst = np.abs(numeric.axis_angle_to_quat(axes, angles) - trig).max()
+ok = worst < 1e-15 * max(1.0, np.abs(angles).max() / np.pi)  # the trig form's own rounding of φ/2
+say("agree within 1e-15 (scaled by the largest angle over π):", ok)
+assert ok
+
+# %% [markdown]
 # ## Operation counts of every generated function
 #
-# Per call (for `matrix_to_quat`: the selection of the branch plus the longest branch; the next
-# column counts every branch). SymForce's counts are those of its generated code for the same
+# Per call (for `matrix_to_quat`: the selection of the branch plus the longest branch; for the
+# functions with rare branches, the common case plus the longest rare branch; the next column
+# counts every branch). "numpy form": the count of the form the numpy module prints instead,
+# where it has one. SymForce's counts are those of its generated code for the same
 # work, where it has the function (its yaw-pitch-roll count stands for every Euler sequence);
 # `docs/codegen.md` says how each count is reached.
 
 # %%
-rows = ["| function | symquat: per call | all branches | SymForce |", "|---|---:|---:|---:|"]
+rows = ["| function | symquat: per call | all branches | numpy form | SymForce |", "|---|---:|---:|---:|---:|"]
 for f in functions():
     prog = lower(f)
-    rows.append(f"| `{f.name}` | {prog.ops} | {prog.total_ops} | {SYMFORCE.get(f.numpy_name, '—')} |")
+    own = lower(f.numpy_form).ops if f.numpy_form else "same"
+    rows.append(f"| `{f.name}` | {prog.ops} | {prog.total_ops} | {own} | {SYMFORCE.get(f.numpy_name, '—')} |")
 display(Markdown("\n".join(rows)))
 over = [f.name for f in functions() if lower(f).ops > SYMFORCE.get(f.numpy_name, 10**9)]
 say("functions above SymForce's count:", over)
