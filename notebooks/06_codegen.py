@@ -275,8 +275,8 @@ angles = np.concatenate([rng.uniform(-4 * np.pi, 4 * np.pi, 58),
                          [0.0, np.pi, -np.pi, 2 * np.pi, -2 * np.pi, 1e6]])
 trig = np.concatenate([np.cos(angles / 2)[:, None], axes * np.sin(angles / 2)[:, None]], axis=1)
 worst = np.abs(numeric.axis_angle_to_quat(axes, angles) - trig).max()
-ok = worst < 1e-15 * max(1.0, np.abs(angles).max() / np.pi)  # the trig form's own rounding of φ/2
-say("agree within 1e-15 (scaled by the largest angle over π):", ok)
+ok = worst <= 4 * 2.0**-52  # a few ulp of 1: both forms round, each within about an ulp
+say("agree within 4 ulp of 1:", ok)
 assert ok
 
 # %% [markdown]
