@@ -1115,6 +1115,7 @@ def _quat_to_euler_xzy(q, angles):
     q0, q1, q2, q3 = q.T
     x0 = q0 + q3
     x1 = q1 + q2
+    x8 = x0*x1
     x2 = q0 - q3
     x3 = q1 - q2
     x4 = x2*x3
@@ -1123,9 +1124,9 @@ def _quat_to_euler_xzy(q, angles):
     x7 = 2*np.arctan2(np.sqrt(x0**2 + x3**2), np.sqrt(x1**2 + x2**2)) - 1.5707963267948966
     c0 = np.less_equal(x7, -1.5707962267948967)
     c1 = np.greater_equal(x7, 1.5707962267948967)
-    np.arctan2(x0*x1 + x4, x5 - x6, out=angles[:, 0])
+    np.arctan2(x4 + x8, x5 - x6, out=angles[:, 0])
     angles[:, 1] = x7
-    np.arctan2(x0*x1 - x4, x5 + x6, out=angles[:, 2])
+    np.arctan2(x8 - x4, x5 + x6, out=angles[:, 2])
     g = np.flatnonzero(c1)
     if g.size:
         q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
@@ -1146,6 +1147,7 @@ def _quat_to_euler_yxz(q, angles):
     q0, q1, q2, q3 = q.T
     x0 = q0 + q1
     x1 = q2 + q3
+    x8 = x0*x1
     x2 = q0 - q1
     x3 = q2 - q3
     x4 = x2*x3
@@ -1154,9 +1156,9 @@ def _quat_to_euler_yxz(q, angles):
     x7 = 2*np.arctan2(np.sqrt(x0**2 + x3**2), np.sqrt(x1**2 + x2**2)) - 1.5707963267948966
     c0 = np.less_equal(x7, -1.5707962267948967)
     c1 = np.greater_equal(x7, 1.5707962267948967)
-    np.arctan2(x0*x1 + x4, x5 - x6, out=angles[:, 0])
+    np.arctan2(x4 + x8, x5 - x6, out=angles[:, 0])
     angles[:, 1] = x7
-    np.arctan2(x0*x1 - x4, x5 + x6, out=angles[:, 2])
+    np.arctan2(x8 - x4, x5 + x6, out=angles[:, 2])
     g = np.flatnonzero(c1)
     if g.size:
         q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
@@ -1241,6 +1243,7 @@ def _quat_to_euler_zyx(q, angles):
     q0, q1, q2, q3 = q.T
     x0 = q0 + q2
     x1 = q1 + q3
+    x8 = x0*x1
     x2 = q0 - q2
     x3 = q3 - q1
     x4 = x2*x3
@@ -1249,9 +1252,9 @@ def _quat_to_euler_zyx(q, angles):
     x7 = 2*np.arctan2(np.sqrt(x0**2 + x3**2), np.sqrt(x1**2 + x2**2)) - 1.5707963267948966
     c0 = np.less_equal(x7, -1.5707962267948967)
     c1 = np.greater_equal(x7, 1.5707962267948967)
-    np.arctan2(x0*x1 + x4, x5 - x6, out=angles[:, 0])
+    np.arctan2(x4 + x8, x5 - x6, out=angles[:, 0])
     angles[:, 1] = x7
-    np.arctan2(x0*x1 - x4, x5 + x6, out=angles[:, 2])
+    np.arctan2(x8 - x4, x5 + x6, out=angles[:, 2])
     g = np.flatnonzero(c1)
     if g.size:
         q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
@@ -1270,15 +1273,16 @@ def _quat_to_euler_zyx(q, angles):
 
 def _quat_to_euler_xyx(q, angles):
     q0, q1, q2, q3 = q.T
+    x4 = q1*q2
     x0 = q0*q3
     x1 = q0*q2
     x2 = q1*q3
     x3 = np.arctan2(np.sqrt(q2**2 + q3**2), np.sqrt(q0**2 + q1**2))
     c0 = np.less_equal(x3, 5e-08)
     c1 = np.greater_equal(x3, 1.5707962767948966)
-    np.arctan2(q1*q2 + x0, x1 - x2, out=angles[:, 0])
+    np.arctan2(x0 + x4, x1 - x2, out=angles[:, 0])
     np.multiply(2.0, x3, out=angles[:, 1])
-    np.arctan2(q1*q2 - x0, x1 + x2, out=angles[:, 2])
+    np.arctan2(x4 - x0, x1 + x2, out=angles[:, 2])
     g = np.flatnonzero(c1)
     if g.size:
         q2_, q3_ = q2[g], q3[g]
@@ -1297,15 +1301,16 @@ def _quat_to_euler_xyx(q, angles):
 
 def _quat_to_euler_xzx(q, angles):
     q0, q1, q2, q3 = q.T
+    x4 = q1*q3
     x0 = q0*q2
     x1 = q0*q3
     x2 = q1*q2
     x3 = np.arctan2(np.sqrt(q2**2 + q3**2), np.sqrt(q0**2 + q1**2))
     c0 = np.less_equal(x3, 5e-08)
     c1 = np.greater_equal(x3, 1.5707962767948966)
-    np.arctan2(q1*q3 - x0, x1 + x2, out=angles[:, 0])
+    np.arctan2(x4 - x0, x1 + x2, out=angles[:, 0])
     np.multiply(2.0, x3, out=angles[:, 1])
-    np.arctan2(q1*q3 + x0, x1 - x2, out=angles[:, 2])
+    np.arctan2(x0 + x4, x1 - x2, out=angles[:, 2])
     g = np.flatnonzero(c1)
     if g.size:
         q2_, q3_ = q2[g], q3[g]
@@ -1324,15 +1329,16 @@ def _quat_to_euler_xzx(q, angles):
 
 def _quat_to_euler_yxy(q, angles):
     q0, q1, q2, q3 = q.T
+    x4 = q1*q2
     x0 = q0*q3
     x1 = q0*q1
     x2 = q2*q3
     x3 = np.arctan2(np.sqrt(q1**2 + q3**2), np.sqrt(q0**2 + q2**2))
     c0 = np.less_equal(x3, 5e-08)
     c1 = np.greater_equal(x3, 1.5707962767948966)
-    np.arctan2(q1*q2 - x0, x1 + x2, out=angles[:, 0])
+    np.arctan2(x4 - x0, x1 + x2, out=angles[:, 0])
     np.multiply(2.0, x3, out=angles[:, 1])
-    np.arctan2(q1*q2 + x0, x1 - x2, out=angles[:, 2])
+    np.arctan2(x0 + x4, x1 - x2, out=angles[:, 2])
     g = np.flatnonzero(c1)
     if g.size:
         q1_, q3_ = q1[g], q3[g]
@@ -1351,15 +1357,16 @@ def _quat_to_euler_yxy(q, angles):
 
 def _quat_to_euler_yzy(q, angles):
     q0, q1, q2, q3 = q.T
+    x4 = q2*q3
     x0 = q0*q1
     x1 = q0*q3
     x2 = q1*q2
     x3 = np.arctan2(np.sqrt(q1**2 + q3**2), np.sqrt(q0**2 + q2**2))
     c0 = np.less_equal(x3, 5e-08)
     c1 = np.greater_equal(x3, 1.5707962767948966)
-    np.arctan2(q2*q3 + x0, x1 - x2, out=angles[:, 0])
+    np.arctan2(x0 + x4, x1 - x2, out=angles[:, 0])
     np.multiply(2.0, x3, out=angles[:, 1])
-    np.arctan2(q2*q3 - x0, x1 + x2, out=angles[:, 2])
+    np.arctan2(x4 - x0, x1 + x2, out=angles[:, 2])
     g = np.flatnonzero(c1)
     if g.size:
         q1_, q3_ = q1[g], q3[g]
@@ -1378,15 +1385,16 @@ def _quat_to_euler_yzy(q, angles):
 
 def _quat_to_euler_zxz(q, angles):
     q0, q1, q2, q3 = q.T
+    x4 = q1*q3
     x0 = q0*q2
     x1 = q0*q1
     x2 = q2*q3
     x3 = np.arctan2(np.sqrt(q1**2 + q2**2), np.sqrt(q0**2 + q3**2))
     c0 = np.less_equal(x3, 5e-08)
     c1 = np.greater_equal(x3, 1.5707962767948966)
-    np.arctan2(q1*q3 + x0, x1 - x2, out=angles[:, 0])
+    np.arctan2(x0 + x4, x1 - x2, out=angles[:, 0])
     np.multiply(2.0, x3, out=angles[:, 1])
-    np.arctan2(q1*q3 - x0, x1 + x2, out=angles[:, 2])
+    np.arctan2(x4 - x0, x1 + x2, out=angles[:, 2])
     g = np.flatnonzero(c1)
     if g.size:
         q1_, q2_ = q1[g], q2[g]
@@ -1405,15 +1413,16 @@ def _quat_to_euler_zxz(q, angles):
 
 def _quat_to_euler_zyz(q, angles):
     q0, q1, q2, q3 = q.T
+    x4 = q2*q3
     x0 = q0*q1
     x1 = q0*q2
     x2 = q1*q3
     x3 = np.arctan2(np.sqrt(q1**2 + q2**2), np.sqrt(q0**2 + q3**2))
     c0 = np.less_equal(x3, 5e-08)
     c1 = np.greater_equal(x3, 1.5707962767948966)
-    np.arctan2(q2*q3 - x0, x1 + x2, out=angles[:, 0])
+    np.arctan2(x4 - x0, x1 + x2, out=angles[:, 0])
     np.multiply(2.0, x3, out=angles[:, 1])
-    np.arctan2(q2*q3 + x0, x1 - x2, out=angles[:, 2])
+    np.arctan2(x0 + x4, x1 - x2, out=angles[:, 2])
     g = np.flatnonzero(c1)
     if g.size:
         q1_, q2_ = q1[g], q2[g]
@@ -1434,6 +1443,7 @@ def _quat_to_euler_xyz_fixed(q, angles):
     q0, q1, q2, q3 = q.T
     x0 = q0 + q2
     x1 = q1 + q3
+    x8 = x0*x1
     x2 = q0 - q2
     x3 = q3 - q1
     x4 = x2*x3
@@ -1442,9 +1452,9 @@ def _quat_to_euler_xyz_fixed(q, angles):
     x7 = 2*np.arctan2(np.sqrt(x0**2 + x3**2), np.sqrt(x1**2 + x2**2)) - 1.5707963267948966
     c0 = np.less_equal(x7, -1.5707962267948967)
     c1 = np.greater_equal(x7, 1.5707962267948967)
-    np.arctan2(x0*x1 - x4, x5 + x6, out=angles[:, 0])
+    np.arctan2(x8 - x4, x5 + x6, out=angles[:, 0])
     angles[:, 1] = x7
-    np.arctan2(x0*x1 + x4, x5 - x6, out=angles[:, 2])
+    np.arctan2(x4 + x8, x5 - x6, out=angles[:, 2])
     g = np.flatnonzero(c1)
     if g.size:
         q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
@@ -1529,6 +1539,7 @@ def _quat_to_euler_yzx_fixed(q, angles):
     q0, q1, q2, q3 = q.T
     x0 = q0 + q3
     x1 = q1 + q2
+    x8 = x0*x1
     x2 = q0 - q3
     x3 = q1 - q2
     x4 = x2*x3
@@ -1537,9 +1548,9 @@ def _quat_to_euler_yzx_fixed(q, angles):
     x7 = 2*np.arctan2(np.sqrt(x0**2 + x3**2), np.sqrt(x1**2 + x2**2)) - 1.5707963267948966
     c0 = np.less_equal(x7, -1.5707962267948967)
     c1 = np.greater_equal(x7, 1.5707962267948967)
-    np.arctan2(x0*x1 - x4, x5 + x6, out=angles[:, 0])
+    np.arctan2(x8 - x4, x5 + x6, out=angles[:, 0])
     angles[:, 1] = x7
-    np.arctan2(x0*x1 + x4, x5 - x6, out=angles[:, 2])
+    np.arctan2(x4 + x8, x5 - x6, out=angles[:, 2])
     g = np.flatnonzero(c1)
     if g.size:
         q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
@@ -1560,6 +1571,7 @@ def _quat_to_euler_zxy_fixed(q, angles):
     q0, q1, q2, q3 = q.T
     x0 = q0 + q1
     x1 = q2 + q3
+    x8 = x0*x1
     x2 = q0 - q1
     x3 = q2 - q3
     x4 = x2*x3
@@ -1568,9 +1580,9 @@ def _quat_to_euler_zxy_fixed(q, angles):
     x7 = 2*np.arctan2(np.sqrt(x0**2 + x3**2), np.sqrt(x1**2 + x2**2)) - 1.5707963267948966
     c0 = np.less_equal(x7, -1.5707962267948967)
     c1 = np.greater_equal(x7, 1.5707962267948967)
-    np.arctan2(x0*x1 - x4, x5 + x6, out=angles[:, 0])
+    np.arctan2(x8 - x4, x5 + x6, out=angles[:, 0])
     angles[:, 1] = x7
-    np.arctan2(x0*x1 + x4, x5 - x6, out=angles[:, 2])
+    np.arctan2(x4 + x8, x5 - x6, out=angles[:, 2])
     g = np.flatnonzero(c1)
     if g.size:
         q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
@@ -1621,15 +1633,16 @@ def _quat_to_euler_zyx_fixed(q, angles):
 
 def _quat_to_euler_xyx_fixed(q, angles):
     q0, q1, q2, q3 = q.T
+    x4 = q1*q2
     x0 = q0*q3
     x1 = q0*q2
     x2 = q1*q3
     x3 = np.arctan2(np.sqrt(q2**2 + q3**2), np.sqrt(q0**2 + q1**2))
     c0 = np.less_equal(x3, 5e-08)
     c1 = np.greater_equal(x3, 1.5707962767948966)
-    np.arctan2(q1*q2 - x0, x1 + x2, out=angles[:, 0])
+    np.arctan2(x4 - x0, x1 + x2, out=angles[:, 0])
     np.multiply(2.0, x3, out=angles[:, 1])
-    np.arctan2(q1*q2 + x0, x1 - x2, out=angles[:, 2])
+    np.arctan2(x0 + x4, x1 - x2, out=angles[:, 2])
     g = np.flatnonzero(c1)
     if g.size:
         q2_, q3_ = q2[g], q3[g]
@@ -1648,15 +1661,16 @@ def _quat_to_euler_xyx_fixed(q, angles):
 
 def _quat_to_euler_xzx_fixed(q, angles):
     q0, q1, q2, q3 = q.T
+    x4 = q1*q3
     x0 = q0*q2
     x1 = q0*q3
     x2 = q1*q2
     x3 = np.arctan2(np.sqrt(q2**2 + q3**2), np.sqrt(q0**2 + q1**2))
     c0 = np.less_equal(x3, 5e-08)
     c1 = np.greater_equal(x3, 1.5707962767948966)
-    np.arctan2(q1*q3 + x0, x1 - x2, out=angles[:, 0])
+    np.arctan2(x0 + x4, x1 - x2, out=angles[:, 0])
     np.multiply(2.0, x3, out=angles[:, 1])
-    np.arctan2(q1*q3 - x0, x1 + x2, out=angles[:, 2])
+    np.arctan2(x4 - x0, x1 + x2, out=angles[:, 2])
     g = np.flatnonzero(c1)
     if g.size:
         q2_, q3_ = q2[g], q3[g]
@@ -1675,15 +1689,16 @@ def _quat_to_euler_xzx_fixed(q, angles):
 
 def _quat_to_euler_yxy_fixed(q, angles):
     q0, q1, q2, q3 = q.T
+    x4 = q1*q2
     x0 = q0*q3
     x1 = q0*q1
     x2 = q2*q3
     x3 = np.arctan2(np.sqrt(q1**2 + q3**2), np.sqrt(q0**2 + q2**2))
     c0 = np.less_equal(x3, 5e-08)
     c1 = np.greater_equal(x3, 1.5707962767948966)
-    np.arctan2(q1*q2 + x0, x1 - x2, out=angles[:, 0])
+    np.arctan2(x0 + x4, x1 - x2, out=angles[:, 0])
     np.multiply(2.0, x3, out=angles[:, 1])
-    np.arctan2(q1*q2 - x0, x1 + x2, out=angles[:, 2])
+    np.arctan2(x4 - x0, x1 + x2, out=angles[:, 2])
     g = np.flatnonzero(c1)
     if g.size:
         q1_, q3_ = q1[g], q3[g]
@@ -1702,15 +1717,16 @@ def _quat_to_euler_yxy_fixed(q, angles):
 
 def _quat_to_euler_yzy_fixed(q, angles):
     q0, q1, q2, q3 = q.T
+    x4 = q2*q3
     x0 = q0*q1
     x1 = q0*q3
     x2 = q1*q2
     x3 = np.arctan2(np.sqrt(q1**2 + q3**2), np.sqrt(q0**2 + q2**2))
     c0 = np.less_equal(x3, 5e-08)
     c1 = np.greater_equal(x3, 1.5707962767948966)
-    np.arctan2(q2*q3 - x0, x1 + x2, out=angles[:, 0])
+    np.arctan2(x4 - x0, x1 + x2, out=angles[:, 0])
     np.multiply(2.0, x3, out=angles[:, 1])
-    np.arctan2(q2*q3 + x0, x1 - x2, out=angles[:, 2])
+    np.arctan2(x0 + x4, x1 - x2, out=angles[:, 2])
     g = np.flatnonzero(c1)
     if g.size:
         q1_, q3_ = q1[g], q3[g]
@@ -1729,15 +1745,16 @@ def _quat_to_euler_yzy_fixed(q, angles):
 
 def _quat_to_euler_zxz_fixed(q, angles):
     q0, q1, q2, q3 = q.T
+    x4 = q1*q3
     x0 = q0*q2
     x1 = q0*q1
     x2 = q2*q3
     x3 = np.arctan2(np.sqrt(q1**2 + q2**2), np.sqrt(q0**2 + q3**2))
     c0 = np.less_equal(x3, 5e-08)
     c1 = np.greater_equal(x3, 1.5707962767948966)
-    np.arctan2(q1*q3 - x0, x1 + x2, out=angles[:, 0])
+    np.arctan2(x4 - x0, x1 + x2, out=angles[:, 0])
     np.multiply(2.0, x3, out=angles[:, 1])
-    np.arctan2(q1*q3 + x0, x1 - x2, out=angles[:, 2])
+    np.arctan2(x0 + x4, x1 - x2, out=angles[:, 2])
     g = np.flatnonzero(c1)
     if g.size:
         q1_, q2_ = q1[g], q2[g]
@@ -1756,15 +1773,16 @@ def _quat_to_euler_zxz_fixed(q, angles):
 
 def _quat_to_euler_zyz_fixed(q, angles):
     q0, q1, q2, q3 = q.T
+    x4 = q2*q3
     x0 = q0*q1
     x1 = q0*q2
     x2 = q1*q3
     x3 = np.arctan2(np.sqrt(q1**2 + q2**2), np.sqrt(q0**2 + q3**2))
     c0 = np.less_equal(x3, 5e-08)
     c1 = np.greater_equal(x3, 1.5707962767948966)
-    np.arctan2(q2*q3 + x0, x1 - x2, out=angles[:, 0])
+    np.arctan2(x0 + x4, x1 - x2, out=angles[:, 0])
     np.multiply(2.0, x3, out=angles[:, 1])
-    np.arctan2(q2*q3 - x0, x1 + x2, out=angles[:, 2])
+    np.arctan2(x4 - x0, x1 + x2, out=angles[:, 2])
     g = np.flatnonzero(c1)
     if g.size:
         q1_, q2_ = q1[g], q2[g]
@@ -1968,29 +1986,29 @@ def quat_to_euler(q, seq, out=None):
     Total ops per sequence:
 
     - ``XYZ``: 37
-    - ``XZY``: 38
-    - ``YXZ``: 38
+    - ``XZY``: 37
+    - ``YXZ``: 37
     - ``YZX``: 37
     - ``ZXY``: 37
-    - ``ZYX``: 38
-    - ``XYX``: 31
-    - ``XZX``: 32
-    - ``YXY``: 32
-    - ``YZY``: 31
-    - ``ZXZ``: 31
-    - ``ZYZ``: 32
-    - ``xyz``: 38
+    - ``ZYX``: 37
+    - ``XYX``: 30
+    - ``XZX``: 31
+    - ``YXY``: 31
+    - ``YZY``: 30
+    - ``ZXZ``: 30
+    - ``ZYZ``: 31
+    - ``xyz``: 37
     - ``xzy``: 37
     - ``yxz``: 37
-    - ``yzx``: 38
-    - ``zxy``: 38
+    - ``yzx``: 37
+    - ``zxy``: 37
     - ``zyx``: 37
-    - ``xyx``: 32
-    - ``xzx``: 31
-    - ``yxy``: 31
-    - ``yzy``: 32
-    - ``zxz``: 32
-    - ``zyz``: 31
+    - ``xyx``: 31
+    - ``xzx``: 30
+    - ``yxy``: 30
+    - ``yzy``: 31
+    - ``zxz``: 31
+    - ``zyz``: 30
 
     Examples
     --------

@@ -1345,7 +1345,7 @@ void symquat_quat_to_euler_xyz_n(size_t n, const double *restrict q, double *res
 
 /* quat_to_euler_xzy: The angles of the X-Z-Y turns about the turned axes (intrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 38.
+ * Total ops: 37.
  * Arrays: q[4] -> angles[3] per element.
  * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
@@ -1357,6 +1357,7 @@ static void quat_to_euler_xzy_kernel(const double *q, double *angles)
     const double q3 = q[3];
     const double x0 = q0 + q3;
     const double x1 = q1 + q2;
+    const double x8 = x0*x1;
     const double x2 = q0 - q3;
     const double x3 = q1 - q2;
     const double x4 = x2*x3;
@@ -1365,9 +1366,9 @@ static void quat_to_euler_xzy_kernel(const double *q, double *angles)
     const double x7 = 2.0*atan2(sqrt((x0*x0) + (x3*x3)), sqrt((x1*x1) + (x2*x2))) - 1.5707963267948966;
     const int c0 = x7 <= -1.5707962267948967;
     const int c1 = x7 >= 1.5707962267948967;
-    angles[0] = atan2(x0*x1 + x4, x5 - x6);
+    angles[0] = atan2(x4 + x8, x5 - x6);
     angles[1] = x7;
-    angles[2] = atan2(x0*x1 - x4, x5 + x6);
+    angles[2] = atan2(x8 - x4, x5 + x6);
     if (c0) {
         const double g0_0 = atan2(q1 + q2, q0 - q3);
         const double g0_1 = 2.0*g0_0;
@@ -1395,7 +1396,7 @@ void symquat_quat_to_euler_xzy_n(size_t n, const double *restrict q, double *res
 
 /* quat_to_euler_yxz: The angles of the Y-X-Z turns about the turned axes (intrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 38.
+ * Total ops: 37.
  * Arrays: q[4] -> angles[3] per element.
  * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
@@ -1407,6 +1408,7 @@ static void quat_to_euler_yxz_kernel(const double *q, double *angles)
     const double q3 = q[3];
     const double x0 = q0 + q1;
     const double x1 = q2 + q3;
+    const double x8 = x0*x1;
     const double x2 = q0 - q1;
     const double x3 = q2 - q3;
     const double x4 = x2*x3;
@@ -1415,9 +1417,9 @@ static void quat_to_euler_yxz_kernel(const double *q, double *angles)
     const double x7 = 2.0*atan2(sqrt((x0*x0) + (x3*x3)), sqrt((x1*x1) + (x2*x2))) - 1.5707963267948966;
     const int c0 = x7 <= -1.5707962267948967;
     const int c1 = x7 >= 1.5707962267948967;
-    angles[0] = atan2(x0*x1 + x4, x5 - x6);
+    angles[0] = atan2(x4 + x8, x5 - x6);
     angles[1] = x7;
-    angles[2] = atan2(x0*x1 - x4, x5 + x6);
+    angles[2] = atan2(x8 - x4, x5 + x6);
     if (c0) {
         const double g0_0 = atan2(q2 + q3, q0 - q1);
         const double g0_1 = 2.0*g0_0;
@@ -1547,7 +1549,7 @@ void symquat_quat_to_euler_zxy_n(size_t n, const double *restrict q, double *res
 
 /* quat_to_euler_zyx: The angles of the Z-Y-X turns about the turned axes (intrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 38.
+ * Total ops: 37.
  * Arrays: q[4] -> angles[3] per element.
  * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
@@ -1559,6 +1561,7 @@ static void quat_to_euler_zyx_kernel(const double *q, double *angles)
     const double q3 = q[3];
     const double x0 = q0 + q2;
     const double x1 = q1 + q3;
+    const double x8 = x0*x1;
     const double x2 = q0 - q2;
     const double x3 = q3 - q1;
     const double x4 = x2*x3;
@@ -1567,9 +1570,9 @@ static void quat_to_euler_zyx_kernel(const double *q, double *angles)
     const double x7 = 2.0*atan2(sqrt((x0*x0) + (x3*x3)), sqrt((x1*x1) + (x2*x2))) - 1.5707963267948966;
     const int c0 = x7 <= -1.5707962267948967;
     const int c1 = x7 >= 1.5707962267948967;
-    angles[0] = atan2(x0*x1 + x4, x5 - x6);
+    angles[0] = atan2(x4 + x8, x5 - x6);
     angles[1] = x7;
-    angles[2] = atan2(x0*x1 - x4, x5 + x6);
+    angles[2] = atan2(x8 - x4, x5 + x6);
     if (c0) {
         const double g0_0 = atan2(q1 + q3, q0 - q2);
         const double g0_1 = 2.0*g0_0;
@@ -1597,7 +1600,7 @@ void symquat_quat_to_euler_zyx_n(size_t n, const double *restrict q, double *res
 
 /* quat_to_euler_xyx: The angles of the X-Y-X turns about the turned axes (intrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 31.
+ * Total ops: 30.
  * Arrays: q[4] -> angles[3] per element.
  * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
@@ -1607,15 +1610,16 @@ static void quat_to_euler_xyx_kernel(const double *q, double *angles)
     const double q1 = q[1];
     const double q2 = q[2];
     const double q3 = q[3];
+    const double x4 = q1*q2;
     const double x0 = q0*q3;
     const double x1 = q0*q2;
     const double x2 = q1*q3;
     const double x3 = atan2(sqrt((q2*q2) + (q3*q3)), sqrt((q0*q0) + (q1*q1)));
     const int c0 = x3 <= 5e-08;
     const int c1 = x3 >= 1.5707962767948966;
-    angles[0] = atan2(q1*q2 + x0, x1 - x2);
+    angles[0] = atan2(x0 + x4, x1 - x2);
     angles[1] = 2.0*x3;
-    angles[2] = atan2(q1*q2 - x0, x1 + x2);
+    angles[2] = atan2(x4 - x0, x1 + x2);
     if (c0) {
         const double g0_0 = atan2(q1, q0);
         const double g0_1 = 2.0*g0_0;
@@ -1643,7 +1647,7 @@ void symquat_quat_to_euler_xyx_n(size_t n, const double *restrict q, double *res
 
 /* quat_to_euler_xzx: The angles of the X-Z-X turns about the turned axes (intrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 32.
+ * Total ops: 31.
  * Arrays: q[4] -> angles[3] per element.
  * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
@@ -1653,15 +1657,16 @@ static void quat_to_euler_xzx_kernel(const double *q, double *angles)
     const double q1 = q[1];
     const double q2 = q[2];
     const double q3 = q[3];
+    const double x4 = q1*q3;
     const double x0 = q0*q2;
     const double x1 = q0*q3;
     const double x2 = q1*q2;
     const double x3 = atan2(sqrt((q2*q2) + (q3*q3)), sqrt((q0*q0) + (q1*q1)));
     const int c0 = x3 <= 5e-08;
     const int c1 = x3 >= 1.5707962767948966;
-    angles[0] = atan2(q1*q3 - x0, x1 + x2);
+    angles[0] = atan2(x4 - x0, x1 + x2);
     angles[1] = 2.0*x3;
-    angles[2] = atan2(q1*q3 + x0, x1 - x2);
+    angles[2] = atan2(x0 + x4, x1 - x2);
     if (c0) {
         const double g0_0 = atan2(q1, q0);
         const double g0_1 = 2.0*g0_0;
@@ -1689,7 +1694,7 @@ void symquat_quat_to_euler_xzx_n(size_t n, const double *restrict q, double *res
 
 /* quat_to_euler_yxy: The angles of the Y-X-Y turns about the turned axes (intrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 32.
+ * Total ops: 31.
  * Arrays: q[4] -> angles[3] per element.
  * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
@@ -1699,15 +1704,16 @@ static void quat_to_euler_yxy_kernel(const double *q, double *angles)
     const double q1 = q[1];
     const double q2 = q[2];
     const double q3 = q[3];
+    const double x4 = q1*q2;
     const double x0 = q0*q3;
     const double x1 = q0*q1;
     const double x2 = q2*q3;
     const double x3 = atan2(sqrt((q1*q1) + (q3*q3)), sqrt((q0*q0) + (q2*q2)));
     const int c0 = x3 <= 5e-08;
     const int c1 = x3 >= 1.5707962767948966;
-    angles[0] = atan2(q1*q2 - x0, x1 + x2);
+    angles[0] = atan2(x4 - x0, x1 + x2);
     angles[1] = 2.0*x3;
-    angles[2] = atan2(q1*q2 + x0, x1 - x2);
+    angles[2] = atan2(x0 + x4, x1 - x2);
     if (c0) {
         const double g0_0 = atan2(q2, q0);
         const double g0_1 = 2.0*g0_0;
@@ -1735,7 +1741,7 @@ void symquat_quat_to_euler_yxy_n(size_t n, const double *restrict q, double *res
 
 /* quat_to_euler_yzy: The angles of the Y-Z-Y turns about the turned axes (intrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 31.
+ * Total ops: 30.
  * Arrays: q[4] -> angles[3] per element.
  * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
@@ -1745,15 +1751,16 @@ static void quat_to_euler_yzy_kernel(const double *q, double *angles)
     const double q1 = q[1];
     const double q2 = q[2];
     const double q3 = q[3];
+    const double x4 = q2*q3;
     const double x0 = q0*q1;
     const double x1 = q0*q3;
     const double x2 = q1*q2;
     const double x3 = atan2(sqrt((q1*q1) + (q3*q3)), sqrt((q0*q0) + (q2*q2)));
     const int c0 = x3 <= 5e-08;
     const int c1 = x3 >= 1.5707962767948966;
-    angles[0] = atan2(q2*q3 + x0, x1 - x2);
+    angles[0] = atan2(x0 + x4, x1 - x2);
     angles[1] = 2.0*x3;
-    angles[2] = atan2(q2*q3 - x0, x1 + x2);
+    angles[2] = atan2(x4 - x0, x1 + x2);
     if (c0) {
         const double g0_0 = atan2(q2, q0);
         const double g0_1 = 2.0*g0_0;
@@ -1781,7 +1788,7 @@ void symquat_quat_to_euler_yzy_n(size_t n, const double *restrict q, double *res
 
 /* quat_to_euler_zxz: The angles of the Z-X-Z turns about the turned axes (intrinsic) that give the rotation of q.
  * Catalog: eq34, zxz-explicit (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 31.
+ * Total ops: 30.
  * Arrays: q[4] -> angles[3] per element.
  * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
@@ -1791,15 +1798,16 @@ static void quat_to_euler_zxz_kernel(const double *q, double *angles)
     const double q1 = q[1];
     const double q2 = q[2];
     const double q3 = q[3];
+    const double x4 = q1*q3;
     const double x0 = q0*q2;
     const double x1 = q0*q1;
     const double x2 = q2*q3;
     const double x3 = atan2(sqrt((q1*q1) + (q2*q2)), sqrt((q0*q0) + (q3*q3)));
     const int c0 = x3 <= 5e-08;
     const int c1 = x3 >= 1.5707962767948966;
-    angles[0] = atan2(q1*q3 + x0, x1 - x2);
+    angles[0] = atan2(x0 + x4, x1 - x2);
     angles[1] = 2.0*x3;
-    angles[2] = atan2(q1*q3 - x0, x1 + x2);
+    angles[2] = atan2(x4 - x0, x1 + x2);
     if (c0) {
         const double g0_0 = atan2(q3, q0);
         const double g0_1 = 2.0*g0_0;
@@ -1827,7 +1835,7 @@ void symquat_quat_to_euler_zxz_n(size_t n, const double *restrict q, double *res
 
 /* quat_to_euler_zyz: The angles of the Z-Y-Z turns about the turned axes (intrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 32.
+ * Total ops: 31.
  * Arrays: q[4] -> angles[3] per element.
  * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
@@ -1837,15 +1845,16 @@ static void quat_to_euler_zyz_kernel(const double *q, double *angles)
     const double q1 = q[1];
     const double q2 = q[2];
     const double q3 = q[3];
+    const double x4 = q2*q3;
     const double x0 = q0*q1;
     const double x1 = q0*q2;
     const double x2 = q1*q3;
     const double x3 = atan2(sqrt((q1*q1) + (q2*q2)), sqrt((q0*q0) + (q3*q3)));
     const int c0 = x3 <= 5e-08;
     const int c1 = x3 >= 1.5707962767948966;
-    angles[0] = atan2(q2*q3 - x0, x1 + x2);
+    angles[0] = atan2(x4 - x0, x1 + x2);
     angles[1] = 2.0*x3;
-    angles[2] = atan2(q2*q3 + x0, x1 - x2);
+    angles[2] = atan2(x0 + x4, x1 - x2);
     if (c0) {
         const double g0_0 = atan2(q3, q0);
         const double g0_1 = 2.0*g0_0;
@@ -1873,7 +1882,7 @@ void symquat_quat_to_euler_zyz_n(size_t n, const double *restrict q, double *res
 
 /* quat_to_euler_xyz_fixed: The angles of the X-Y-Z turns about the fixed axes (extrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 38.
+ * Total ops: 37.
  * Arrays: q[4] -> angles[3] per element.
  * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
@@ -1885,6 +1894,7 @@ static void quat_to_euler_xyz_fixed_kernel(const double *q, double *angles)
     const double q3 = q[3];
     const double x0 = q0 + q2;
     const double x1 = q1 + q3;
+    const double x8 = x0*x1;
     const double x2 = q0 - q2;
     const double x3 = q3 - q1;
     const double x4 = x2*x3;
@@ -1893,9 +1903,9 @@ static void quat_to_euler_xyz_fixed_kernel(const double *q, double *angles)
     const double x7 = 2.0*atan2(sqrt((x0*x0) + (x3*x3)), sqrt((x1*x1) + (x2*x2))) - 1.5707963267948966;
     const int c0 = x7 <= -1.5707962267948967;
     const int c1 = x7 >= 1.5707962267948967;
-    angles[0] = atan2(x0*x1 - x4, x5 + x6);
+    angles[0] = atan2(x8 - x4, x5 + x6);
     angles[1] = x7;
-    angles[2] = atan2(x0*x1 + x4, x5 - x6);
+    angles[2] = atan2(x4 + x8, x5 - x6);
     if (c0) {
         const double g0_0 = atan2(q1 + q3, q0 - q2);
         const double g0_1 = 2.0*g0_0;
@@ -2025,7 +2035,7 @@ void symquat_quat_to_euler_yxz_fixed_n(size_t n, const double *restrict q, doubl
 
 /* quat_to_euler_yzx_fixed: The angles of the Y-Z-X turns about the fixed axes (extrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 38.
+ * Total ops: 37.
  * Arrays: q[4] -> angles[3] per element.
  * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
@@ -2037,6 +2047,7 @@ static void quat_to_euler_yzx_fixed_kernel(const double *q, double *angles)
     const double q3 = q[3];
     const double x0 = q0 + q3;
     const double x1 = q1 + q2;
+    const double x8 = x0*x1;
     const double x2 = q0 - q3;
     const double x3 = q1 - q2;
     const double x4 = x2*x3;
@@ -2045,9 +2056,9 @@ static void quat_to_euler_yzx_fixed_kernel(const double *q, double *angles)
     const double x7 = 2.0*atan2(sqrt((x0*x0) + (x3*x3)), sqrt((x1*x1) + (x2*x2))) - 1.5707963267948966;
     const int c0 = x7 <= -1.5707962267948967;
     const int c1 = x7 >= 1.5707962267948967;
-    angles[0] = atan2(x0*x1 - x4, x5 + x6);
+    angles[0] = atan2(x8 - x4, x5 + x6);
     angles[1] = x7;
-    angles[2] = atan2(x0*x1 + x4, x5 - x6);
+    angles[2] = atan2(x4 + x8, x5 - x6);
     if (c0) {
         const double g0_0 = atan2(q1 + q2, q0 - q3);
         const double g0_1 = 2.0*g0_0;
@@ -2075,7 +2086,7 @@ void symquat_quat_to_euler_yzx_fixed_n(size_t n, const double *restrict q, doubl
 
 /* quat_to_euler_zxy_fixed: The angles of the Z-X-Y turns about the fixed axes (extrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 38.
+ * Total ops: 37.
  * Arrays: q[4] -> angles[3] per element.
  * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
@@ -2087,6 +2098,7 @@ static void quat_to_euler_zxy_fixed_kernel(const double *q, double *angles)
     const double q3 = q[3];
     const double x0 = q0 + q1;
     const double x1 = q2 + q3;
+    const double x8 = x0*x1;
     const double x2 = q0 - q1;
     const double x3 = q2 - q3;
     const double x4 = x2*x3;
@@ -2095,9 +2107,9 @@ static void quat_to_euler_zxy_fixed_kernel(const double *q, double *angles)
     const double x7 = 2.0*atan2(sqrt((x0*x0) + (x3*x3)), sqrt((x1*x1) + (x2*x2))) - 1.5707963267948966;
     const int c0 = x7 <= -1.5707962267948967;
     const int c1 = x7 >= 1.5707962267948967;
-    angles[0] = atan2(x0*x1 - x4, x5 + x6);
+    angles[0] = atan2(x8 - x4, x5 + x6);
     angles[1] = x7;
-    angles[2] = atan2(x0*x1 + x4, x5 - x6);
+    angles[2] = atan2(x4 + x8, x5 - x6);
     if (c0) {
         const double g0_0 = atan2(q2 + q3, q0 - q1);
         const double g0_1 = 2.0*g0_0;
@@ -2176,7 +2188,7 @@ void symquat_quat_to_euler_zyx_fixed_n(size_t n, const double *restrict q, doubl
 
 /* quat_to_euler_xyx_fixed: The angles of the X-Y-X turns about the fixed axes (extrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 32.
+ * Total ops: 31.
  * Arrays: q[4] -> angles[3] per element.
  * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
@@ -2186,15 +2198,16 @@ static void quat_to_euler_xyx_fixed_kernel(const double *q, double *angles)
     const double q1 = q[1];
     const double q2 = q[2];
     const double q3 = q[3];
+    const double x4 = q1*q2;
     const double x0 = q0*q3;
     const double x1 = q0*q2;
     const double x2 = q1*q3;
     const double x3 = atan2(sqrt((q2*q2) + (q3*q3)), sqrt((q0*q0) + (q1*q1)));
     const int c0 = x3 <= 5e-08;
     const int c1 = x3 >= 1.5707962767948966;
-    angles[0] = atan2(q1*q2 - x0, x1 + x2);
+    angles[0] = atan2(x4 - x0, x1 + x2);
     angles[1] = 2.0*x3;
-    angles[2] = atan2(q1*q2 + x0, x1 - x2);
+    angles[2] = atan2(x0 + x4, x1 - x2);
     if (c0) {
         const double g0_0 = atan2(q1, q0);
         const double g0_1 = 2.0*g0_0;
@@ -2222,7 +2235,7 @@ void symquat_quat_to_euler_xyx_fixed_n(size_t n, const double *restrict q, doubl
 
 /* quat_to_euler_xzx_fixed: The angles of the X-Z-X turns about the fixed axes (extrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 31.
+ * Total ops: 30.
  * Arrays: q[4] -> angles[3] per element.
  * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
@@ -2232,15 +2245,16 @@ static void quat_to_euler_xzx_fixed_kernel(const double *q, double *angles)
     const double q1 = q[1];
     const double q2 = q[2];
     const double q3 = q[3];
+    const double x4 = q1*q3;
     const double x0 = q0*q2;
     const double x1 = q0*q3;
     const double x2 = q1*q2;
     const double x3 = atan2(sqrt((q2*q2) + (q3*q3)), sqrt((q0*q0) + (q1*q1)));
     const int c0 = x3 <= 5e-08;
     const int c1 = x3 >= 1.5707962767948966;
-    angles[0] = atan2(q1*q3 + x0, x1 - x2);
+    angles[0] = atan2(x0 + x4, x1 - x2);
     angles[1] = 2.0*x3;
-    angles[2] = atan2(q1*q3 - x0, x1 + x2);
+    angles[2] = atan2(x4 - x0, x1 + x2);
     if (c0) {
         const double g0_0 = atan2(q1, q0);
         const double g0_1 = 2.0*g0_0;
@@ -2268,7 +2282,7 @@ void symquat_quat_to_euler_xzx_fixed_n(size_t n, const double *restrict q, doubl
 
 /* quat_to_euler_yxy_fixed: The angles of the Y-X-Y turns about the fixed axes (extrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 31.
+ * Total ops: 30.
  * Arrays: q[4] -> angles[3] per element.
  * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
@@ -2278,15 +2292,16 @@ static void quat_to_euler_yxy_fixed_kernel(const double *q, double *angles)
     const double q1 = q[1];
     const double q2 = q[2];
     const double q3 = q[3];
+    const double x4 = q1*q2;
     const double x0 = q0*q3;
     const double x1 = q0*q1;
     const double x2 = q2*q3;
     const double x3 = atan2(sqrt((q1*q1) + (q3*q3)), sqrt((q0*q0) + (q2*q2)));
     const int c0 = x3 <= 5e-08;
     const int c1 = x3 >= 1.5707962767948966;
-    angles[0] = atan2(q1*q2 + x0, x1 - x2);
+    angles[0] = atan2(x0 + x4, x1 - x2);
     angles[1] = 2.0*x3;
-    angles[2] = atan2(q1*q2 - x0, x1 + x2);
+    angles[2] = atan2(x4 - x0, x1 + x2);
     if (c0) {
         const double g0_0 = atan2(q2, q0);
         const double g0_1 = 2.0*g0_0;
@@ -2314,7 +2329,7 @@ void symquat_quat_to_euler_yxy_fixed_n(size_t n, const double *restrict q, doubl
 
 /* quat_to_euler_yzy_fixed: The angles of the Y-Z-Y turns about the fixed axes (extrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 32.
+ * Total ops: 31.
  * Arrays: q[4] -> angles[3] per element.
  * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
@@ -2324,15 +2339,16 @@ static void quat_to_euler_yzy_fixed_kernel(const double *q, double *angles)
     const double q1 = q[1];
     const double q2 = q[2];
     const double q3 = q[3];
+    const double x4 = q2*q3;
     const double x0 = q0*q1;
     const double x1 = q0*q3;
     const double x2 = q1*q2;
     const double x3 = atan2(sqrt((q1*q1) + (q3*q3)), sqrt((q0*q0) + (q2*q2)));
     const int c0 = x3 <= 5e-08;
     const int c1 = x3 >= 1.5707962767948966;
-    angles[0] = atan2(q2*q3 - x0, x1 + x2);
+    angles[0] = atan2(x4 - x0, x1 + x2);
     angles[1] = 2.0*x3;
-    angles[2] = atan2(q2*q3 + x0, x1 - x2);
+    angles[2] = atan2(x0 + x4, x1 - x2);
     if (c0) {
         const double g0_0 = atan2(q2, q0);
         const double g0_1 = 2.0*g0_0;
@@ -2360,7 +2376,7 @@ void symquat_quat_to_euler_yzy_fixed_n(size_t n, const double *restrict q, doubl
 
 /* quat_to_euler_zxz_fixed: The angles of the Z-X-Z turns about the fixed axes (extrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 32.
+ * Total ops: 31.
  * Arrays: q[4] -> angles[3] per element.
  * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
@@ -2370,15 +2386,16 @@ static void quat_to_euler_zxz_fixed_kernel(const double *q, double *angles)
     const double q1 = q[1];
     const double q2 = q[2];
     const double q3 = q[3];
+    const double x4 = q1*q3;
     const double x0 = q0*q2;
     const double x1 = q0*q1;
     const double x2 = q2*q3;
     const double x3 = atan2(sqrt((q1*q1) + (q2*q2)), sqrt((q0*q0) + (q3*q3)));
     const int c0 = x3 <= 5e-08;
     const int c1 = x3 >= 1.5707962767948966;
-    angles[0] = atan2(q1*q3 - x0, x1 + x2);
+    angles[0] = atan2(x4 - x0, x1 + x2);
     angles[1] = 2.0*x3;
-    angles[2] = atan2(q1*q3 + x0, x1 - x2);
+    angles[2] = atan2(x0 + x4, x1 - x2);
     if (c0) {
         const double g0_0 = atan2(q3, q0);
         const double g0_1 = 2.0*g0_0;
@@ -2406,7 +2423,7 @@ void symquat_quat_to_euler_zxz_fixed_n(size_t n, const double *restrict q, doubl
 
 /* quat_to_euler_zyz_fixed: The angles of the Z-Y-Z turns about the fixed axes (extrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 31.
+ * Total ops: 30.
  * Arrays: q[4] -> angles[3] per element.
  * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
@@ -2416,15 +2433,16 @@ static void quat_to_euler_zyz_fixed_kernel(const double *q, double *angles)
     const double q1 = q[1];
     const double q2 = q[2];
     const double q3 = q[3];
+    const double x4 = q2*q3;
     const double x0 = q0*q1;
     const double x1 = q0*q2;
     const double x2 = q1*q3;
     const double x3 = atan2(sqrt((q1*q1) + (q2*q2)), sqrt((q0*q0) + (q3*q3)));
     const int c0 = x3 <= 5e-08;
     const int c1 = x3 >= 1.5707962767948966;
-    angles[0] = atan2(q2*q3 + x0, x1 - x2);
+    angles[0] = atan2(x0 + x4, x1 - x2);
     angles[1] = 2.0*x3;
-    angles[2] = atan2(q2*q3 - x0, x1 + x2);
+    angles[2] = atan2(x4 - x0, x1 + x2);
     if (c0) {
         const double g0_0 = atan2(q3, q0);
         const double g0_1 = 2.0*g0_0;

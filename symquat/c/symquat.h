@@ -308,7 +308,7 @@ void symquat_quat_to_euler_xyz_n(size_t n, const double *q, double *angles);
 
 /* quat_to_euler_xzy: The angles of the X-Z-Y turns about the turned axes (intrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 38.
+ * Total ops: 37.
  * Arrays: q[4] -> angles[3] per element.
  * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
@@ -317,7 +317,7 @@ void symquat_quat_to_euler_xzy_n(size_t n, const double *q, double *angles);
 
 /* quat_to_euler_yxz: The angles of the Y-X-Z turns about the turned axes (intrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 38.
+ * Total ops: 37.
  * Arrays: q[4] -> angles[3] per element.
  * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
@@ -344,7 +344,7 @@ void symquat_quat_to_euler_zxy_n(size_t n, const double *q, double *angles);
 
 /* quat_to_euler_zyx: The angles of the Z-Y-X turns about the turned axes (intrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 38.
+ * Total ops: 37.
  * Arrays: q[4] -> angles[3] per element.
  * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
@@ -353,7 +353,7 @@ void symquat_quat_to_euler_zyx_n(size_t n, const double *q, double *angles);
 
 /* quat_to_euler_xyx: The angles of the X-Y-X turns about the turned axes (intrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 31.
+ * Total ops: 30.
  * Arrays: q[4] -> angles[3] per element.
  * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
@@ -362,7 +362,7 @@ void symquat_quat_to_euler_xyx_n(size_t n, const double *q, double *angles);
 
 /* quat_to_euler_xzx: The angles of the X-Z-X turns about the turned axes (intrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 32.
+ * Total ops: 31.
  * Arrays: q[4] -> angles[3] per element.
  * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
@@ -371,7 +371,7 @@ void symquat_quat_to_euler_xzx_n(size_t n, const double *q, double *angles);
 
 /* quat_to_euler_yxy: The angles of the Y-X-Y turns about the turned axes (intrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 32.
+ * Total ops: 31.
  * Arrays: q[4] -> angles[3] per element.
  * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
@@ -380,7 +380,7 @@ void symquat_quat_to_euler_yxy_n(size_t n, const double *q, double *angles);
 
 /* quat_to_euler_yzy: The angles of the Y-Z-Y turns about the turned axes (intrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 31.
+ * Total ops: 30.
  * Arrays: q[4] -> angles[3] per element.
  * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
@@ -389,7 +389,7 @@ void symquat_quat_to_euler_yzy_n(size_t n, const double *q, double *angles);
 
 /* quat_to_euler_zxz: The angles of the Z-X-Z turns about the turned axes (intrinsic) that give the rotation of q.
  * Catalog: eq34, zxz-explicit (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 31.
+ * Total ops: 30.
  * Arrays: q[4] -> angles[3] per element.
  * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
@@ -398,7 +398,7 @@ void symquat_quat_to_euler_zxz_n(size_t n, const double *q, double *angles);
 
 /* quat_to_euler_zyz: The angles of the Z-Y-Z turns about the turned axes (intrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 32.
+ * Total ops: 31.
  * Arrays: q[4] -> angles[3] per element.
  * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
@@ -407,7 +407,7 @@ void symquat_quat_to_euler_zyz_n(size_t n, const double *q, double *angles);
 
 /* quat_to_euler_xyz_fixed: The angles of the X-Y-Z turns about the fixed axes (extrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 38.
+ * Total ops: 37.
  * Arrays: q[4] -> angles[3] per element.
  * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
@@ -434,7 +434,7 @@ void symquat_quat_to_euler_yxz_fixed_n(size_t n, const double *q, double *angles
 
 /* quat_to_euler_yzx_fixed: The angles of the Y-Z-X turns about the fixed axes (extrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 38.
+ * Total ops: 37.
  * Arrays: q[4] -> angles[3] per element.
  * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
@@ -443,7 +443,7 @@ void symquat_quat_to_euler_yzx_fixed_n(size_t n, const double *q, double *angles
 
 /* quat_to_euler_zxy_fixed: The angles of the Z-X-Y turns about the fixed axes (extrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 38.
+ * Total ops: 37.
  * Arrays: q[4] -> angles[3] per element.
  * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
@@ -461,7 +461,7 @@ void symquat_quat_to_euler_zyx_fixed_n(size_t n, const double *q, double *angles
 
 /* quat_to_euler_xyx_fixed: The angles of the X-Y-X turns about the fixed axes (extrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 32.
+ * Total ops: 31.
  * Arrays: q[4] -> angles[3] per element.
  * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
@@ -470,7 +470,7 @@ void symquat_quat_to_euler_xyx_fixed_n(size_t n, const double *q, double *angles
 
 /* quat_to_euler_xzx_fixed: The angles of the X-Z-X turns about the fixed axes (extrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 31.
+ * Total ops: 30.
  * Arrays: q[4] -> angles[3] per element.
  * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
@@ -479,7 +479,7 @@ void symquat_quat_to_euler_xzx_fixed_n(size_t n, const double *q, double *angles
 
 /* quat_to_euler_yxy_fixed: The angles of the Y-X-Y turns about the fixed axes (extrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 31.
+ * Total ops: 30.
  * Arrays: q[4] -> angles[3] per element.
  * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
@@ -488,7 +488,7 @@ void symquat_quat_to_euler_yxy_fixed_n(size_t n, const double *q, double *angles
 
 /* quat_to_euler_yzy_fixed: The angles of the Y-Z-Y turns about the fixed axes (extrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 32.
+ * Total ops: 31.
  * Arrays: q[4] -> angles[3] per element.
  * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
@@ -497,7 +497,7 @@ void symquat_quat_to_euler_yzy_fixed_n(size_t n, const double *q, double *angles
 
 /* quat_to_euler_zxz_fixed: The angles of the Z-X-Z turns about the fixed axes (extrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 32.
+ * Total ops: 31.
  * Arrays: q[4] -> angles[3] per element.
  * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
@@ -506,7 +506,7 @@ void symquat_quat_to_euler_zxz_fixed_n(size_t n, const double *q, double *angles
 
 /* quat_to_euler_zyz_fixed: The angles of the Z-Y-Z turns about the fixed axes (extrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 31.
+ * Total ops: 30.
  * Arrays: q[4] -> angles[3] per element.
  * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */

@@ -69,7 +69,46 @@ def _cse(exprs, prefix: str, taken: set) -> Block:
     names = (sympy.Symbol(f"{prefix}{k}", real=True) for k in range(10**6))
     names = (s for s in names if s.name not in taken)
     assignments, outputs = sympy.cse(list(exprs), symbols=names, order="canonical")
-    return Block(tuple(assignments), tuple(outputs))
+    return _shared_products(Block(tuple(assignments), tuple(outputs)), names)
+
+
+def _product_part(node):
+    """The product of symbols of a term ``c·a·b…`` (c a number), else None."""
+    if not node.is_Mul:
+        return None
+    _, rest = node.as_coeff_Mul()
+    if rest.is_Mul and all(f.is_Symbol for f in rest.args):
+        return rest
+    return None
+
+
+def _shared_products(block: Block, names) -> Block:
+    """Name the products of symbols that occur more than once after ``cse``.
+
+    SymPy's ``cse`` leaves a product that two sums share when it is the only common term, e.g.
+    ``q1*q3`` in ``atan2(q1*q3 + x0, …)`` and ``atan2(q1*q3 - x0, …)``: both programs would
+    compute it twice.  Each such product (up to its numeric factor) is named once here.
+    """
+    exprs = [e for _, e in block.assignments] + list(block.outputs)
+    counts: dict = {}
+    for e in exprs:
+        for node in sympy.preorder_traversal(sympy.sympify(e)):
+            rest = _product_part(node)
+            if rest is not None:
+                counts[rest] = counts.get(rest, 0) + 1
+    defined = {e for _, e in block.assignments}
+    shared = sorted((r for r, n in counts.items() if n >= 2 and r not in defined), key=sympy.default_sort_key)
+    if not shared:
+        return block
+    named = {r: next(names) for r in shared}
+
+    def rename(e):
+        return sympy.sympify(e).replace(
+            lambda n: _product_part(n) in named,
+            lambda n: n.as_coeff_Mul()[0] * named[n.as_coeff_Mul()[1]])
+
+    assignments = [(s, r) for r, s in named.items()] + [(s, rename(e)) for s, e in block.assignments]
+    return Block(tuple(_topological(assignments)), tuple(rename(e) for e in block.outputs))
 
 
 def _pair_products(exprs, prefix: str, taken: set):
