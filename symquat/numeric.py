@@ -1089,26 +1089,26 @@ def _quat_to_euler_xyz(q, angles):
     x5 = x3*x4
     x6 = x1*x3
     x7 = x0*x4
-    x8 = 2*np.arctan2(np.sqrt(x0**2 + x3**2), np.sqrt(x1**2 + x4**2)) - 1.5707963267948966
-    c0 = np.less_equal(x8, -1.5707962267948967)
-    c1 = np.greater_equal(x8, 1.5707962267948967)
+    x8 = np.arctan(np.sqrt((x0**2 + x3**2)/(x1**2 + x4**2)))
     np.arctan2(x2 - x5, x6 + x7, out=angles[:, 0])
-    angles[:, 1] = x8
+    np.subtract(2*x8, 1.5707963267948966, out=angles[:, 1])
     np.arctan2(x2 + x5, x6 - x7, out=angles[:, 2])
-    g = np.flatnonzero(c1)
-    if g.size:
-        q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
-        g1_0 = np.arctan2(q1_ + q3_, q0_ + q2_)
-        g1_1 = 2*g1_0
-        angles[g, 0] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
-        angles[g, 2] = 0.0
-    g = np.flatnonzero(c0)
-    if g.size:
-        q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
-        g0_0 = np.arctan2(q1_ - q3_, q0_ - q2_)
-        g0_1 = 2*g0_0
-        angles[g, 0] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
-        angles[g, 2] = 0.0
+    if not x8.max(initial=-np.inf) < 1.5707962767948966:
+        g = np.flatnonzero(np.greater_equal(x8, 1.5707962767948966))
+        if g.size:
+            q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
+            g1_0 = np.arctan2(q1_ + q3_, q0_ + q2_)
+            g1_1 = 2*g1_0
+            angles[g, 0] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
+            angles[g, 2] = 0.0
+    if not x8.min(initial=np.inf) > 5e-08:
+        g = np.flatnonzero(np.less_equal(x8, 5e-08))
+        if g.size:
+            q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
+            g0_0 = np.arctan2(q1_ - q3_, q0_ - q2_)
+            g0_1 = 2*g0_0
+            angles[g, 0] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
+            angles[g, 2] = 0.0
 
 
 def _quat_to_euler_xzy(q, angles):
@@ -1121,26 +1121,26 @@ def _quat_to_euler_xzy(q, angles):
     x4 = x2*x3
     x5 = x0*x2
     x6 = x1*x3
-    x7 = 2*np.arctan2(np.sqrt(x0**2 + x3**2), np.sqrt(x1**2 + x2**2)) - 1.5707963267948966
-    c0 = np.less_equal(x7, -1.5707962267948967)
-    c1 = np.greater_equal(x7, 1.5707962267948967)
+    x7 = np.arctan(np.sqrt((x0**2 + x3**2)/(x1**2 + x2**2)))
     np.arctan2(x4 + x8, x5 - x6, out=angles[:, 0])
-    angles[:, 1] = x7
+    np.subtract(2*x7, 1.5707963267948966, out=angles[:, 1])
     np.arctan2(x8 - x4, x5 + x6, out=angles[:, 2])
-    g = np.flatnonzero(c1)
-    if g.size:
-        q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
-        g1_0 = np.arctan2(q1_ - q2_, q0_ + q3_)
-        g1_1 = 2*g1_0
-        angles[g, 0] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
-        angles[g, 2] = 0.0
-    g = np.flatnonzero(c0)
-    if g.size:
-        q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
-        g0_0 = np.arctan2(q1_ + q2_, q0_ - q3_)
-        g0_1 = 2*g0_0
-        angles[g, 0] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
-        angles[g, 2] = 0.0
+    if not x7.max(initial=-np.inf) < 1.5707962767948966:
+        g = np.flatnonzero(np.greater_equal(x7, 1.5707962767948966))
+        if g.size:
+            q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
+            g1_0 = np.arctan2(q1_ - q2_, q0_ + q3_)
+            g1_1 = 2*g1_0
+            angles[g, 0] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
+            angles[g, 2] = 0.0
+    if not x7.min(initial=np.inf) > 5e-08:
+        g = np.flatnonzero(np.less_equal(x7, 5e-08))
+        if g.size:
+            q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
+            g0_0 = np.arctan2(q1_ + q2_, q0_ - q3_)
+            g0_1 = 2*g0_0
+            angles[g, 0] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
+            angles[g, 2] = 0.0
 
 
 def _quat_to_euler_yxz(q, angles):
@@ -1153,26 +1153,26 @@ def _quat_to_euler_yxz(q, angles):
     x4 = x2*x3
     x5 = x0*x2
     x6 = x1*x3
-    x7 = 2*np.arctan2(np.sqrt(x0**2 + x3**2), np.sqrt(x1**2 + x2**2)) - 1.5707963267948966
-    c0 = np.less_equal(x7, -1.5707962267948967)
-    c1 = np.greater_equal(x7, 1.5707962267948967)
+    x7 = np.arctan(np.sqrt((x0**2 + x3**2)/(x1**2 + x2**2)))
     np.arctan2(x4 + x8, x5 - x6, out=angles[:, 0])
-    angles[:, 1] = x7
+    np.subtract(2*x7, 1.5707963267948966, out=angles[:, 1])
     np.arctan2(x8 - x4, x5 + x6, out=angles[:, 2])
-    g = np.flatnonzero(c1)
-    if g.size:
-        q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
-        g1_0 = np.arctan2(q2_ - q3_, q0_ + q1_)
-        g1_1 = 2*g1_0
-        angles[g, 0] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
-        angles[g, 2] = 0.0
-    g = np.flatnonzero(c0)
-    if g.size:
-        q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
-        g0_0 = np.arctan2(q2_ + q3_, q0_ - q1_)
-        g0_1 = 2*g0_0
-        angles[g, 0] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
-        angles[g, 2] = 0.0
+    if not x7.max(initial=-np.inf) < 1.5707962767948966:
+        g = np.flatnonzero(np.greater_equal(x7, 1.5707962767948966))
+        if g.size:
+            q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
+            g1_0 = np.arctan2(q2_ - q3_, q0_ + q1_)
+            g1_1 = 2*g1_0
+            angles[g, 0] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
+            angles[g, 2] = 0.0
+    if not x7.min(initial=np.inf) > 5e-08:
+        g = np.flatnonzero(np.less_equal(x7, 5e-08))
+        if g.size:
+            q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
+            g0_0 = np.arctan2(q2_ + q3_, q0_ - q1_)
+            g0_1 = 2*g0_0
+            angles[g, 0] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
+            angles[g, 2] = 0.0
 
 
 def _quat_to_euler_yzx(q, angles):
@@ -1185,26 +1185,26 @@ def _quat_to_euler_yzx(q, angles):
     x5 = x3*x4
     x6 = x1*x3
     x7 = x0*x4
-    x8 = 2*np.arctan2(np.sqrt(x0**2 + x3**2), np.sqrt(x1**2 + x4**2)) - 1.5707963267948966
-    c0 = np.less_equal(x8, -1.5707962267948967)
-    c1 = np.greater_equal(x8, 1.5707962267948967)
+    x8 = np.arctan(np.sqrt((x0**2 + x3**2)/(x1**2 + x4**2)))
     np.arctan2(x2 - x5, x6 + x7, out=angles[:, 0])
-    angles[:, 1] = x8
+    np.subtract(2*x8, 1.5707963267948966, out=angles[:, 1])
     np.arctan2(x2 + x5, x6 - x7, out=angles[:, 2])
-    g = np.flatnonzero(c1)
-    if g.size:
-        q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
-        g1_0 = np.arctan2(q1_ + q2_, q0_ + q3_)
-        g1_1 = 2*g1_0
-        angles[g, 0] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
-        angles[g, 2] = 0.0
-    g = np.flatnonzero(c0)
-    if g.size:
-        q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
-        g0_0 = np.arctan2(q2_ - q1_, q0_ - q3_)
-        g0_1 = 2*g0_0
-        angles[g, 0] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
-        angles[g, 2] = 0.0
+    if not x8.max(initial=-np.inf) < 1.5707962767948966:
+        g = np.flatnonzero(np.greater_equal(x8, 1.5707962767948966))
+        if g.size:
+            q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
+            g1_0 = np.arctan2(q1_ + q2_, q0_ + q3_)
+            g1_1 = 2*g1_0
+            angles[g, 0] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
+            angles[g, 2] = 0.0
+    if not x8.min(initial=np.inf) > 5e-08:
+        g = np.flatnonzero(np.less_equal(x8, 5e-08))
+        if g.size:
+            q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
+            g0_0 = np.arctan2(q2_ - q1_, q0_ - q3_)
+            g0_1 = 2*g0_0
+            angles[g, 0] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
+            angles[g, 2] = 0.0
 
 
 def _quat_to_euler_zxy(q, angles):
@@ -1217,26 +1217,26 @@ def _quat_to_euler_zxy(q, angles):
     x5 = x3*x4
     x6 = x1*x3
     x7 = x0*x4
-    x8 = 2*np.arctan2(np.sqrt(x0**2 + x3**2), np.sqrt(x1**2 + x4**2)) - 1.5707963267948966
-    c0 = np.less_equal(x8, -1.5707962267948967)
-    c1 = np.greater_equal(x8, 1.5707962267948967)
+    x8 = np.arctan(np.sqrt((x0**2 + x3**2)/(x1**2 + x4**2)))
     np.arctan2(x2 - x5, x6 + x7, out=angles[:, 0])
-    angles[:, 1] = x8
+    np.subtract(2*x8, 1.5707963267948966, out=angles[:, 1])
     np.arctan2(x2 + x5, x6 - x7, out=angles[:, 2])
-    g = np.flatnonzero(c1)
-    if g.size:
-        q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
-        g1_0 = np.arctan2(q2_ + q3_, q0_ + q1_)
-        g1_1 = 2*g1_0
-        angles[g, 0] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
-        angles[g, 2] = 0.0
-    g = np.flatnonzero(c0)
-    if g.size:
-        q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
-        g0_0 = np.arctan2(q3_ - q2_, q0_ - q1_)
-        g0_1 = 2*g0_0
-        angles[g, 0] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
-        angles[g, 2] = 0.0
+    if not x8.max(initial=-np.inf) < 1.5707962767948966:
+        g = np.flatnonzero(np.greater_equal(x8, 1.5707962767948966))
+        if g.size:
+            q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
+            g1_0 = np.arctan2(q2_ + q3_, q0_ + q1_)
+            g1_1 = 2*g1_0
+            angles[g, 0] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
+            angles[g, 2] = 0.0
+    if not x8.min(initial=np.inf) > 5e-08:
+        g = np.flatnonzero(np.less_equal(x8, 5e-08))
+        if g.size:
+            q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
+            g0_0 = np.arctan2(q3_ - q2_, q0_ - q1_)
+            g0_1 = 2*g0_0
+            angles[g, 0] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
+            angles[g, 2] = 0.0
 
 
 def _quat_to_euler_zyx(q, angles):
@@ -1249,26 +1249,26 @@ def _quat_to_euler_zyx(q, angles):
     x4 = x2*x3
     x5 = x0*x2
     x6 = x1*x3
-    x7 = 2*np.arctan2(np.sqrt(x0**2 + x3**2), np.sqrt(x1**2 + x2**2)) - 1.5707963267948966
-    c0 = np.less_equal(x7, -1.5707962267948967)
-    c1 = np.greater_equal(x7, 1.5707962267948967)
+    x7 = np.arctan(np.sqrt((x0**2 + x3**2)/(x1**2 + x2**2)))
     np.arctan2(x4 + x8, x5 - x6, out=angles[:, 0])
-    angles[:, 1] = x7
+    np.subtract(2*x7, 1.5707963267948966, out=angles[:, 1])
     np.arctan2(x8 - x4, x5 + x6, out=angles[:, 2])
-    g = np.flatnonzero(c1)
-    if g.size:
-        q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
-        g1_0 = np.arctan2(q3_ - q1_, q0_ + q2_)
-        g1_1 = 2*g1_0
-        angles[g, 0] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
-        angles[g, 2] = 0.0
-    g = np.flatnonzero(c0)
-    if g.size:
-        q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
-        g0_0 = np.arctan2(q1_ + q3_, q0_ - q2_)
-        g0_1 = 2*g0_0
-        angles[g, 0] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
-        angles[g, 2] = 0.0
+    if not x7.max(initial=-np.inf) < 1.5707962767948966:
+        g = np.flatnonzero(np.greater_equal(x7, 1.5707962767948966))
+        if g.size:
+            q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
+            g1_0 = np.arctan2(q3_ - q1_, q0_ + q2_)
+            g1_1 = 2*g1_0
+            angles[g, 0] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
+            angles[g, 2] = 0.0
+    if not x7.min(initial=np.inf) > 5e-08:
+        g = np.flatnonzero(np.less_equal(x7, 5e-08))
+        if g.size:
+            q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
+            g0_0 = np.arctan2(q1_ + q3_, q0_ - q2_)
+            g0_1 = 2*g0_0
+            angles[g, 0] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
+            angles[g, 2] = 0.0
 
 
 def _quat_to_euler_xyx(q, angles):
@@ -1277,26 +1277,26 @@ def _quat_to_euler_xyx(q, angles):
     x0 = q0*q3
     x1 = q0*q2
     x2 = q1*q3
-    x3 = np.arctan2(np.sqrt(q2**2 + q3**2), np.sqrt(q0**2 + q1**2))
-    c0 = np.less_equal(x3, 5e-08)
-    c1 = np.greater_equal(x3, 1.5707962767948966)
+    x3 = np.arctan(np.sqrt((q2**2 + q3**2)/(q0**2 + q1**2)))
     np.arctan2(x0 + x4, x1 - x2, out=angles[:, 0])
     np.multiply(2.0, x3, out=angles[:, 1])
     np.arctan2(x4 - x0, x1 + x2, out=angles[:, 2])
-    g = np.flatnonzero(c1)
-    if g.size:
-        q2_, q3_ = q2[g], q3[g]
-        g1_0 = np.arctan2(q3_, q2_)
-        g1_1 = 2*g1_0
-        angles[g, 0] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
-        angles[g, 2] = 0.0
-    g = np.flatnonzero(c0)
-    if g.size:
-        q0_, q1_ = q0[g], q1[g]
-        g0_0 = np.arctan2(q1_, q0_)
-        g0_1 = 2*g0_0
-        angles[g, 0] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
-        angles[g, 2] = 0.0
+    if not x3.max(initial=-np.inf) < 1.5707962767948966:
+        g = np.flatnonzero(np.greater_equal(x3, 1.5707962767948966))
+        if g.size:
+            q2_, q3_ = q2[g], q3[g]
+            g1_0 = np.arctan2(q3_, q2_)
+            g1_1 = 2*g1_0
+            angles[g, 0] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
+            angles[g, 2] = 0.0
+    if not x3.min(initial=np.inf) > 5e-08:
+        g = np.flatnonzero(np.less_equal(x3, 5e-08))
+        if g.size:
+            q0_, q1_ = q0[g], q1[g]
+            g0_0 = np.arctan2(q1_, q0_)
+            g0_1 = 2*g0_0
+            angles[g, 0] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
+            angles[g, 2] = 0.0
 
 
 def _quat_to_euler_xzx(q, angles):
@@ -1305,26 +1305,26 @@ def _quat_to_euler_xzx(q, angles):
     x0 = q0*q2
     x1 = q0*q3
     x2 = q1*q2
-    x3 = np.arctan2(np.sqrt(q2**2 + q3**2), np.sqrt(q0**2 + q1**2))
-    c0 = np.less_equal(x3, 5e-08)
-    c1 = np.greater_equal(x3, 1.5707962767948966)
+    x3 = np.arctan(np.sqrt((q2**2 + q3**2)/(q0**2 + q1**2)))
     np.arctan2(x4 - x0, x1 + x2, out=angles[:, 0])
     np.multiply(2.0, x3, out=angles[:, 1])
     np.arctan2(x0 + x4, x1 - x2, out=angles[:, 2])
-    g = np.flatnonzero(c1)
-    if g.size:
-        q2_, q3_ = q2[g], q3[g]
-        g1_0 = np.arctan2(-q2_, q3_)
-        g1_1 = 2*g1_0
-        angles[g, 0] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
-        angles[g, 2] = 0.0
-    g = np.flatnonzero(c0)
-    if g.size:
-        q0_, q1_ = q0[g], q1[g]
-        g0_0 = np.arctan2(q1_, q0_)
-        g0_1 = 2*g0_0
-        angles[g, 0] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
-        angles[g, 2] = 0.0
+    if not x3.max(initial=-np.inf) < 1.5707962767948966:
+        g = np.flatnonzero(np.greater_equal(x3, 1.5707962767948966))
+        if g.size:
+            q2_, q3_ = q2[g], q3[g]
+            g1_0 = np.arctan2(-q2_, q3_)
+            g1_1 = 2*g1_0
+            angles[g, 0] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
+            angles[g, 2] = 0.0
+    if not x3.min(initial=np.inf) > 5e-08:
+        g = np.flatnonzero(np.less_equal(x3, 5e-08))
+        if g.size:
+            q0_, q1_ = q0[g], q1[g]
+            g0_0 = np.arctan2(q1_, q0_)
+            g0_1 = 2*g0_0
+            angles[g, 0] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
+            angles[g, 2] = 0.0
 
 
 def _quat_to_euler_yxy(q, angles):
@@ -1333,26 +1333,26 @@ def _quat_to_euler_yxy(q, angles):
     x0 = q0*q3
     x1 = q0*q1
     x2 = q2*q3
-    x3 = np.arctan2(np.sqrt(q1**2 + q3**2), np.sqrt(q0**2 + q2**2))
-    c0 = np.less_equal(x3, 5e-08)
-    c1 = np.greater_equal(x3, 1.5707962767948966)
+    x3 = np.arctan(np.sqrt((q1**2 + q3**2)/(q0**2 + q2**2)))
     np.arctan2(x4 - x0, x1 + x2, out=angles[:, 0])
     np.multiply(2.0, x3, out=angles[:, 1])
     np.arctan2(x0 + x4, x1 - x2, out=angles[:, 2])
-    g = np.flatnonzero(c1)
-    if g.size:
-        q1_, q3_ = q1[g], q3[g]
-        g1_0 = np.arctan2(-q3_, q1_)
-        g1_1 = 2*g1_0
-        angles[g, 0] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
-        angles[g, 2] = 0.0
-    g = np.flatnonzero(c0)
-    if g.size:
-        q0_, q2_ = q0[g], q2[g]
-        g0_0 = np.arctan2(q2_, q0_)
-        g0_1 = 2*g0_0
-        angles[g, 0] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
-        angles[g, 2] = 0.0
+    if not x3.max(initial=-np.inf) < 1.5707962767948966:
+        g = np.flatnonzero(np.greater_equal(x3, 1.5707962767948966))
+        if g.size:
+            q1_, q3_ = q1[g], q3[g]
+            g1_0 = np.arctan2(-q3_, q1_)
+            g1_1 = 2*g1_0
+            angles[g, 0] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
+            angles[g, 2] = 0.0
+    if not x3.min(initial=np.inf) > 5e-08:
+        g = np.flatnonzero(np.less_equal(x3, 5e-08))
+        if g.size:
+            q0_, q2_ = q0[g], q2[g]
+            g0_0 = np.arctan2(q2_, q0_)
+            g0_1 = 2*g0_0
+            angles[g, 0] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
+            angles[g, 2] = 0.0
 
 
 def _quat_to_euler_yzy(q, angles):
@@ -1361,26 +1361,26 @@ def _quat_to_euler_yzy(q, angles):
     x0 = q0*q1
     x1 = q0*q3
     x2 = q1*q2
-    x3 = np.arctan2(np.sqrt(q1**2 + q3**2), np.sqrt(q0**2 + q2**2))
-    c0 = np.less_equal(x3, 5e-08)
-    c1 = np.greater_equal(x3, 1.5707962767948966)
+    x3 = np.arctan(np.sqrt((q1**2 + q3**2)/(q0**2 + q2**2)))
     np.arctan2(x0 + x4, x1 - x2, out=angles[:, 0])
     np.multiply(2.0, x3, out=angles[:, 1])
     np.arctan2(x4 - x0, x1 + x2, out=angles[:, 2])
-    g = np.flatnonzero(c1)
-    if g.size:
-        q1_, q3_ = q1[g], q3[g]
-        g1_0 = np.arctan2(q1_, q3_)
-        g1_1 = 2*g1_0
-        angles[g, 0] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
-        angles[g, 2] = 0.0
-    g = np.flatnonzero(c0)
-    if g.size:
-        q0_, q2_ = q0[g], q2[g]
-        g0_0 = np.arctan2(q2_, q0_)
-        g0_1 = 2*g0_0
-        angles[g, 0] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
-        angles[g, 2] = 0.0
+    if not x3.max(initial=-np.inf) < 1.5707962767948966:
+        g = np.flatnonzero(np.greater_equal(x3, 1.5707962767948966))
+        if g.size:
+            q1_, q3_ = q1[g], q3[g]
+            g1_0 = np.arctan2(q1_, q3_)
+            g1_1 = 2*g1_0
+            angles[g, 0] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
+            angles[g, 2] = 0.0
+    if not x3.min(initial=np.inf) > 5e-08:
+        g = np.flatnonzero(np.less_equal(x3, 5e-08))
+        if g.size:
+            q0_, q2_ = q0[g], q2[g]
+            g0_0 = np.arctan2(q2_, q0_)
+            g0_1 = 2*g0_0
+            angles[g, 0] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
+            angles[g, 2] = 0.0
 
 
 def _quat_to_euler_zxz(q, angles):
@@ -1389,26 +1389,26 @@ def _quat_to_euler_zxz(q, angles):
     x0 = q0*q2
     x1 = q0*q1
     x2 = q2*q3
-    x3 = np.arctan2(np.sqrt(q1**2 + q2**2), np.sqrt(q0**2 + q3**2))
-    c0 = np.less_equal(x3, 5e-08)
-    c1 = np.greater_equal(x3, 1.5707962767948966)
+    x3 = np.arctan(np.sqrt((q1**2 + q2**2)/(q0**2 + q3**2)))
     np.arctan2(x0 + x4, x1 - x2, out=angles[:, 0])
     np.multiply(2.0, x3, out=angles[:, 1])
     np.arctan2(x4 - x0, x1 + x2, out=angles[:, 2])
-    g = np.flatnonzero(c1)
-    if g.size:
-        q1_, q2_ = q1[g], q2[g]
-        g1_0 = np.arctan2(q2_, q1_)
-        g1_1 = 2*g1_0
-        angles[g, 0] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
-        angles[g, 2] = 0.0
-    g = np.flatnonzero(c0)
-    if g.size:
-        q0_, q3_ = q0[g], q3[g]
-        g0_0 = np.arctan2(q3_, q0_)
-        g0_1 = 2*g0_0
-        angles[g, 0] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
-        angles[g, 2] = 0.0
+    if not x3.max(initial=-np.inf) < 1.5707962767948966:
+        g = np.flatnonzero(np.greater_equal(x3, 1.5707962767948966))
+        if g.size:
+            q1_, q2_ = q1[g], q2[g]
+            g1_0 = np.arctan2(q2_, q1_)
+            g1_1 = 2*g1_0
+            angles[g, 0] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
+            angles[g, 2] = 0.0
+    if not x3.min(initial=np.inf) > 5e-08:
+        g = np.flatnonzero(np.less_equal(x3, 5e-08))
+        if g.size:
+            q0_, q3_ = q0[g], q3[g]
+            g0_0 = np.arctan2(q3_, q0_)
+            g0_1 = 2*g0_0
+            angles[g, 0] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
+            angles[g, 2] = 0.0
 
 
 def _quat_to_euler_zyz(q, angles):
@@ -1417,26 +1417,26 @@ def _quat_to_euler_zyz(q, angles):
     x0 = q0*q1
     x1 = q0*q2
     x2 = q1*q3
-    x3 = np.arctan2(np.sqrt(q1**2 + q2**2), np.sqrt(q0**2 + q3**2))
-    c0 = np.less_equal(x3, 5e-08)
-    c1 = np.greater_equal(x3, 1.5707962767948966)
+    x3 = np.arctan(np.sqrt((q1**2 + q2**2)/(q0**2 + q3**2)))
     np.arctan2(x4 - x0, x1 + x2, out=angles[:, 0])
     np.multiply(2.0, x3, out=angles[:, 1])
     np.arctan2(x0 + x4, x1 - x2, out=angles[:, 2])
-    g = np.flatnonzero(c1)
-    if g.size:
-        q1_, q2_ = q1[g], q2[g]
-        g1_0 = np.arctan2(-q1_, q2_)
-        g1_1 = 2*g1_0
-        angles[g, 0] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
-        angles[g, 2] = 0.0
-    g = np.flatnonzero(c0)
-    if g.size:
-        q0_, q3_ = q0[g], q3[g]
-        g0_0 = np.arctan2(q3_, q0_)
-        g0_1 = 2*g0_0
-        angles[g, 0] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
-        angles[g, 2] = 0.0
+    if not x3.max(initial=-np.inf) < 1.5707962767948966:
+        g = np.flatnonzero(np.greater_equal(x3, 1.5707962767948966))
+        if g.size:
+            q1_, q2_ = q1[g], q2[g]
+            g1_0 = np.arctan2(-q1_, q2_)
+            g1_1 = 2*g1_0
+            angles[g, 0] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
+            angles[g, 2] = 0.0
+    if not x3.min(initial=np.inf) > 5e-08:
+        g = np.flatnonzero(np.less_equal(x3, 5e-08))
+        if g.size:
+            q0_, q3_ = q0[g], q3[g]
+            g0_0 = np.arctan2(q3_, q0_)
+            g0_1 = 2*g0_0
+            angles[g, 0] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
+            angles[g, 2] = 0.0
 
 
 def _quat_to_euler_xyz_fixed(q, angles):
@@ -1449,26 +1449,26 @@ def _quat_to_euler_xyz_fixed(q, angles):
     x4 = x2*x3
     x5 = x0*x2
     x6 = x1*x3
-    x7 = 2*np.arctan2(np.sqrt(x0**2 + x3**2), np.sqrt(x1**2 + x2**2)) - 1.5707963267948966
-    c0 = np.less_equal(x7, -1.5707962267948967)
-    c1 = np.greater_equal(x7, 1.5707962267948967)
+    x7 = np.arctan(np.sqrt((x0**2 + x3**2)/(x1**2 + x2**2)))
     np.arctan2(x8 - x4, x5 + x6, out=angles[:, 0])
-    angles[:, 1] = x7
+    np.subtract(2*x7, 1.5707963267948966, out=angles[:, 1])
     np.arctan2(x4 + x8, x5 - x6, out=angles[:, 2])
-    g = np.flatnonzero(c1)
-    if g.size:
-        q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
-        g1_0 = np.arctan2(q1_ - q3_, q0_ + q2_)
-        g1_1 = 2*g1_0
-        angles[g, 0] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
-        angles[g, 2] = 0.0
-    g = np.flatnonzero(c0)
-    if g.size:
-        q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
-        g0_0 = np.arctan2(q1_ + q3_, q0_ - q2_)
-        g0_1 = 2*g0_0
-        angles[g, 0] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
-        angles[g, 2] = 0.0
+    if not x7.max(initial=-np.inf) < 1.5707962767948966:
+        g = np.flatnonzero(np.greater_equal(x7, 1.5707962767948966))
+        if g.size:
+            q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
+            g1_0 = np.arctan2(q1_ - q3_, q0_ + q2_)
+            g1_1 = 2*g1_0
+            angles[g, 0] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
+            angles[g, 2] = 0.0
+    if not x7.min(initial=np.inf) > 5e-08:
+        g = np.flatnonzero(np.less_equal(x7, 5e-08))
+        if g.size:
+            q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
+            g0_0 = np.arctan2(q1_ + q3_, q0_ - q2_)
+            g0_1 = 2*g0_0
+            angles[g, 0] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
+            angles[g, 2] = 0.0
 
 
 def _quat_to_euler_xzy_fixed(q, angles):
@@ -1481,26 +1481,26 @@ def _quat_to_euler_xzy_fixed(q, angles):
     x5 = x3*x4
     x6 = x1*x3
     x7 = x0*x4
-    x8 = 2*np.arctan2(np.sqrt(x0**2 + x3**2), np.sqrt(x1**2 + x4**2)) - 1.5707963267948966
-    c0 = np.less_equal(x8, -1.5707962267948967)
-    c1 = np.greater_equal(x8, 1.5707962267948967)
+    x8 = np.arctan(np.sqrt((x0**2 + x3**2)/(x1**2 + x4**2)))
     np.arctan2(x2 + x5, x6 - x7, out=angles[:, 0])
-    angles[:, 1] = x8
+    np.subtract(2*x8, 1.5707963267948966, out=angles[:, 1])
     np.arctan2(x2 - x5, x6 + x7, out=angles[:, 2])
-    g = np.flatnonzero(c1)
-    if g.size:
-        q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
-        g1_0 = np.arctan2(q1_ + q2_, q0_ + q3_)
-        g1_1 = 2*g1_0
-        angles[g, 0] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
-        angles[g, 2] = 0.0
-    g = np.flatnonzero(c0)
-    if g.size:
-        q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
-        g0_0 = np.arctan2(q1_ - q2_, q0_ - q3_)
-        g0_1 = 2*g0_0
-        angles[g, 0] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
-        angles[g, 2] = 0.0
+    if not x8.max(initial=-np.inf) < 1.5707962767948966:
+        g = np.flatnonzero(np.greater_equal(x8, 1.5707962767948966))
+        if g.size:
+            q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
+            g1_0 = np.arctan2(q1_ + q2_, q0_ + q3_)
+            g1_1 = 2*g1_0
+            angles[g, 0] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
+            angles[g, 2] = 0.0
+    if not x8.min(initial=np.inf) > 5e-08:
+        g = np.flatnonzero(np.less_equal(x8, 5e-08))
+        if g.size:
+            q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
+            g0_0 = np.arctan2(q1_ - q2_, q0_ - q3_)
+            g0_1 = 2*g0_0
+            angles[g, 0] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
+            angles[g, 2] = 0.0
 
 
 def _quat_to_euler_yxz_fixed(q, angles):
@@ -1513,26 +1513,26 @@ def _quat_to_euler_yxz_fixed(q, angles):
     x5 = x3*x4
     x6 = x1*x3
     x7 = x0*x4
-    x8 = 2*np.arctan2(np.sqrt(x0**2 + x3**2), np.sqrt(x1**2 + x4**2)) - 1.5707963267948966
-    c0 = np.less_equal(x8, -1.5707962267948967)
-    c1 = np.greater_equal(x8, 1.5707962267948967)
+    x8 = np.arctan(np.sqrt((x0**2 + x3**2)/(x1**2 + x4**2)))
     np.arctan2(x2 + x5, x6 - x7, out=angles[:, 0])
-    angles[:, 1] = x8
+    np.subtract(2*x8, 1.5707963267948966, out=angles[:, 1])
     np.arctan2(x2 - x5, x6 + x7, out=angles[:, 2])
-    g = np.flatnonzero(c1)
-    if g.size:
-        q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
-        g1_0 = np.arctan2(q2_ + q3_, q0_ + q1_)
-        g1_1 = 2*g1_0
-        angles[g, 0] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
-        angles[g, 2] = 0.0
-    g = np.flatnonzero(c0)
-    if g.size:
-        q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
-        g0_0 = np.arctan2(q2_ - q3_, q0_ - q1_)
-        g0_1 = 2*g0_0
-        angles[g, 0] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
-        angles[g, 2] = 0.0
+    if not x8.max(initial=-np.inf) < 1.5707962767948966:
+        g = np.flatnonzero(np.greater_equal(x8, 1.5707962767948966))
+        if g.size:
+            q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
+            g1_0 = np.arctan2(q2_ + q3_, q0_ + q1_)
+            g1_1 = 2*g1_0
+            angles[g, 0] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
+            angles[g, 2] = 0.0
+    if not x8.min(initial=np.inf) > 5e-08:
+        g = np.flatnonzero(np.less_equal(x8, 5e-08))
+        if g.size:
+            q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
+            g0_0 = np.arctan2(q2_ - q3_, q0_ - q1_)
+            g0_1 = 2*g0_0
+            angles[g, 0] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
+            angles[g, 2] = 0.0
 
 
 def _quat_to_euler_yzx_fixed(q, angles):
@@ -1545,26 +1545,26 @@ def _quat_to_euler_yzx_fixed(q, angles):
     x4 = x2*x3
     x5 = x0*x2
     x6 = x1*x3
-    x7 = 2*np.arctan2(np.sqrt(x0**2 + x3**2), np.sqrt(x1**2 + x2**2)) - 1.5707963267948966
-    c0 = np.less_equal(x7, -1.5707962267948967)
-    c1 = np.greater_equal(x7, 1.5707962267948967)
+    x7 = np.arctan(np.sqrt((x0**2 + x3**2)/(x1**2 + x2**2)))
     np.arctan2(x8 - x4, x5 + x6, out=angles[:, 0])
-    angles[:, 1] = x7
+    np.subtract(2*x7, 1.5707963267948966, out=angles[:, 1])
     np.arctan2(x4 + x8, x5 - x6, out=angles[:, 2])
-    g = np.flatnonzero(c1)
-    if g.size:
-        q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
-        g1_0 = np.arctan2(q2_ - q1_, q0_ + q3_)
-        g1_1 = 2*g1_0
-        angles[g, 0] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
-        angles[g, 2] = 0.0
-    g = np.flatnonzero(c0)
-    if g.size:
-        q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
-        g0_0 = np.arctan2(q1_ + q2_, q0_ - q3_)
-        g0_1 = 2*g0_0
-        angles[g, 0] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
-        angles[g, 2] = 0.0
+    if not x7.max(initial=-np.inf) < 1.5707962767948966:
+        g = np.flatnonzero(np.greater_equal(x7, 1.5707962767948966))
+        if g.size:
+            q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
+            g1_0 = np.arctan2(q2_ - q1_, q0_ + q3_)
+            g1_1 = 2*g1_0
+            angles[g, 0] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
+            angles[g, 2] = 0.0
+    if not x7.min(initial=np.inf) > 5e-08:
+        g = np.flatnonzero(np.less_equal(x7, 5e-08))
+        if g.size:
+            q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
+            g0_0 = np.arctan2(q1_ + q2_, q0_ - q3_)
+            g0_1 = 2*g0_0
+            angles[g, 0] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
+            angles[g, 2] = 0.0
 
 
 def _quat_to_euler_zxy_fixed(q, angles):
@@ -1577,26 +1577,26 @@ def _quat_to_euler_zxy_fixed(q, angles):
     x4 = x2*x3
     x5 = x0*x2
     x6 = x1*x3
-    x7 = 2*np.arctan2(np.sqrt(x0**2 + x3**2), np.sqrt(x1**2 + x2**2)) - 1.5707963267948966
-    c0 = np.less_equal(x7, -1.5707962267948967)
-    c1 = np.greater_equal(x7, 1.5707962267948967)
+    x7 = np.arctan(np.sqrt((x0**2 + x3**2)/(x1**2 + x2**2)))
     np.arctan2(x8 - x4, x5 + x6, out=angles[:, 0])
-    angles[:, 1] = x7
+    np.subtract(2*x7, 1.5707963267948966, out=angles[:, 1])
     np.arctan2(x4 + x8, x5 - x6, out=angles[:, 2])
-    g = np.flatnonzero(c1)
-    if g.size:
-        q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
-        g1_0 = np.arctan2(q3_ - q2_, q0_ + q1_)
-        g1_1 = 2*g1_0
-        angles[g, 0] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
-        angles[g, 2] = 0.0
-    g = np.flatnonzero(c0)
-    if g.size:
-        q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
-        g0_0 = np.arctan2(q2_ + q3_, q0_ - q1_)
-        g0_1 = 2*g0_0
-        angles[g, 0] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
-        angles[g, 2] = 0.0
+    if not x7.max(initial=-np.inf) < 1.5707962767948966:
+        g = np.flatnonzero(np.greater_equal(x7, 1.5707962767948966))
+        if g.size:
+            q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
+            g1_0 = np.arctan2(q3_ - q2_, q0_ + q1_)
+            g1_1 = 2*g1_0
+            angles[g, 0] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
+            angles[g, 2] = 0.0
+    if not x7.min(initial=np.inf) > 5e-08:
+        g = np.flatnonzero(np.less_equal(x7, 5e-08))
+        if g.size:
+            q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
+            g0_0 = np.arctan2(q2_ + q3_, q0_ - q1_)
+            g0_1 = 2*g0_0
+            angles[g, 0] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
+            angles[g, 2] = 0.0
 
 
 def _quat_to_euler_zyx_fixed(q, angles):
@@ -1609,26 +1609,26 @@ def _quat_to_euler_zyx_fixed(q, angles):
     x5 = x3*x4
     x6 = x1*x3
     x7 = x0*x4
-    x8 = 2*np.arctan2(np.sqrt(x0**2 + x3**2), np.sqrt(x1**2 + x4**2)) - 1.5707963267948966
-    c0 = np.less_equal(x8, -1.5707962267948967)
-    c1 = np.greater_equal(x8, 1.5707962267948967)
+    x8 = np.arctan(np.sqrt((x0**2 + x3**2)/(x1**2 + x4**2)))
     np.arctan2(x2 + x5, x6 - x7, out=angles[:, 0])
-    angles[:, 1] = x8
+    np.subtract(2*x8, 1.5707963267948966, out=angles[:, 1])
     np.arctan2(x2 - x5, x6 + x7, out=angles[:, 2])
-    g = np.flatnonzero(c1)
-    if g.size:
-        q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
-        g1_0 = np.arctan2(q1_ + q3_, q0_ + q2_)
-        g1_1 = 2*g1_0
-        angles[g, 0] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
-        angles[g, 2] = 0.0
-    g = np.flatnonzero(c0)
-    if g.size:
-        q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
-        g0_0 = np.arctan2(q3_ - q1_, q0_ - q2_)
-        g0_1 = 2*g0_0
-        angles[g, 0] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
-        angles[g, 2] = 0.0
+    if not x8.max(initial=-np.inf) < 1.5707962767948966:
+        g = np.flatnonzero(np.greater_equal(x8, 1.5707962767948966))
+        if g.size:
+            q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
+            g1_0 = np.arctan2(q1_ + q3_, q0_ + q2_)
+            g1_1 = 2*g1_0
+            angles[g, 0] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
+            angles[g, 2] = 0.0
+    if not x8.min(initial=np.inf) > 5e-08:
+        g = np.flatnonzero(np.less_equal(x8, 5e-08))
+        if g.size:
+            q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
+            g0_0 = np.arctan2(q3_ - q1_, q0_ - q2_)
+            g0_1 = 2*g0_0
+            angles[g, 0] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
+            angles[g, 2] = 0.0
 
 
 def _quat_to_euler_xyx_fixed(q, angles):
@@ -1637,26 +1637,26 @@ def _quat_to_euler_xyx_fixed(q, angles):
     x0 = q0*q3
     x1 = q0*q2
     x2 = q1*q3
-    x3 = np.arctan2(np.sqrt(q2**2 + q3**2), np.sqrt(q0**2 + q1**2))
-    c0 = np.less_equal(x3, 5e-08)
-    c1 = np.greater_equal(x3, 1.5707962767948966)
+    x3 = np.arctan(np.sqrt((q2**2 + q3**2)/(q0**2 + q1**2)))
     np.arctan2(x4 - x0, x1 + x2, out=angles[:, 0])
     np.multiply(2.0, x3, out=angles[:, 1])
     np.arctan2(x0 + x4, x1 - x2, out=angles[:, 2])
-    g = np.flatnonzero(c1)
-    if g.size:
-        q2_, q3_ = q2[g], q3[g]
-        g1_0 = np.arctan2(-q3_, q2_)
-        g1_1 = 2*g1_0
-        angles[g, 0] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
-        angles[g, 2] = 0.0
-    g = np.flatnonzero(c0)
-    if g.size:
-        q0_, q1_ = q0[g], q1[g]
-        g0_0 = np.arctan2(q1_, q0_)
-        g0_1 = 2*g0_0
-        angles[g, 0] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
-        angles[g, 2] = 0.0
+    if not x3.max(initial=-np.inf) < 1.5707962767948966:
+        g = np.flatnonzero(np.greater_equal(x3, 1.5707962767948966))
+        if g.size:
+            q2_, q3_ = q2[g], q3[g]
+            g1_0 = np.arctan2(-q3_, q2_)
+            g1_1 = 2*g1_0
+            angles[g, 0] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
+            angles[g, 2] = 0.0
+    if not x3.min(initial=np.inf) > 5e-08:
+        g = np.flatnonzero(np.less_equal(x3, 5e-08))
+        if g.size:
+            q0_, q1_ = q0[g], q1[g]
+            g0_0 = np.arctan2(q1_, q0_)
+            g0_1 = 2*g0_0
+            angles[g, 0] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
+            angles[g, 2] = 0.0
 
 
 def _quat_to_euler_xzx_fixed(q, angles):
@@ -1665,26 +1665,26 @@ def _quat_to_euler_xzx_fixed(q, angles):
     x0 = q0*q2
     x1 = q0*q3
     x2 = q1*q2
-    x3 = np.arctan2(np.sqrt(q2**2 + q3**2), np.sqrt(q0**2 + q1**2))
-    c0 = np.less_equal(x3, 5e-08)
-    c1 = np.greater_equal(x3, 1.5707962767948966)
+    x3 = np.arctan(np.sqrt((q2**2 + q3**2)/(q0**2 + q1**2)))
     np.arctan2(x0 + x4, x1 - x2, out=angles[:, 0])
     np.multiply(2.0, x3, out=angles[:, 1])
     np.arctan2(x4 - x0, x1 + x2, out=angles[:, 2])
-    g = np.flatnonzero(c1)
-    if g.size:
-        q2_, q3_ = q2[g], q3[g]
-        g1_0 = np.arctan2(q2_, q3_)
-        g1_1 = 2*g1_0
-        angles[g, 0] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
-        angles[g, 2] = 0.0
-    g = np.flatnonzero(c0)
-    if g.size:
-        q0_, q1_ = q0[g], q1[g]
-        g0_0 = np.arctan2(q1_, q0_)
-        g0_1 = 2*g0_0
-        angles[g, 0] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
-        angles[g, 2] = 0.0
+    if not x3.max(initial=-np.inf) < 1.5707962767948966:
+        g = np.flatnonzero(np.greater_equal(x3, 1.5707962767948966))
+        if g.size:
+            q2_, q3_ = q2[g], q3[g]
+            g1_0 = np.arctan2(q2_, q3_)
+            g1_1 = 2*g1_0
+            angles[g, 0] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
+            angles[g, 2] = 0.0
+    if not x3.min(initial=np.inf) > 5e-08:
+        g = np.flatnonzero(np.less_equal(x3, 5e-08))
+        if g.size:
+            q0_, q1_ = q0[g], q1[g]
+            g0_0 = np.arctan2(q1_, q0_)
+            g0_1 = 2*g0_0
+            angles[g, 0] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
+            angles[g, 2] = 0.0
 
 
 def _quat_to_euler_yxy_fixed(q, angles):
@@ -1693,26 +1693,26 @@ def _quat_to_euler_yxy_fixed(q, angles):
     x0 = q0*q3
     x1 = q0*q1
     x2 = q2*q3
-    x3 = np.arctan2(np.sqrt(q1**2 + q3**2), np.sqrt(q0**2 + q2**2))
-    c0 = np.less_equal(x3, 5e-08)
-    c1 = np.greater_equal(x3, 1.5707962767948966)
+    x3 = np.arctan(np.sqrt((q1**2 + q3**2)/(q0**2 + q2**2)))
     np.arctan2(x0 + x4, x1 - x2, out=angles[:, 0])
     np.multiply(2.0, x3, out=angles[:, 1])
     np.arctan2(x4 - x0, x1 + x2, out=angles[:, 2])
-    g = np.flatnonzero(c1)
-    if g.size:
-        q1_, q3_ = q1[g], q3[g]
-        g1_0 = np.arctan2(q3_, q1_)
-        g1_1 = 2*g1_0
-        angles[g, 0] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
-        angles[g, 2] = 0.0
-    g = np.flatnonzero(c0)
-    if g.size:
-        q0_, q2_ = q0[g], q2[g]
-        g0_0 = np.arctan2(q2_, q0_)
-        g0_1 = 2*g0_0
-        angles[g, 0] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
-        angles[g, 2] = 0.0
+    if not x3.max(initial=-np.inf) < 1.5707962767948966:
+        g = np.flatnonzero(np.greater_equal(x3, 1.5707962767948966))
+        if g.size:
+            q1_, q3_ = q1[g], q3[g]
+            g1_0 = np.arctan2(q3_, q1_)
+            g1_1 = 2*g1_0
+            angles[g, 0] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
+            angles[g, 2] = 0.0
+    if not x3.min(initial=np.inf) > 5e-08:
+        g = np.flatnonzero(np.less_equal(x3, 5e-08))
+        if g.size:
+            q0_, q2_ = q0[g], q2[g]
+            g0_0 = np.arctan2(q2_, q0_)
+            g0_1 = 2*g0_0
+            angles[g, 0] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
+            angles[g, 2] = 0.0
 
 
 def _quat_to_euler_yzy_fixed(q, angles):
@@ -1721,26 +1721,26 @@ def _quat_to_euler_yzy_fixed(q, angles):
     x0 = q0*q1
     x1 = q0*q3
     x2 = q1*q2
-    x3 = np.arctan2(np.sqrt(q1**2 + q3**2), np.sqrt(q0**2 + q2**2))
-    c0 = np.less_equal(x3, 5e-08)
-    c1 = np.greater_equal(x3, 1.5707962767948966)
+    x3 = np.arctan(np.sqrt((q1**2 + q3**2)/(q0**2 + q2**2)))
     np.arctan2(x4 - x0, x1 + x2, out=angles[:, 0])
     np.multiply(2.0, x3, out=angles[:, 1])
     np.arctan2(x0 + x4, x1 - x2, out=angles[:, 2])
-    g = np.flatnonzero(c1)
-    if g.size:
-        q1_, q3_ = q1[g], q3[g]
-        g1_0 = np.arctan2(-q1_, q3_)
-        g1_1 = 2*g1_0
-        angles[g, 0] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
-        angles[g, 2] = 0.0
-    g = np.flatnonzero(c0)
-    if g.size:
-        q0_, q2_ = q0[g], q2[g]
-        g0_0 = np.arctan2(q2_, q0_)
-        g0_1 = 2*g0_0
-        angles[g, 0] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
-        angles[g, 2] = 0.0
+    if not x3.max(initial=-np.inf) < 1.5707962767948966:
+        g = np.flatnonzero(np.greater_equal(x3, 1.5707962767948966))
+        if g.size:
+            q1_, q3_ = q1[g], q3[g]
+            g1_0 = np.arctan2(-q1_, q3_)
+            g1_1 = 2*g1_0
+            angles[g, 0] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
+            angles[g, 2] = 0.0
+    if not x3.min(initial=np.inf) > 5e-08:
+        g = np.flatnonzero(np.less_equal(x3, 5e-08))
+        if g.size:
+            q0_, q2_ = q0[g], q2[g]
+            g0_0 = np.arctan2(q2_, q0_)
+            g0_1 = 2*g0_0
+            angles[g, 0] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
+            angles[g, 2] = 0.0
 
 
 def _quat_to_euler_zxz_fixed(q, angles):
@@ -1749,26 +1749,26 @@ def _quat_to_euler_zxz_fixed(q, angles):
     x0 = q0*q2
     x1 = q0*q1
     x2 = q2*q3
-    x3 = np.arctan2(np.sqrt(q1**2 + q2**2), np.sqrt(q0**2 + q3**2))
-    c0 = np.less_equal(x3, 5e-08)
-    c1 = np.greater_equal(x3, 1.5707962767948966)
+    x3 = np.arctan(np.sqrt((q1**2 + q2**2)/(q0**2 + q3**2)))
     np.arctan2(x4 - x0, x1 + x2, out=angles[:, 0])
     np.multiply(2.0, x3, out=angles[:, 1])
     np.arctan2(x0 + x4, x1 - x2, out=angles[:, 2])
-    g = np.flatnonzero(c1)
-    if g.size:
-        q1_, q2_ = q1[g], q2[g]
-        g1_0 = np.arctan2(-q2_, q1_)
-        g1_1 = 2*g1_0
-        angles[g, 0] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
-        angles[g, 2] = 0.0
-    g = np.flatnonzero(c0)
-    if g.size:
-        q0_, q3_ = q0[g], q3[g]
-        g0_0 = np.arctan2(q3_, q0_)
-        g0_1 = 2*g0_0
-        angles[g, 0] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
-        angles[g, 2] = 0.0
+    if not x3.max(initial=-np.inf) < 1.5707962767948966:
+        g = np.flatnonzero(np.greater_equal(x3, 1.5707962767948966))
+        if g.size:
+            q1_, q2_ = q1[g], q2[g]
+            g1_0 = np.arctan2(-q2_, q1_)
+            g1_1 = 2*g1_0
+            angles[g, 0] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
+            angles[g, 2] = 0.0
+    if not x3.min(initial=np.inf) > 5e-08:
+        g = np.flatnonzero(np.less_equal(x3, 5e-08))
+        if g.size:
+            q0_, q3_ = q0[g], q3[g]
+            g0_0 = np.arctan2(q3_, q0_)
+            g0_1 = 2*g0_0
+            angles[g, 0] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
+            angles[g, 2] = 0.0
 
 
 def _quat_to_euler_zyz_fixed(q, angles):
@@ -1777,26 +1777,26 @@ def _quat_to_euler_zyz_fixed(q, angles):
     x0 = q0*q1
     x1 = q0*q2
     x2 = q1*q3
-    x3 = np.arctan2(np.sqrt(q1**2 + q2**2), np.sqrt(q0**2 + q3**2))
-    c0 = np.less_equal(x3, 5e-08)
-    c1 = np.greater_equal(x3, 1.5707962767948966)
+    x3 = np.arctan(np.sqrt((q1**2 + q2**2)/(q0**2 + q3**2)))
     np.arctan2(x0 + x4, x1 - x2, out=angles[:, 0])
     np.multiply(2.0, x3, out=angles[:, 1])
     np.arctan2(x4 - x0, x1 + x2, out=angles[:, 2])
-    g = np.flatnonzero(c1)
-    if g.size:
-        q1_, q2_ = q1[g], q2[g]
-        g1_0 = np.arctan2(q1_, q2_)
-        g1_1 = 2*g1_0
-        angles[g, 0] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
-        angles[g, 2] = 0.0
-    g = np.flatnonzero(c0)
-    if g.size:
-        q0_, q3_ = q0[g], q3[g]
-        g0_0 = np.arctan2(q3_, q0_)
-        g0_1 = 2*g0_0
-        angles[g, 0] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
-        angles[g, 2] = 0.0
+    if not x3.max(initial=-np.inf) < 1.5707962767948966:
+        g = np.flatnonzero(np.greater_equal(x3, 1.5707962767948966))
+        if g.size:
+            q1_, q2_ = q1[g], q2[g]
+            g1_0 = np.arctan2(q1_, q2_)
+            g1_1 = 2*g1_0
+            angles[g, 0] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
+            angles[g, 2] = 0.0
+    if not x3.min(initial=np.inf) > 5e-08:
+        g = np.flatnonzero(np.less_equal(x3, 5e-08))
+        if g.size:
+            q0_, q3_ = q0[g], q3[g]
+            g0_0 = np.arctan2(q3_, q0_)
+            g0_1 = 2*g0_0
+            angles[g, 0] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
+            angles[g, 2] = 0.0
 
 
 def _quat_to_complex_matrix(q, out, out_buf):
@@ -1982,7 +1982,7 @@ def quat_to_euler(q, seq, out=None):
     Notes
     -----
     Generated from the catalog: eq34, xyz-explicit, zxz-explicit (notebook 04_angles);
-    source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
+    source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler; the middle angle as 2 atan(√(B/A)) of the same sums of squares.
     Total ops per sequence:
 
     - ``XYZ``: 37

@@ -309,6 +309,44 @@ def _real_parts(fn, prog):
     return parts
 
 
+def _hoisted_guards(prog) -> dict:
+    """The guard conditions ``x <= c`` / ``x >= c`` (x a body symbol, c a number), by symbol.
+
+    Such a condition is not computed as a mask of the whole block: one reduction of x
+    (:func:`_any_test`) tells whether any element is in the rare band, and the mask is computed
+    only then (gimbal lock: nearly never), instead of a comparison and a ``flatnonzero`` pass
+    per band and block.
+    """
+    from sympy.core.relational import Relational
+
+    defs = dict(prog.body.assignments) if prog.body is not None else {}
+    out = {}
+    for cond, _, _ in prog.guards:
+        rel = defs.get(cond)
+        if (isinstance(rel, Relational) and rel.rel_op in ("<=", "<", ">=", ">") and rel.lhs.is_Symbol
+                and rel.lhs in defs and rel.rhs.is_Number):
+            out[cond] = rel
+    return out
+
+
+def _any_test(rel) -> str:
+    """Python test, true when ``rel`` may hold for an element: ``not x.min() > c`` for ``x <= c``.
+
+    >>> from sympy import Symbol
+    >>> _any_test(Symbol("x") <= 0.5)
+    'not x.min(initial=np.inf) > 0.5'
+
+
+    Written as a negation so that a NaN (which the reduction propagates) falls through to
+    the mask, which then decides element by element as before.
+    """
+    x, c = rel.lhs.name, _value(rel.rhs)
+    # the initial values make an empty block skip the band
+    low, high = f"{x}.min(initial=np.inf)", f"{x}.max(initial=-np.inf)"
+    return {"<=": f"not {low} > {c}", "<": f"not {low} >= {c}",
+            ">=": f"not {high} < {c}", ">": f"not {high} <= {c}"}[rel.rel_op]
+
+
 def _kernel(fn, prog) -> list[str]:
     params = [a.name for a in fn.args] + [o.name for o in fn.outputs]
     name = f"_{fn.name}"
@@ -347,7 +385,8 @@ def _kernel(fn, prog) -> list[str]:
         lines.append(f"    {out.name}.view(np.float64)[...] = {out.name}_.T")
         return lines
     if prog.body is not None:
-        lines += [f"    {s.name} = {_p(e)}" for s, e in prog.body.assignments]
+        hoisted = _hoisted_guards(prog)
+        lines += [f"    {s.name} = {_p(e)}" for s, e in prog.body.assignments if s not in hoisted]
         targets = [t for o in fn.outputs for t in _targets(o)]
         if rows:
             (out,) = fn.outputs
@@ -360,15 +399,23 @@ def _kernel(fn, prog) -> list[str]:
                              for s in sympy.sympify(e).free_symbols} - {s.name for s, _ in block.assignments})
             rename = {sympy.Symbol(n, real=True): sympy.Symbol(n + "_") for n in inputs}
             rename.update({sympy.Symbol(n): sympy.Symbol(n + "_") for n in inputs})
-            lines.append(f"    g = np.flatnonzero({cond.name})")
-            lines.append("    if g.size:")
+            pad = "    "
+            if cond in hoisted:
+                # one reduction tells whether any element is in the band; the mask only then
+                rel = hoisted[cond]
+                lines.append(f"    if {_any_test(rel)}:")
+                lines.append(f"        g = np.flatnonzero({_p(rel)})")
+                pad = "        "
+            else:
+                lines.append(f"    g = np.flatnonzero({cond.name})")
+            lines.append(f"{pad}if g.size:")
             if inputs:
-                lines.append(f"        {', '.join(n + '_' for n in inputs)} = {', '.join(n + '[g]' for n in inputs)}")
-            lines += [f"        {s.name} = {_p(e.xreplace(rename))}" for s, e in block.assignments]
+                lines.append(f"{pad}    {', '.join(n + '_' for n in inputs)} = {', '.join(n + '[g]' for n in inputs)}")
+            lines += [f"{pad}    {s.name} = {_p(e.xreplace(rename))}" for s, e in block.assignments]
             for i, e in zip(indices, block.outputs):
                 t = targets[i]
                 t = t[:-3] + "[g]" if t.endswith("[:]") else t.replace("[:, ", "[g, ")
-                lines.append(f"        {t} = {_value(sympy.sympify(e).xreplace(rename))}")
+                lines.append(f"{pad}    {t} = {_value(sympy.sympify(e).xreplace(rename))}")
         if rows:
             lines.append(f"    {out.name}[...] = {out.name}_.T")
         return lines

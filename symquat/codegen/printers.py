@@ -5,7 +5,8 @@ Changes to SymPy's printers, each for a reason:
 * a rational constant is printed as its double (``0.5*x``, not ``(1/2)*x`` nor ``1.0/2.0``);
 * in C, ``x**2`` and ``x**3`` are printed as products (``x*x``), not ``pow`` calls;
 * :class:`~symquat.codegen.spec.copysign` and :class:`~symquat.codegen.spec.fmax` print as
-  ``copysign``, ``fmax`` / ``np.copysign``, ``np.fmax``;
+  ``copysign``, ``fmax`` / ``np.copysign``, ``np.fmax``; :class:`~symquat.codegen.spec.quotient`
+  as ``(x)/(y)``;
 * numpy: a two-branch ``Piecewise`` prints as ``np.where``, and the module is ``np``.
 
 >>> from sympy import symbols, Rational, sqrt
@@ -119,6 +120,9 @@ class NumpyPrinter(_DoubleLiterals, NumPyPrinter):
     def _print_fmax(self, expr):
         return "np.fmax({}, {})".format(*(self._print(a) for a in expr.args))
 
+    def _print_quotient(self, expr):
+        return "({})/({})".format(*(self._print(a) for a in expr.args))
+
     def _print_Piecewise(self, expr):
         if len(expr.args) == 2 and expr.args[1].cond == sympy.true:
             (a, cond), (b, _) = expr.args
@@ -146,6 +150,9 @@ class CPrinter(_DoubleLiterals, C99CodePrinter):
 
     def _print_fmax(self, expr):
         return "fmax({}, {})".format(*(self._print(a) for a in expr.args))
+
+    def _print_quotient(self, expr):
+        return "({})/({})".format(*(self._print(a) for a in expr.args))
 
     def _print_Piecewise(self, expr):
         # an expression, on one line: ((c1) ? (e1) : ((c2) ? (e2) : (e3)))

@@ -22,6 +22,7 @@ notebook that derives them.
 
 from __future__ import annotations
 
+import dataclasses
 import functools
 from dataclasses import dataclass
 
@@ -36,6 +37,7 @@ __all__ = [
     "prove",
     "copysign",
     "fmax",
+    "quotient",
     "SEQUENCES",
     "SHAPES",
 ]
@@ -79,6 +81,29 @@ class fmax(sympy.Function):
         x, y = (a.evalf(prec) for a in self.args)
         if x.is_number and y.is_number:
             return max(x, y)
+        return None
+
+
+class quotient(sympy.Function):
+    """x / y kept as one quotient, for the generated code only (printed ``(x)/(y)``: one division).
+
+    SymPy splits ``sqrt(B/A)`` of nonnegative B, A into ``sqrt(B)/sqrt(A)`` (two square roots);
+    ``sqrt(quotient(B, A))`` keeps the one square root of the quotient.
+
+    >>> from sympy import sqrt, symbols
+    >>> a, b = symbols("a b", positive=True)
+    >>> sqrt(b / a)
+    sqrt(b)/sqrt(a)
+    >>> sqrt(quotient(3, 12)).evalf(3)
+    0.500
+    """
+
+    nargs = 2
+
+    def _eval_evalf(self, prec):
+        x, y = (a.evalf(prec) for a in self.args)
+        if x.is_number and y.is_number:
+            return (x / y).evalf(prec)
         return None
 
 
@@ -589,8 +614,10 @@ def _euler_inverse_functions():
             for k in (0, 2):
                 regular[k] = _factored_atan2(regular[k], L)
                 _prove_outer_angle(regular[k], L, s, k)
+            # numpy: the middle angle as 2 atan(√(B/A)) (− π/2): one square root and numpy's
+            # vectorised arctan instead of two square roots and arctan2 (proved there)
+            beta_np = _middle_as_atan(regular[1], L, s).xreplace({pi: PI})
             regular = [e.xreplace({pi: PI}) for e in regular]
-            beta = regular[1]
             locks = (0, pi) if seq[0] == seq[2] else (-pi / 2, pi / 2)
             firsts = []
             for lock in locks:
@@ -611,13 +638,24 @@ def _euler_inverse_functions():
                 # into [−π, π], as the library does
                 firsts.append(sympy.Piecewise((total - 2 * PI, total > PI), (total + 2 * PI, total < -PI),
                                               (total, True)))
-            low = beta <= sympy.N(locks[0], 20) + tol
-            high = beta >= sympy.N(locks[1], 20) - tol
-            angles = (
-                sympy.Piecewise((firsts[0], low), (firsts[1], high), (regular[0], True)),
-                beta,
-                sympy.Piecewise((0, low), (0, high), (regular[2], True)),
-            )
+
+            def with_locks(beta, core=None):
+                low = beta <= sympy.N(locks[0], 20) + tol
+                high = beta >= sympy.N(locks[1], 20) - tol
+                if core is not None:
+                    # the same bands on u of β = 2u + c (c = 0 or −π/2), so that the code
+                    # tests u (computed anyway) and writes 2u + c straight into the output
+                    c = 0 if seq[0] == seq[2] else -pi / 2
+                    low = core <= sympy.N((locks[0] - c) / 2, 20) + tol / 2
+                    high = core >= sympy.N((locks[1] - c) / 2, 20) - tol / 2
+                return (
+                    sympy.Piecewise((firsts[0], low), (firsts[1], high), (regular[0], True)),
+                    beta,
+                    sympy.Piecewise((0, low), (0, high), (regular[2], True)),
+                )
+
+            (core,) = beta_np.atoms(sympy.atan)
+            angles, angles_np = with_locks(regular[1]), with_locks(beta_np, core)
             tag = seq.lower() + ("" if case == "upper" else "_fixed")
             what = ("turns about the turned axes (intrinsic)" if case == "upper"
                     else "turns about the fixed axes (extrinsic)")
@@ -633,6 +671,10 @@ def _euler_inverse_functions():
                        f"angle is 0, the first carries the whole turn (as symquat.euler.to_euler)",),
                 family="quat_to_euler", seq=s, guarded=True,
             ))
+            fn = out[-1]
+            out[-1] = dataclasses.replace(fn, numpy_form=dataclasses.replace(
+                fn, outputs=(Output("angles", "angles", tuple(e.xreplace(on_q) for e in angles_np)),),
+                source=fn.source + "; the middle angle as 2 atan(√(B/A)) of the same sums of squares"))
     return out
 
 
@@ -731,6 +773,58 @@ def _prove_outer_angle(expr, L, seq, k):
                for i in range(3)]
     prove([Q * sin_k - P * cos_k, K - c * m], [0, 0], circles, strategy="poly",
           what=f"{seq}: atan2 of the outer angle {k} inverts from_euler")
+
+
+def _middle_as_atan(beta, L, seq):
+    r"""The library's middle angle β = 2 atan2(√B, √A) + c (c = 0, or −π/2 for an asymmetric
+    sequence) → 2 atan(√(B/A)) + c, with B/A one :class:`quotient`; raises unless proved.
+
+    For A > 0, atan2(√B, √A) = atan(√B/√A) = atan(√(B/A)) (B, A ≥ 0: the library's sums of
+    squares, taken from β itself); for A = 0 both are π/2 (IEEE: atan(+∞) = π/2).  The form is
+    also proved to invert :func:`symquat.euler.from_euler`: with Λ = from_euler(a) and
+    h = a2/2 (symmetric) or a2/2 + π/4 (asymmetric), h ∈ [0, π/2] on the middle angle's range,
+    B (1 + cos 2h) − A (1 − cos 2h) = 0, i.e. B/A = tan² h, so 2 atan(√(B/A)) + c = 2h + c = a2.
+    The procedure of the ``trig`` strategy written out in the ``poly`` ring, as in
+    :func:`_prove_outer_angle`.
+
+    >>> from symquat.symbols import L
+    >>> from symquat.euler import to_euler
+    >>> _middle_as_atan(to_euler(L, "ZXZ")[1], L, "ZXZ")
+    2*atan(sqrt(quotient(lambda_1**2 + lambda_2**2, lambda_0**2 + lambda_3**2)))
+    """
+    from sympy import pi
+
+    from symquat.euler import from_euler
+
+    roots = sorted(beta.atoms(sympy.atan2), key=sympy.default_sort_key)
+    if len(roots) != 1:
+        raise AssertionError(f"{seq}: the middle angle is not one atan2: {beta}")
+    (root,) = roots
+    num, den = root.args
+    if not all(r.is_Pow and r.exp == Rational(1, 2) for r in (num, den)):
+        raise AssertionError(f"{seq}: the middle angle is not atan2 of two square roots: {beta}")
+    B, A = num.base, den.base
+    symmetric = seq[0].lower() == seq[2].lower()
+    offset = sympy.expand(beta - 2 * root)
+    if offset != (0 if symmetric else -pi / 2):
+        raise AssertionError(f"{seq}: the middle angle {beta} is not 2 atan2(√B, √A) "
+                             f"{'' if symmetric else '− π/2'}")
+    for x in (A, B):
+        if not all(t.is_Pow and t.exp == 2 for t in sympy.Add.make_args(x)):
+            raise AssertionError(f"{seq}: the radicand {x} of the middle angle is not a sum of squares")
+    a = _syms("a", 3)
+    c_, s_ = _syms("c", 3), _syms("s", 3)
+    half = {**{sympy.cos(x / 2): c for x, c in zip(a, c_)}, **{sympy.sin(x / 2): v for x, v in zip(a, s_)}}
+    comps = [sympy.expand(sympy.expand_trig(x).xreplace(half)) for x in from_euler(list(a), seq)]
+    Bh, Ah = (sympy.expand(x.xreplace(dict(zip(L, comps)))) for x in (B, A))
+    cos2h = c_[1] ** 2 - s_[1] ** 2 if symmetric else -2 * s_[1] * c_[1]  # cos a2, or cos(a2 + π/2)
+    from symquat.derivations import Assumption
+
+    circles = [Assumption(f"cos² + sin² = 1 (a{i + 1}/2)", "", s_[i] ** 2 + c_[i] ** 2 - 1, s_[i])
+               for i in range(3)]
+    prove([Bh * (1 + cos2h) - Ah * (1 - cos2h)], [0], circles, strategy="poly",
+          what=f"{seq}: 2 atan(√(B/A)) of the middle angle inverts from_euler")
+    return 2 * sympy.atan(sqrt(quotient(B, A))) + offset
 
 
 def _radicands_as_squares(expr, L):
