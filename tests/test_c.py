@@ -210,3 +210,16 @@ def test_plain_c_program_with_the_exact_flags(tmp_path):
     out = subprocess.run([str(exe)], check=True, capture_output=True, text=True).stdout.split("\n")
     assert out[0] == "0 0 0 1"  # i1∘i2 = i3
     assert out[1] == "0.100000000000 0.200000000000 0.300000000000"
+
+
+def test_quat_to_euler_middle_angle_forms_agree(lib):
+    """numpy prints β = 2 atan(√(B/A)) (one sqrt, vectorised arctan), C the library's
+    2 atan2(√B, √A): the same sums of squares, equal to a few ulp everywhere."""
+    r = np.random.default_rng(7)
+    q = r.standard_normal((2000, 4))
+    q = np.concatenate([q / np.linalg.norm(q, axis=1, keepdims=True),
+                        [[0.0, 1.0, 0.0, 0.0], [1.0, 0.0, 0.0, 0.0], [0.0, 0.6, 0.8, 0.0]]])
+    for seq in ("ZXZ", "YZY", "XYZ", "zyx"):
+        tag = seq.lower() + ("" if seq.isupper() else "_fixed")
+        c = lib.call(f"quat_to_euler_{tag}", q)
+        np.testing.assert_allclose(N.quat_to_euler(q, seq)[:, 1], c[:, 1], rtol=0, atol=4 * EPS)

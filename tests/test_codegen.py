@@ -14,6 +14,7 @@ import sys
 from pathlib import Path
 
 import pytest
+import sympy
 
 from symquat import codegen
 
@@ -138,6 +139,40 @@ def test_rewritten_forms_are_proved_before_printing():
     a, b = symbols("a b")
     with pytest.raises(AssertionError, match="not proved"):
         prove([a * b + 1], [a * b], what="wrong on purpose")
+
+
+def test_a_wrong_middle_angle_form_is_refused():
+    """The numpy middle angle 2 atan(√(B/A)) is proved to invert from_euler: with B and A
+    swapped (the complement π − β) the proof fails and nothing is printed."""
+    from sympy import atan2, sqrt
+
+    from symquat.codegen.spec import _middle_as_atan
+    from symquat.euler import to_euler
+    from symquat.symbols import L
+
+    beta = to_euler(L, "ZXZ")[1]
+    (root,) = beta.atoms(atan2)
+    B, A = (r.base for r in root.args)
+    assert _middle_as_atan(beta, L, "ZXZ").has(sympy.atan)
+    with pytest.raises(AssertionError, match="not proved"):
+        _middle_as_atan(2 * atan2(sqrt(A), sqrt(B)), L, "ZXZ")
+    with pytest.raises(AssertionError, match="not 2 atan2"):
+        _middle_as_atan(beta, L, "XYZ")
+
+
+def test_products_shared_by_two_sums_are_computed_once():
+    """SymPy's cse leaves q1*q3 in atan2(q1*q3 + x0, …) and atan2(q1*q3 − x0, …); lower()
+    names it once (numpy and C print the same program)."""
+    import inspect
+
+    import symquat.numeric as N
+
+    text = inspect.getsource(N._quat_to_euler_zxz)
+    assert text.count("q1*q3") == 1
+    c = (ROOT / "symquat" / "c" / "symquat.c").read_text(encoding="utf-8")
+    body = c[c.index("quat_to_euler_zxz_kernel(const double"):]
+    body = body[:body.index("\n}")]
+    assert body.count("q1*q3") == 1
 
 
 def test_every_function_names_catalog_ids_that_exist():

@@ -324,6 +324,30 @@ def test_quat_to_euler_at_gimbal_lock_sets_the_third_angle_to_zero(seq):
         same_rotation(N.euler_to_quat(angles, seq), q, tol=1e-7)
 
 
+@pytest.mark.parametrize("seq", ["ZXZ", "XYZ", "zyx", "yzy"])
+def test_quat_to_euler_lock_band_is_found_beside_nan_and_in_any_block(seq):
+    """The numpy kernel tests a lock band by one reduction of the block (a NaN must not hide
+    the band from it), then the mask; the C kernel decides element by element."""
+    symmetric = seq[0].lower() == seq[2].lower()
+    lock = 0.0 if symmetric else np.pi / 2
+    q = np.tile(N.euler_to_quat([0.3, 0.2, 0.1], seq), (20000, 1))
+    q[7] = np.nan
+    q[19000] = N.euler_to_quat([0.5, lock, 0.25], seq)  # in the third block
+    angles = N.quat_to_euler(q, seq)
+    assert np.isnan(angles[7]).all()
+    assert angles[19000, 2] == 0 and np.isfinite(angles[19000]).all()
+    same_rotation(N.euler_to_quat(angles[19000], seq), q[19000], tol=1e-7)
+    np.testing.assert_allclose(angles[[0, 8, 19999]], np.tile([0.3, 0.2, 0.1], (3, 1)), atol=1e-14)
+    assert N.quat_to_euler(np.empty((0, 4)), seq).shape == (0, 3)
+
+
+def test_quat_to_euler_middle_angle_is_pi_where_the_cos_pair_vanishes():
+    """numpy's β = 2 atan(√(B/A)) at A = 0: atan(+∞) = π/2, so β = π exactly (a half turn
+    about an axis in the plane of the middle turn), as 2 atan2(√B, 0) in C and the library."""
+    assert N.quat_to_euler([0.0, 0.6, 0.8, 0.0], "ZXZ")[1] == np.pi
+    assert N.quat_to_euler([0.0, 0.0, 0.6, 0.8], "XYX")[1] == np.pi
+
+
 # -- shapes, broadcasting, out=, errors -----------------------------------------------------
 def test_broadcasting_and_shapes():
     r = rng()
