@@ -1090,88 +1090,90 @@ def _quat_to_euler_xyz(q, angles):
     x5 = x3*x4
     x6 = x1*x3
     x7 = x0*x4
-    x8 = 2*np.arctan2(np.sqrt(x0**2 + x3**2), np.sqrt(x1**2 + x4**2)) - 1.5707963267948966
-    c0 = np.less_equal(x8, -1.5707962267948967)
-    c1 = np.greater_equal(x8, 1.5707962267948967)
+    x8 = np.arctan(np.sqrt((x0**2 + x3**2)/(x1**2 + x4**2)))
     np.arctan2(x2 - x5, x6 + x7, out=angles[:, 0])
-    angles[:, 1] = x8
+    np.subtract(2*x8, 1.5707963267948966, out=angles[:, 1])
     np.arctan2(x2 + x5, x6 - x7, out=angles[:, 2])
-    g = np.flatnonzero(c1)
-    if g.size:
-        q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
-        g1_0 = np.arctan2(q1_ + q3_, q0_ + q2_)
-        g1_1 = 2*g1_0
-        angles[g, 0] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
-        angles[g, 2] = 0.0
-    g = np.flatnonzero(c0)
-    if g.size:
-        q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
-        g0_0 = np.arctan2(q1_ - q3_, q0_ - q2_)
-        g0_1 = 2*g0_0
-        angles[g, 0] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
-        angles[g, 2] = 0.0
+    if not x8.max(initial=-np.inf) < 1.5707962767948966:
+        g = np.flatnonzero(np.greater_equal(x8, 1.5707962767948966))
+        if g.size:
+            q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
+            g1_0 = np.arctan2(q1_ + q3_, q0_ + q2_)
+            g1_1 = 2*g1_0
+            angles[g, 0] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
+            angles[g, 2] = 0.0
+    if not x8.min(initial=np.inf) > 5e-08:
+        g = np.flatnonzero(np.less_equal(x8, 5e-08))
+        if g.size:
+            q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
+            g0_0 = np.arctan2(q1_ - q3_, q0_ - q2_)
+            g0_1 = 2*g0_0
+            angles[g, 0] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
+            angles[g, 2] = 0.0
 
 
 def _quat_to_euler_xzy(q, angles):
     q0, q1, q2, q3 = q.T
     x0 = q0 + q3
     x1 = q1 + q2
+    x8 = x0*x1
     x2 = q0 - q3
     x3 = q1 - q2
     x4 = x2*x3
     x5 = x0*x2
     x6 = x1*x3
-    x7 = 2*np.arctan2(np.sqrt(x0**2 + x3**2), np.sqrt(x1**2 + x2**2)) - 1.5707963267948966
-    c0 = np.less_equal(x7, -1.5707962267948967)
-    c1 = np.greater_equal(x7, 1.5707962267948967)
-    np.arctan2(x0*x1 + x4, x5 - x6, out=angles[:, 0])
-    angles[:, 1] = x7
-    np.arctan2(x0*x1 - x4, x5 + x6, out=angles[:, 2])
-    g = np.flatnonzero(c1)
-    if g.size:
-        q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
-        g1_0 = np.arctan2(q1_ - q2_, q0_ + q3_)
-        g1_1 = 2*g1_0
-        angles[g, 0] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
-        angles[g, 2] = 0.0
-    g = np.flatnonzero(c0)
-    if g.size:
-        q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
-        g0_0 = np.arctan2(q1_ + q2_, q0_ - q3_)
-        g0_1 = 2*g0_0
-        angles[g, 0] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
-        angles[g, 2] = 0.0
+    x7 = np.arctan(np.sqrt((x0**2 + x3**2)/(x1**2 + x2**2)))
+    np.arctan2(x4 + x8, x5 - x6, out=angles[:, 0])
+    np.subtract(2*x7, 1.5707963267948966, out=angles[:, 1])
+    np.arctan2(x8 - x4, x5 + x6, out=angles[:, 2])
+    if not x7.max(initial=-np.inf) < 1.5707962767948966:
+        g = np.flatnonzero(np.greater_equal(x7, 1.5707962767948966))
+        if g.size:
+            q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
+            g1_0 = np.arctan2(q1_ - q2_, q0_ + q3_)
+            g1_1 = 2*g1_0
+            angles[g, 0] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
+            angles[g, 2] = 0.0
+    if not x7.min(initial=np.inf) > 5e-08:
+        g = np.flatnonzero(np.less_equal(x7, 5e-08))
+        if g.size:
+            q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
+            g0_0 = np.arctan2(q1_ + q2_, q0_ - q3_)
+            g0_1 = 2*g0_0
+            angles[g, 0] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
+            angles[g, 2] = 0.0
 
 
 def _quat_to_euler_yxz(q, angles):
     q0, q1, q2, q3 = q.T
     x0 = q0 + q1
     x1 = q2 + q3
+    x8 = x0*x1
     x2 = q0 - q1
     x3 = q2 - q3
     x4 = x2*x3
     x5 = x0*x2
     x6 = x1*x3
-    x7 = 2*np.arctan2(np.sqrt(x0**2 + x3**2), np.sqrt(x1**2 + x2**2)) - 1.5707963267948966
-    c0 = np.less_equal(x7, -1.5707962267948967)
-    c1 = np.greater_equal(x7, 1.5707962267948967)
-    np.arctan2(x0*x1 + x4, x5 - x6, out=angles[:, 0])
-    angles[:, 1] = x7
-    np.arctan2(x0*x1 - x4, x5 + x6, out=angles[:, 2])
-    g = np.flatnonzero(c1)
-    if g.size:
-        q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
-        g1_0 = np.arctan2(q2_ - q3_, q0_ + q1_)
-        g1_1 = 2*g1_0
-        angles[g, 0] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
-        angles[g, 2] = 0.0
-    g = np.flatnonzero(c0)
-    if g.size:
-        q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
-        g0_0 = np.arctan2(q2_ + q3_, q0_ - q1_)
-        g0_1 = 2*g0_0
-        angles[g, 0] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
-        angles[g, 2] = 0.0
+    x7 = np.arctan(np.sqrt((x0**2 + x3**2)/(x1**2 + x2**2)))
+    np.arctan2(x4 + x8, x5 - x6, out=angles[:, 0])
+    np.subtract(2*x7, 1.5707963267948966, out=angles[:, 1])
+    np.arctan2(x8 - x4, x5 + x6, out=angles[:, 2])
+    if not x7.max(initial=-np.inf) < 1.5707962767948966:
+        g = np.flatnonzero(np.greater_equal(x7, 1.5707962767948966))
+        if g.size:
+            q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
+            g1_0 = np.arctan2(q2_ - q3_, q0_ + q1_)
+            g1_1 = 2*g1_0
+            angles[g, 0] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
+            angles[g, 2] = 0.0
+    if not x7.min(initial=np.inf) > 5e-08:
+        g = np.flatnonzero(np.less_equal(x7, 5e-08))
+        if g.size:
+            q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
+            g0_0 = np.arctan2(q2_ + q3_, q0_ - q1_)
+            g0_1 = 2*g0_0
+            angles[g, 0] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
+            angles[g, 2] = 0.0
 
 
 def _quat_to_euler_yzx(q, angles):
@@ -1184,26 +1186,26 @@ def _quat_to_euler_yzx(q, angles):
     x5 = x3*x4
     x6 = x1*x3
     x7 = x0*x4
-    x8 = 2*np.arctan2(np.sqrt(x0**2 + x3**2), np.sqrt(x1**2 + x4**2)) - 1.5707963267948966
-    c0 = np.less_equal(x8, -1.5707962267948967)
-    c1 = np.greater_equal(x8, 1.5707962267948967)
+    x8 = np.arctan(np.sqrt((x0**2 + x3**2)/(x1**2 + x4**2)))
     np.arctan2(x2 - x5, x6 + x7, out=angles[:, 0])
-    angles[:, 1] = x8
+    np.subtract(2*x8, 1.5707963267948966, out=angles[:, 1])
     np.arctan2(x2 + x5, x6 - x7, out=angles[:, 2])
-    g = np.flatnonzero(c1)
-    if g.size:
-        q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
-        g1_0 = np.arctan2(q1_ + q2_, q0_ + q3_)
-        g1_1 = 2*g1_0
-        angles[g, 0] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
-        angles[g, 2] = 0.0
-    g = np.flatnonzero(c0)
-    if g.size:
-        q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
-        g0_0 = np.arctan2(q2_ - q1_, q0_ - q3_)
-        g0_1 = 2*g0_0
-        angles[g, 0] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
-        angles[g, 2] = 0.0
+    if not x8.max(initial=-np.inf) < 1.5707962767948966:
+        g = np.flatnonzero(np.greater_equal(x8, 1.5707962767948966))
+        if g.size:
+            q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
+            g1_0 = np.arctan2(q1_ + q2_, q0_ + q3_)
+            g1_1 = 2*g1_0
+            angles[g, 0] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
+            angles[g, 2] = 0.0
+    if not x8.min(initial=np.inf) > 5e-08:
+        g = np.flatnonzero(np.less_equal(x8, 5e-08))
+        if g.size:
+            q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
+            g0_0 = np.arctan2(q2_ - q1_, q0_ - q3_)
+            g0_1 = 2*g0_0
+            angles[g, 0] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
+            angles[g, 2] = 0.0
 
 
 def _quat_to_euler_zxy(q, angles):
@@ -1216,250 +1218,258 @@ def _quat_to_euler_zxy(q, angles):
     x5 = x3*x4
     x6 = x1*x3
     x7 = x0*x4
-    x8 = 2*np.arctan2(np.sqrt(x0**2 + x3**2), np.sqrt(x1**2 + x4**2)) - 1.5707963267948966
-    c0 = np.less_equal(x8, -1.5707962267948967)
-    c1 = np.greater_equal(x8, 1.5707962267948967)
+    x8 = np.arctan(np.sqrt((x0**2 + x3**2)/(x1**2 + x4**2)))
     np.arctan2(x2 - x5, x6 + x7, out=angles[:, 0])
-    angles[:, 1] = x8
+    np.subtract(2*x8, 1.5707963267948966, out=angles[:, 1])
     np.arctan2(x2 + x5, x6 - x7, out=angles[:, 2])
-    g = np.flatnonzero(c1)
-    if g.size:
-        q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
-        g1_0 = np.arctan2(q2_ + q3_, q0_ + q1_)
-        g1_1 = 2*g1_0
-        angles[g, 0] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
-        angles[g, 2] = 0.0
-    g = np.flatnonzero(c0)
-    if g.size:
-        q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
-        g0_0 = np.arctan2(q3_ - q2_, q0_ - q1_)
-        g0_1 = 2*g0_0
-        angles[g, 0] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
-        angles[g, 2] = 0.0
+    if not x8.max(initial=-np.inf) < 1.5707962767948966:
+        g = np.flatnonzero(np.greater_equal(x8, 1.5707962767948966))
+        if g.size:
+            q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
+            g1_0 = np.arctan2(q2_ + q3_, q0_ + q1_)
+            g1_1 = 2*g1_0
+            angles[g, 0] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
+            angles[g, 2] = 0.0
+    if not x8.min(initial=np.inf) > 5e-08:
+        g = np.flatnonzero(np.less_equal(x8, 5e-08))
+        if g.size:
+            q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
+            g0_0 = np.arctan2(q3_ - q2_, q0_ - q1_)
+            g0_1 = 2*g0_0
+            angles[g, 0] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
+            angles[g, 2] = 0.0
 
 
 def _quat_to_euler_zyx(q, angles):
     q0, q1, q2, q3 = q.T
     x0 = q0 + q2
     x1 = q1 + q3
+    x8 = x0*x1
     x2 = q0 - q2
     x3 = q3 - q1
     x4 = x2*x3
     x5 = x0*x2
     x6 = x1*x3
-    x7 = 2*np.arctan2(np.sqrt(x0**2 + x3**2), np.sqrt(x1**2 + x2**2)) - 1.5707963267948966
-    c0 = np.less_equal(x7, -1.5707962267948967)
-    c1 = np.greater_equal(x7, 1.5707962267948967)
-    np.arctan2(x0*x1 + x4, x5 - x6, out=angles[:, 0])
-    angles[:, 1] = x7
-    np.arctan2(x0*x1 - x4, x5 + x6, out=angles[:, 2])
-    g = np.flatnonzero(c1)
-    if g.size:
-        q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
-        g1_0 = np.arctan2(q3_ - q1_, q0_ + q2_)
-        g1_1 = 2*g1_0
-        angles[g, 0] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
-        angles[g, 2] = 0.0
-    g = np.flatnonzero(c0)
-    if g.size:
-        q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
-        g0_0 = np.arctan2(q1_ + q3_, q0_ - q2_)
-        g0_1 = 2*g0_0
-        angles[g, 0] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
-        angles[g, 2] = 0.0
+    x7 = np.arctan(np.sqrt((x0**2 + x3**2)/(x1**2 + x2**2)))
+    np.arctan2(x4 + x8, x5 - x6, out=angles[:, 0])
+    np.subtract(2*x7, 1.5707963267948966, out=angles[:, 1])
+    np.arctan2(x8 - x4, x5 + x6, out=angles[:, 2])
+    if not x7.max(initial=-np.inf) < 1.5707962767948966:
+        g = np.flatnonzero(np.greater_equal(x7, 1.5707962767948966))
+        if g.size:
+            q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
+            g1_0 = np.arctan2(q3_ - q1_, q0_ + q2_)
+            g1_1 = 2*g1_0
+            angles[g, 0] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
+            angles[g, 2] = 0.0
+    if not x7.min(initial=np.inf) > 5e-08:
+        g = np.flatnonzero(np.less_equal(x7, 5e-08))
+        if g.size:
+            q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
+            g0_0 = np.arctan2(q1_ + q3_, q0_ - q2_)
+            g0_1 = 2*g0_0
+            angles[g, 0] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
+            angles[g, 2] = 0.0
 
 
 def _quat_to_euler_xyx(q, angles):
     q0, q1, q2, q3 = q.T
+    x4 = q1*q2
     x0 = q0*q3
     x1 = q0*q2
     x2 = q1*q3
-    x3 = np.arctan2(np.sqrt(q2**2 + q3**2), np.sqrt(q0**2 + q1**2))
-    c0 = np.less_equal(x3, 5e-08)
-    c1 = np.greater_equal(x3, 1.5707962767948966)
-    np.arctan2(q1*q2 + x0, x1 - x2, out=angles[:, 0])
+    x3 = np.arctan(np.sqrt((q2**2 + q3**2)/(q0**2 + q1**2)))
+    np.arctan2(x0 + x4, x1 - x2, out=angles[:, 0])
     np.multiply(2.0, x3, out=angles[:, 1])
-    np.arctan2(q1*q2 - x0, x1 + x2, out=angles[:, 2])
-    g = np.flatnonzero(c1)
-    if g.size:
-        q2_, q3_ = q2[g], q3[g]
-        g1_0 = np.arctan2(q3_, q2_)
-        g1_1 = 2*g1_0
-        angles[g, 0] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
-        angles[g, 2] = 0.0
-    g = np.flatnonzero(c0)
-    if g.size:
-        q0_, q1_ = q0[g], q1[g]
-        g0_0 = np.arctan2(q1_, q0_)
-        g0_1 = 2*g0_0
-        angles[g, 0] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
-        angles[g, 2] = 0.0
+    np.arctan2(x4 - x0, x1 + x2, out=angles[:, 2])
+    if not x3.max(initial=-np.inf) < 1.5707962767948966:
+        g = np.flatnonzero(np.greater_equal(x3, 1.5707962767948966))
+        if g.size:
+            q2_, q3_ = q2[g], q3[g]
+            g1_0 = np.arctan2(q3_, q2_)
+            g1_1 = 2*g1_0
+            angles[g, 0] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
+            angles[g, 2] = 0.0
+    if not x3.min(initial=np.inf) > 5e-08:
+        g = np.flatnonzero(np.less_equal(x3, 5e-08))
+        if g.size:
+            q0_, q1_ = q0[g], q1[g]
+            g0_0 = np.arctan2(q1_, q0_)
+            g0_1 = 2*g0_0
+            angles[g, 0] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
+            angles[g, 2] = 0.0
 
 
 def _quat_to_euler_xzx(q, angles):
     q0, q1, q2, q3 = q.T
+    x4 = q1*q3
     x0 = q0*q2
     x1 = q0*q3
     x2 = q1*q2
-    x3 = np.arctan2(np.sqrt(q2**2 + q3**2), np.sqrt(q0**2 + q1**2))
-    c0 = np.less_equal(x3, 5e-08)
-    c1 = np.greater_equal(x3, 1.5707962767948966)
-    np.arctan2(q1*q3 - x0, x1 + x2, out=angles[:, 0])
+    x3 = np.arctan(np.sqrt((q2**2 + q3**2)/(q0**2 + q1**2)))
+    np.arctan2(x4 - x0, x1 + x2, out=angles[:, 0])
     np.multiply(2.0, x3, out=angles[:, 1])
-    np.arctan2(q1*q3 + x0, x1 - x2, out=angles[:, 2])
-    g = np.flatnonzero(c1)
-    if g.size:
-        q2_, q3_ = q2[g], q3[g]
-        g1_0 = np.arctan2(-q2_, q3_)
-        g1_1 = 2*g1_0
-        angles[g, 0] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
-        angles[g, 2] = 0.0
-    g = np.flatnonzero(c0)
-    if g.size:
-        q0_, q1_ = q0[g], q1[g]
-        g0_0 = np.arctan2(q1_, q0_)
-        g0_1 = 2*g0_0
-        angles[g, 0] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
-        angles[g, 2] = 0.0
+    np.arctan2(x0 + x4, x1 - x2, out=angles[:, 2])
+    if not x3.max(initial=-np.inf) < 1.5707962767948966:
+        g = np.flatnonzero(np.greater_equal(x3, 1.5707962767948966))
+        if g.size:
+            q2_, q3_ = q2[g], q3[g]
+            g1_0 = np.arctan2(-q2_, q3_)
+            g1_1 = 2*g1_0
+            angles[g, 0] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
+            angles[g, 2] = 0.0
+    if not x3.min(initial=np.inf) > 5e-08:
+        g = np.flatnonzero(np.less_equal(x3, 5e-08))
+        if g.size:
+            q0_, q1_ = q0[g], q1[g]
+            g0_0 = np.arctan2(q1_, q0_)
+            g0_1 = 2*g0_0
+            angles[g, 0] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
+            angles[g, 2] = 0.0
 
 
 def _quat_to_euler_yxy(q, angles):
     q0, q1, q2, q3 = q.T
+    x4 = q1*q2
     x0 = q0*q3
     x1 = q0*q1
     x2 = q2*q3
-    x3 = np.arctan2(np.sqrt(q1**2 + q3**2), np.sqrt(q0**2 + q2**2))
-    c0 = np.less_equal(x3, 5e-08)
-    c1 = np.greater_equal(x3, 1.5707962767948966)
-    np.arctan2(q1*q2 - x0, x1 + x2, out=angles[:, 0])
+    x3 = np.arctan(np.sqrt((q1**2 + q3**2)/(q0**2 + q2**2)))
+    np.arctan2(x4 - x0, x1 + x2, out=angles[:, 0])
     np.multiply(2.0, x3, out=angles[:, 1])
-    np.arctan2(q1*q2 + x0, x1 - x2, out=angles[:, 2])
-    g = np.flatnonzero(c1)
-    if g.size:
-        q1_, q3_ = q1[g], q3[g]
-        g1_0 = np.arctan2(-q3_, q1_)
-        g1_1 = 2*g1_0
-        angles[g, 0] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
-        angles[g, 2] = 0.0
-    g = np.flatnonzero(c0)
-    if g.size:
-        q0_, q2_ = q0[g], q2[g]
-        g0_0 = np.arctan2(q2_, q0_)
-        g0_1 = 2*g0_0
-        angles[g, 0] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
-        angles[g, 2] = 0.0
+    np.arctan2(x0 + x4, x1 - x2, out=angles[:, 2])
+    if not x3.max(initial=-np.inf) < 1.5707962767948966:
+        g = np.flatnonzero(np.greater_equal(x3, 1.5707962767948966))
+        if g.size:
+            q1_, q3_ = q1[g], q3[g]
+            g1_0 = np.arctan2(-q3_, q1_)
+            g1_1 = 2*g1_0
+            angles[g, 0] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
+            angles[g, 2] = 0.0
+    if not x3.min(initial=np.inf) > 5e-08:
+        g = np.flatnonzero(np.less_equal(x3, 5e-08))
+        if g.size:
+            q0_, q2_ = q0[g], q2[g]
+            g0_0 = np.arctan2(q2_, q0_)
+            g0_1 = 2*g0_0
+            angles[g, 0] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
+            angles[g, 2] = 0.0
 
 
 def _quat_to_euler_yzy(q, angles):
     q0, q1, q2, q3 = q.T
+    x4 = q2*q3
     x0 = q0*q1
     x1 = q0*q3
     x2 = q1*q2
-    x3 = np.arctan2(np.sqrt(q1**2 + q3**2), np.sqrt(q0**2 + q2**2))
-    c0 = np.less_equal(x3, 5e-08)
-    c1 = np.greater_equal(x3, 1.5707962767948966)
-    np.arctan2(q2*q3 + x0, x1 - x2, out=angles[:, 0])
+    x3 = np.arctan(np.sqrt((q1**2 + q3**2)/(q0**2 + q2**2)))
+    np.arctan2(x0 + x4, x1 - x2, out=angles[:, 0])
     np.multiply(2.0, x3, out=angles[:, 1])
-    np.arctan2(q2*q3 - x0, x1 + x2, out=angles[:, 2])
-    g = np.flatnonzero(c1)
-    if g.size:
-        q1_, q3_ = q1[g], q3[g]
-        g1_0 = np.arctan2(q1_, q3_)
-        g1_1 = 2*g1_0
-        angles[g, 0] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
-        angles[g, 2] = 0.0
-    g = np.flatnonzero(c0)
-    if g.size:
-        q0_, q2_ = q0[g], q2[g]
-        g0_0 = np.arctan2(q2_, q0_)
-        g0_1 = 2*g0_0
-        angles[g, 0] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
-        angles[g, 2] = 0.0
+    np.arctan2(x4 - x0, x1 + x2, out=angles[:, 2])
+    if not x3.max(initial=-np.inf) < 1.5707962767948966:
+        g = np.flatnonzero(np.greater_equal(x3, 1.5707962767948966))
+        if g.size:
+            q1_, q3_ = q1[g], q3[g]
+            g1_0 = np.arctan2(q1_, q3_)
+            g1_1 = 2*g1_0
+            angles[g, 0] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
+            angles[g, 2] = 0.0
+    if not x3.min(initial=np.inf) > 5e-08:
+        g = np.flatnonzero(np.less_equal(x3, 5e-08))
+        if g.size:
+            q0_, q2_ = q0[g], q2[g]
+            g0_0 = np.arctan2(q2_, q0_)
+            g0_1 = 2*g0_0
+            angles[g, 0] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
+            angles[g, 2] = 0.0
 
 
 def _quat_to_euler_zxz(q, angles):
     q0, q1, q2, q3 = q.T
+    x4 = q1*q3
     x0 = q0*q2
     x1 = q0*q1
     x2 = q2*q3
-    x3 = np.arctan2(np.sqrt(q1**2 + q2**2), np.sqrt(q0**2 + q3**2))
-    c0 = np.less_equal(x3, 5e-08)
-    c1 = np.greater_equal(x3, 1.5707962767948966)
-    np.arctan2(q1*q3 + x0, x1 - x2, out=angles[:, 0])
+    x3 = np.arctan(np.sqrt((q1**2 + q2**2)/(q0**2 + q3**2)))
+    np.arctan2(x0 + x4, x1 - x2, out=angles[:, 0])
     np.multiply(2.0, x3, out=angles[:, 1])
-    np.arctan2(q1*q3 - x0, x1 + x2, out=angles[:, 2])
-    g = np.flatnonzero(c1)
-    if g.size:
-        q1_, q2_ = q1[g], q2[g]
-        g1_0 = np.arctan2(q2_, q1_)
-        g1_1 = 2*g1_0
-        angles[g, 0] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
-        angles[g, 2] = 0.0
-    g = np.flatnonzero(c0)
-    if g.size:
-        q0_, q3_ = q0[g], q3[g]
-        g0_0 = np.arctan2(q3_, q0_)
-        g0_1 = 2*g0_0
-        angles[g, 0] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
-        angles[g, 2] = 0.0
+    np.arctan2(x4 - x0, x1 + x2, out=angles[:, 2])
+    if not x3.max(initial=-np.inf) < 1.5707962767948966:
+        g = np.flatnonzero(np.greater_equal(x3, 1.5707962767948966))
+        if g.size:
+            q1_, q2_ = q1[g], q2[g]
+            g1_0 = np.arctan2(q2_, q1_)
+            g1_1 = 2*g1_0
+            angles[g, 0] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
+            angles[g, 2] = 0.0
+    if not x3.min(initial=np.inf) > 5e-08:
+        g = np.flatnonzero(np.less_equal(x3, 5e-08))
+        if g.size:
+            q0_, q3_ = q0[g], q3[g]
+            g0_0 = np.arctan2(q3_, q0_)
+            g0_1 = 2*g0_0
+            angles[g, 0] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
+            angles[g, 2] = 0.0
 
 
 def _quat_to_euler_zyz(q, angles):
     q0, q1, q2, q3 = q.T
+    x4 = q2*q3
     x0 = q0*q1
     x1 = q0*q2
     x2 = q1*q3
-    x3 = np.arctan2(np.sqrt(q1**2 + q2**2), np.sqrt(q0**2 + q3**2))
-    c0 = np.less_equal(x3, 5e-08)
-    c1 = np.greater_equal(x3, 1.5707962767948966)
-    np.arctan2(q2*q3 - x0, x1 + x2, out=angles[:, 0])
+    x3 = np.arctan(np.sqrt((q1**2 + q2**2)/(q0**2 + q3**2)))
+    np.arctan2(x4 - x0, x1 + x2, out=angles[:, 0])
     np.multiply(2.0, x3, out=angles[:, 1])
-    np.arctan2(q2*q3 + x0, x1 - x2, out=angles[:, 2])
-    g = np.flatnonzero(c1)
-    if g.size:
-        q1_, q2_ = q1[g], q2[g]
-        g1_0 = np.arctan2(-q1_, q2_)
-        g1_1 = 2*g1_0
-        angles[g, 0] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
-        angles[g, 2] = 0.0
-    g = np.flatnonzero(c0)
-    if g.size:
-        q0_, q3_ = q0[g], q3[g]
-        g0_0 = np.arctan2(q3_, q0_)
-        g0_1 = 2*g0_0
-        angles[g, 0] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
-        angles[g, 2] = 0.0
+    np.arctan2(x0 + x4, x1 - x2, out=angles[:, 2])
+    if not x3.max(initial=-np.inf) < 1.5707962767948966:
+        g = np.flatnonzero(np.greater_equal(x3, 1.5707962767948966))
+        if g.size:
+            q1_, q2_ = q1[g], q2[g]
+            g1_0 = np.arctan2(-q1_, q2_)
+            g1_1 = 2*g1_0
+            angles[g, 0] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
+            angles[g, 2] = 0.0
+    if not x3.min(initial=np.inf) > 5e-08:
+        g = np.flatnonzero(np.less_equal(x3, 5e-08))
+        if g.size:
+            q0_, q3_ = q0[g], q3[g]
+            g0_0 = np.arctan2(q3_, q0_)
+            g0_1 = 2*g0_0
+            angles[g, 0] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
+            angles[g, 2] = 0.0
 
 
 def _quat_to_euler_xyz_fixed(q, angles):
     q0, q1, q2, q3 = q.T
     x0 = q0 + q2
     x1 = q1 + q3
+    x8 = x0*x1
     x2 = q0 - q2
     x3 = q3 - q1
     x4 = x2*x3
     x5 = x0*x2
     x6 = x1*x3
-    x7 = 2*np.arctan2(np.sqrt(x0**2 + x3**2), np.sqrt(x1**2 + x2**2)) - 1.5707963267948966
-    c0 = np.less_equal(x7, -1.5707962267948967)
-    c1 = np.greater_equal(x7, 1.5707962267948967)
-    np.arctan2(x0*x1 - x4, x5 + x6, out=angles[:, 0])
-    angles[:, 1] = x7
-    np.arctan2(x0*x1 + x4, x5 - x6, out=angles[:, 2])
-    g = np.flatnonzero(c1)
-    if g.size:
-        q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
-        g1_0 = np.arctan2(q1_ - q3_, q0_ + q2_)
-        g1_1 = 2*g1_0
-        angles[g, 0] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
-        angles[g, 2] = 0.0
-    g = np.flatnonzero(c0)
-    if g.size:
-        q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
-        g0_0 = np.arctan2(q1_ + q3_, q0_ - q2_)
-        g0_1 = 2*g0_0
-        angles[g, 0] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
-        angles[g, 2] = 0.0
+    x7 = np.arctan(np.sqrt((x0**2 + x3**2)/(x1**2 + x2**2)))
+    np.arctan2(x8 - x4, x5 + x6, out=angles[:, 0])
+    np.subtract(2*x7, 1.5707963267948966, out=angles[:, 1])
+    np.arctan2(x4 + x8, x5 - x6, out=angles[:, 2])
+    if not x7.max(initial=-np.inf) < 1.5707962767948966:
+        g = np.flatnonzero(np.greater_equal(x7, 1.5707962767948966))
+        if g.size:
+            q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
+            g1_0 = np.arctan2(q1_ - q3_, q0_ + q2_)
+            g1_1 = 2*g1_0
+            angles[g, 0] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
+            angles[g, 2] = 0.0
+    if not x7.min(initial=np.inf) > 5e-08:
+        g = np.flatnonzero(np.less_equal(x7, 5e-08))
+        if g.size:
+            q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
+            g0_0 = np.arctan2(q1_ + q3_, q0_ - q2_)
+            g0_1 = 2*g0_0
+            angles[g, 0] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
+            angles[g, 2] = 0.0
 
 
 def _quat_to_euler_xzy_fixed(q, angles):
@@ -1472,26 +1482,26 @@ def _quat_to_euler_xzy_fixed(q, angles):
     x5 = x3*x4
     x6 = x1*x3
     x7 = x0*x4
-    x8 = 2*np.arctan2(np.sqrt(x0**2 + x3**2), np.sqrt(x1**2 + x4**2)) - 1.5707963267948966
-    c0 = np.less_equal(x8, -1.5707962267948967)
-    c1 = np.greater_equal(x8, 1.5707962267948967)
+    x8 = np.arctan(np.sqrt((x0**2 + x3**2)/(x1**2 + x4**2)))
     np.arctan2(x2 + x5, x6 - x7, out=angles[:, 0])
-    angles[:, 1] = x8
+    np.subtract(2*x8, 1.5707963267948966, out=angles[:, 1])
     np.arctan2(x2 - x5, x6 + x7, out=angles[:, 2])
-    g = np.flatnonzero(c1)
-    if g.size:
-        q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
-        g1_0 = np.arctan2(q1_ + q2_, q0_ + q3_)
-        g1_1 = 2*g1_0
-        angles[g, 0] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
-        angles[g, 2] = 0.0
-    g = np.flatnonzero(c0)
-    if g.size:
-        q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
-        g0_0 = np.arctan2(q1_ - q2_, q0_ - q3_)
-        g0_1 = 2*g0_0
-        angles[g, 0] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
-        angles[g, 2] = 0.0
+    if not x8.max(initial=-np.inf) < 1.5707962767948966:
+        g = np.flatnonzero(np.greater_equal(x8, 1.5707962767948966))
+        if g.size:
+            q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
+            g1_0 = np.arctan2(q1_ + q2_, q0_ + q3_)
+            g1_1 = 2*g1_0
+            angles[g, 0] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
+            angles[g, 2] = 0.0
+    if not x8.min(initial=np.inf) > 5e-08:
+        g = np.flatnonzero(np.less_equal(x8, 5e-08))
+        if g.size:
+            q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
+            g0_0 = np.arctan2(q1_ - q2_, q0_ - q3_)
+            g0_1 = 2*g0_0
+            angles[g, 0] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
+            angles[g, 2] = 0.0
 
 
 def _quat_to_euler_yxz_fixed(q, angles):
@@ -1504,88 +1514,90 @@ def _quat_to_euler_yxz_fixed(q, angles):
     x5 = x3*x4
     x6 = x1*x3
     x7 = x0*x4
-    x8 = 2*np.arctan2(np.sqrt(x0**2 + x3**2), np.sqrt(x1**2 + x4**2)) - 1.5707963267948966
-    c0 = np.less_equal(x8, -1.5707962267948967)
-    c1 = np.greater_equal(x8, 1.5707962267948967)
+    x8 = np.arctan(np.sqrt((x0**2 + x3**2)/(x1**2 + x4**2)))
     np.arctan2(x2 + x5, x6 - x7, out=angles[:, 0])
-    angles[:, 1] = x8
+    np.subtract(2*x8, 1.5707963267948966, out=angles[:, 1])
     np.arctan2(x2 - x5, x6 + x7, out=angles[:, 2])
-    g = np.flatnonzero(c1)
-    if g.size:
-        q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
-        g1_0 = np.arctan2(q2_ + q3_, q0_ + q1_)
-        g1_1 = 2*g1_0
-        angles[g, 0] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
-        angles[g, 2] = 0.0
-    g = np.flatnonzero(c0)
-    if g.size:
-        q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
-        g0_0 = np.arctan2(q2_ - q3_, q0_ - q1_)
-        g0_1 = 2*g0_0
-        angles[g, 0] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
-        angles[g, 2] = 0.0
+    if not x8.max(initial=-np.inf) < 1.5707962767948966:
+        g = np.flatnonzero(np.greater_equal(x8, 1.5707962767948966))
+        if g.size:
+            q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
+            g1_0 = np.arctan2(q2_ + q3_, q0_ + q1_)
+            g1_1 = 2*g1_0
+            angles[g, 0] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
+            angles[g, 2] = 0.0
+    if not x8.min(initial=np.inf) > 5e-08:
+        g = np.flatnonzero(np.less_equal(x8, 5e-08))
+        if g.size:
+            q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
+            g0_0 = np.arctan2(q2_ - q3_, q0_ - q1_)
+            g0_1 = 2*g0_0
+            angles[g, 0] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
+            angles[g, 2] = 0.0
 
 
 def _quat_to_euler_yzx_fixed(q, angles):
     q0, q1, q2, q3 = q.T
     x0 = q0 + q3
     x1 = q1 + q2
+    x8 = x0*x1
     x2 = q0 - q3
     x3 = q1 - q2
     x4 = x2*x3
     x5 = x0*x2
     x6 = x1*x3
-    x7 = 2*np.arctan2(np.sqrt(x0**2 + x3**2), np.sqrt(x1**2 + x2**2)) - 1.5707963267948966
-    c0 = np.less_equal(x7, -1.5707962267948967)
-    c1 = np.greater_equal(x7, 1.5707962267948967)
-    np.arctan2(x0*x1 - x4, x5 + x6, out=angles[:, 0])
-    angles[:, 1] = x7
-    np.arctan2(x0*x1 + x4, x5 - x6, out=angles[:, 2])
-    g = np.flatnonzero(c1)
-    if g.size:
-        q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
-        g1_0 = np.arctan2(q2_ - q1_, q0_ + q3_)
-        g1_1 = 2*g1_0
-        angles[g, 0] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
-        angles[g, 2] = 0.0
-    g = np.flatnonzero(c0)
-    if g.size:
-        q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
-        g0_0 = np.arctan2(q1_ + q2_, q0_ - q3_)
-        g0_1 = 2*g0_0
-        angles[g, 0] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
-        angles[g, 2] = 0.0
+    x7 = np.arctan(np.sqrt((x0**2 + x3**2)/(x1**2 + x2**2)))
+    np.arctan2(x8 - x4, x5 + x6, out=angles[:, 0])
+    np.subtract(2*x7, 1.5707963267948966, out=angles[:, 1])
+    np.arctan2(x4 + x8, x5 - x6, out=angles[:, 2])
+    if not x7.max(initial=-np.inf) < 1.5707962767948966:
+        g = np.flatnonzero(np.greater_equal(x7, 1.5707962767948966))
+        if g.size:
+            q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
+            g1_0 = np.arctan2(q2_ - q1_, q0_ + q3_)
+            g1_1 = 2*g1_0
+            angles[g, 0] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
+            angles[g, 2] = 0.0
+    if not x7.min(initial=np.inf) > 5e-08:
+        g = np.flatnonzero(np.less_equal(x7, 5e-08))
+        if g.size:
+            q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
+            g0_0 = np.arctan2(q1_ + q2_, q0_ - q3_)
+            g0_1 = 2*g0_0
+            angles[g, 0] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
+            angles[g, 2] = 0.0
 
 
 def _quat_to_euler_zxy_fixed(q, angles):
     q0, q1, q2, q3 = q.T
     x0 = q0 + q1
     x1 = q2 + q3
+    x8 = x0*x1
     x2 = q0 - q1
     x3 = q2 - q3
     x4 = x2*x3
     x5 = x0*x2
     x6 = x1*x3
-    x7 = 2*np.arctan2(np.sqrt(x0**2 + x3**2), np.sqrt(x1**2 + x2**2)) - 1.5707963267948966
-    c0 = np.less_equal(x7, -1.5707962267948967)
-    c1 = np.greater_equal(x7, 1.5707962267948967)
-    np.arctan2(x0*x1 - x4, x5 + x6, out=angles[:, 0])
-    angles[:, 1] = x7
-    np.arctan2(x0*x1 + x4, x5 - x6, out=angles[:, 2])
-    g = np.flatnonzero(c1)
-    if g.size:
-        q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
-        g1_0 = np.arctan2(q3_ - q2_, q0_ + q1_)
-        g1_1 = 2*g1_0
-        angles[g, 0] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
-        angles[g, 2] = 0.0
-    g = np.flatnonzero(c0)
-    if g.size:
-        q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
-        g0_0 = np.arctan2(q2_ + q3_, q0_ - q1_)
-        g0_1 = 2*g0_0
-        angles[g, 0] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
-        angles[g, 2] = 0.0
+    x7 = np.arctan(np.sqrt((x0**2 + x3**2)/(x1**2 + x2**2)))
+    np.arctan2(x8 - x4, x5 + x6, out=angles[:, 0])
+    np.subtract(2*x7, 1.5707963267948966, out=angles[:, 1])
+    np.arctan2(x4 + x8, x5 - x6, out=angles[:, 2])
+    if not x7.max(initial=-np.inf) < 1.5707962767948966:
+        g = np.flatnonzero(np.greater_equal(x7, 1.5707962767948966))
+        if g.size:
+            q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
+            g1_0 = np.arctan2(q3_ - q2_, q0_ + q1_)
+            g1_1 = 2*g1_0
+            angles[g, 0] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
+            angles[g, 2] = 0.0
+    if not x7.min(initial=np.inf) > 5e-08:
+        g = np.flatnonzero(np.less_equal(x7, 5e-08))
+        if g.size:
+            q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
+            g0_0 = np.arctan2(q2_ + q3_, q0_ - q1_)
+            g0_1 = 2*g0_0
+            angles[g, 0] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
+            angles[g, 2] = 0.0
 
 
 def _quat_to_euler_zyx_fixed(q, angles):
@@ -1598,188 +1610,194 @@ def _quat_to_euler_zyx_fixed(q, angles):
     x5 = x3*x4
     x6 = x1*x3
     x7 = x0*x4
-    x8 = 2*np.arctan2(np.sqrt(x0**2 + x3**2), np.sqrt(x1**2 + x4**2)) - 1.5707963267948966
-    c0 = np.less_equal(x8, -1.5707962267948967)
-    c1 = np.greater_equal(x8, 1.5707962267948967)
+    x8 = np.arctan(np.sqrt((x0**2 + x3**2)/(x1**2 + x4**2)))
     np.arctan2(x2 + x5, x6 - x7, out=angles[:, 0])
-    angles[:, 1] = x8
+    np.subtract(2*x8, 1.5707963267948966, out=angles[:, 1])
     np.arctan2(x2 - x5, x6 + x7, out=angles[:, 2])
-    g = np.flatnonzero(c1)
-    if g.size:
-        q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
-        g1_0 = np.arctan2(q1_ + q3_, q0_ + q2_)
-        g1_1 = 2*g1_0
-        angles[g, 0] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
-        angles[g, 2] = 0.0
-    g = np.flatnonzero(c0)
-    if g.size:
-        q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
-        g0_0 = np.arctan2(q3_ - q1_, q0_ - q2_)
-        g0_1 = 2*g0_0
-        angles[g, 0] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
-        angles[g, 2] = 0.0
+    if not x8.max(initial=-np.inf) < 1.5707962767948966:
+        g = np.flatnonzero(np.greater_equal(x8, 1.5707962767948966))
+        if g.size:
+            q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
+            g1_0 = np.arctan2(q1_ + q3_, q0_ + q2_)
+            g1_1 = 2*g1_0
+            angles[g, 0] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
+            angles[g, 2] = 0.0
+    if not x8.min(initial=np.inf) > 5e-08:
+        g = np.flatnonzero(np.less_equal(x8, 5e-08))
+        if g.size:
+            q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
+            g0_0 = np.arctan2(q3_ - q1_, q0_ - q2_)
+            g0_1 = 2*g0_0
+            angles[g, 0] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
+            angles[g, 2] = 0.0
 
 
 def _quat_to_euler_xyx_fixed(q, angles):
     q0, q1, q2, q3 = q.T
+    x4 = q1*q2
     x0 = q0*q3
     x1 = q0*q2
     x2 = q1*q3
-    x3 = np.arctan2(np.sqrt(q2**2 + q3**2), np.sqrt(q0**2 + q1**2))
-    c0 = np.less_equal(x3, 5e-08)
-    c1 = np.greater_equal(x3, 1.5707962767948966)
-    np.arctan2(q1*q2 - x0, x1 + x2, out=angles[:, 0])
+    x3 = np.arctan(np.sqrt((q2**2 + q3**2)/(q0**2 + q1**2)))
+    np.arctan2(x4 - x0, x1 + x2, out=angles[:, 0])
     np.multiply(2.0, x3, out=angles[:, 1])
-    np.arctan2(q1*q2 + x0, x1 - x2, out=angles[:, 2])
-    g = np.flatnonzero(c1)
-    if g.size:
-        q2_, q3_ = q2[g], q3[g]
-        g1_0 = np.arctan2(-q3_, q2_)
-        g1_1 = 2*g1_0
-        angles[g, 0] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
-        angles[g, 2] = 0.0
-    g = np.flatnonzero(c0)
-    if g.size:
-        q0_, q1_ = q0[g], q1[g]
-        g0_0 = np.arctan2(q1_, q0_)
-        g0_1 = 2*g0_0
-        angles[g, 0] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
-        angles[g, 2] = 0.0
+    np.arctan2(x0 + x4, x1 - x2, out=angles[:, 2])
+    if not x3.max(initial=-np.inf) < 1.5707962767948966:
+        g = np.flatnonzero(np.greater_equal(x3, 1.5707962767948966))
+        if g.size:
+            q2_, q3_ = q2[g], q3[g]
+            g1_0 = np.arctan2(-q3_, q2_)
+            g1_1 = 2*g1_0
+            angles[g, 0] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
+            angles[g, 2] = 0.0
+    if not x3.min(initial=np.inf) > 5e-08:
+        g = np.flatnonzero(np.less_equal(x3, 5e-08))
+        if g.size:
+            q0_, q1_ = q0[g], q1[g]
+            g0_0 = np.arctan2(q1_, q0_)
+            g0_1 = 2*g0_0
+            angles[g, 0] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
+            angles[g, 2] = 0.0
 
 
 def _quat_to_euler_xzx_fixed(q, angles):
     q0, q1, q2, q3 = q.T
+    x4 = q1*q3
     x0 = q0*q2
     x1 = q0*q3
     x2 = q1*q2
-    x3 = np.arctan2(np.sqrt(q2**2 + q3**2), np.sqrt(q0**2 + q1**2))
-    c0 = np.less_equal(x3, 5e-08)
-    c1 = np.greater_equal(x3, 1.5707962767948966)
-    np.arctan2(q1*q3 + x0, x1 - x2, out=angles[:, 0])
+    x3 = np.arctan(np.sqrt((q2**2 + q3**2)/(q0**2 + q1**2)))
+    np.arctan2(x0 + x4, x1 - x2, out=angles[:, 0])
     np.multiply(2.0, x3, out=angles[:, 1])
-    np.arctan2(q1*q3 - x0, x1 + x2, out=angles[:, 2])
-    g = np.flatnonzero(c1)
-    if g.size:
-        q2_, q3_ = q2[g], q3[g]
-        g1_0 = np.arctan2(q2_, q3_)
-        g1_1 = 2*g1_0
-        angles[g, 0] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
-        angles[g, 2] = 0.0
-    g = np.flatnonzero(c0)
-    if g.size:
-        q0_, q1_ = q0[g], q1[g]
-        g0_0 = np.arctan2(q1_, q0_)
-        g0_1 = 2*g0_0
-        angles[g, 0] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
-        angles[g, 2] = 0.0
+    np.arctan2(x4 - x0, x1 + x2, out=angles[:, 2])
+    if not x3.max(initial=-np.inf) < 1.5707962767948966:
+        g = np.flatnonzero(np.greater_equal(x3, 1.5707962767948966))
+        if g.size:
+            q2_, q3_ = q2[g], q3[g]
+            g1_0 = np.arctan2(q2_, q3_)
+            g1_1 = 2*g1_0
+            angles[g, 0] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
+            angles[g, 2] = 0.0
+    if not x3.min(initial=np.inf) > 5e-08:
+        g = np.flatnonzero(np.less_equal(x3, 5e-08))
+        if g.size:
+            q0_, q1_ = q0[g], q1[g]
+            g0_0 = np.arctan2(q1_, q0_)
+            g0_1 = 2*g0_0
+            angles[g, 0] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
+            angles[g, 2] = 0.0
 
 
 def _quat_to_euler_yxy_fixed(q, angles):
     q0, q1, q2, q3 = q.T
+    x4 = q1*q2
     x0 = q0*q3
     x1 = q0*q1
     x2 = q2*q3
-    x3 = np.arctan2(np.sqrt(q1**2 + q3**2), np.sqrt(q0**2 + q2**2))
-    c0 = np.less_equal(x3, 5e-08)
-    c1 = np.greater_equal(x3, 1.5707962767948966)
-    np.arctan2(q1*q2 + x0, x1 - x2, out=angles[:, 0])
+    x3 = np.arctan(np.sqrt((q1**2 + q3**2)/(q0**2 + q2**2)))
+    np.arctan2(x0 + x4, x1 - x2, out=angles[:, 0])
     np.multiply(2.0, x3, out=angles[:, 1])
-    np.arctan2(q1*q2 - x0, x1 + x2, out=angles[:, 2])
-    g = np.flatnonzero(c1)
-    if g.size:
-        q1_, q3_ = q1[g], q3[g]
-        g1_0 = np.arctan2(q3_, q1_)
-        g1_1 = 2*g1_0
-        angles[g, 0] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
-        angles[g, 2] = 0.0
-    g = np.flatnonzero(c0)
-    if g.size:
-        q0_, q2_ = q0[g], q2[g]
-        g0_0 = np.arctan2(q2_, q0_)
-        g0_1 = 2*g0_0
-        angles[g, 0] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
-        angles[g, 2] = 0.0
+    np.arctan2(x4 - x0, x1 + x2, out=angles[:, 2])
+    if not x3.max(initial=-np.inf) < 1.5707962767948966:
+        g = np.flatnonzero(np.greater_equal(x3, 1.5707962767948966))
+        if g.size:
+            q1_, q3_ = q1[g], q3[g]
+            g1_0 = np.arctan2(q3_, q1_)
+            g1_1 = 2*g1_0
+            angles[g, 0] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
+            angles[g, 2] = 0.0
+    if not x3.min(initial=np.inf) > 5e-08:
+        g = np.flatnonzero(np.less_equal(x3, 5e-08))
+        if g.size:
+            q0_, q2_ = q0[g], q2[g]
+            g0_0 = np.arctan2(q2_, q0_)
+            g0_1 = 2*g0_0
+            angles[g, 0] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
+            angles[g, 2] = 0.0
 
 
 def _quat_to_euler_yzy_fixed(q, angles):
     q0, q1, q2, q3 = q.T
+    x4 = q2*q3
     x0 = q0*q1
     x1 = q0*q3
     x2 = q1*q2
-    x3 = np.arctan2(np.sqrt(q1**2 + q3**2), np.sqrt(q0**2 + q2**2))
-    c0 = np.less_equal(x3, 5e-08)
-    c1 = np.greater_equal(x3, 1.5707962767948966)
-    np.arctan2(q2*q3 - x0, x1 + x2, out=angles[:, 0])
+    x3 = np.arctan(np.sqrt((q1**2 + q3**2)/(q0**2 + q2**2)))
+    np.arctan2(x4 - x0, x1 + x2, out=angles[:, 0])
     np.multiply(2.0, x3, out=angles[:, 1])
-    np.arctan2(q2*q3 + x0, x1 - x2, out=angles[:, 2])
-    g = np.flatnonzero(c1)
-    if g.size:
-        q1_, q3_ = q1[g], q3[g]
-        g1_0 = np.arctan2(-q1_, q3_)
-        g1_1 = 2*g1_0
-        angles[g, 0] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
-        angles[g, 2] = 0.0
-    g = np.flatnonzero(c0)
-    if g.size:
-        q0_, q2_ = q0[g], q2[g]
-        g0_0 = np.arctan2(q2_, q0_)
-        g0_1 = 2*g0_0
-        angles[g, 0] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
-        angles[g, 2] = 0.0
+    np.arctan2(x0 + x4, x1 - x2, out=angles[:, 2])
+    if not x3.max(initial=-np.inf) < 1.5707962767948966:
+        g = np.flatnonzero(np.greater_equal(x3, 1.5707962767948966))
+        if g.size:
+            q1_, q3_ = q1[g], q3[g]
+            g1_0 = np.arctan2(-q1_, q3_)
+            g1_1 = 2*g1_0
+            angles[g, 0] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
+            angles[g, 2] = 0.0
+    if not x3.min(initial=np.inf) > 5e-08:
+        g = np.flatnonzero(np.less_equal(x3, 5e-08))
+        if g.size:
+            q0_, q2_ = q0[g], q2[g]
+            g0_0 = np.arctan2(q2_, q0_)
+            g0_1 = 2*g0_0
+            angles[g, 0] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
+            angles[g, 2] = 0.0
 
 
 def _quat_to_euler_zxz_fixed(q, angles):
     q0, q1, q2, q3 = q.T
+    x4 = q1*q3
     x0 = q0*q2
     x1 = q0*q1
     x2 = q2*q3
-    x3 = np.arctan2(np.sqrt(q1**2 + q2**2), np.sqrt(q0**2 + q3**2))
-    c0 = np.less_equal(x3, 5e-08)
-    c1 = np.greater_equal(x3, 1.5707962767948966)
-    np.arctan2(q1*q3 - x0, x1 + x2, out=angles[:, 0])
+    x3 = np.arctan(np.sqrt((q1**2 + q2**2)/(q0**2 + q3**2)))
+    np.arctan2(x4 - x0, x1 + x2, out=angles[:, 0])
     np.multiply(2.0, x3, out=angles[:, 1])
-    np.arctan2(q1*q3 + x0, x1 - x2, out=angles[:, 2])
-    g = np.flatnonzero(c1)
-    if g.size:
-        q1_, q2_ = q1[g], q2[g]
-        g1_0 = np.arctan2(-q2_, q1_)
-        g1_1 = 2*g1_0
-        angles[g, 0] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
-        angles[g, 2] = 0.0
-    g = np.flatnonzero(c0)
-    if g.size:
-        q0_, q3_ = q0[g], q3[g]
-        g0_0 = np.arctan2(q3_, q0_)
-        g0_1 = 2*g0_0
-        angles[g, 0] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
-        angles[g, 2] = 0.0
+    np.arctan2(x0 + x4, x1 - x2, out=angles[:, 2])
+    if not x3.max(initial=-np.inf) < 1.5707962767948966:
+        g = np.flatnonzero(np.greater_equal(x3, 1.5707962767948966))
+        if g.size:
+            q1_, q2_ = q1[g], q2[g]
+            g1_0 = np.arctan2(-q2_, q1_)
+            g1_1 = 2*g1_0
+            angles[g, 0] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
+            angles[g, 2] = 0.0
+    if not x3.min(initial=np.inf) > 5e-08:
+        g = np.flatnonzero(np.less_equal(x3, 5e-08))
+        if g.size:
+            q0_, q3_ = q0[g], q3[g]
+            g0_0 = np.arctan2(q3_, q0_)
+            g0_1 = 2*g0_0
+            angles[g, 0] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
+            angles[g, 2] = 0.0
 
 
 def _quat_to_euler_zyz_fixed(q, angles):
     q0, q1, q2, q3 = q.T
+    x4 = q2*q3
     x0 = q0*q1
     x1 = q0*q2
     x2 = q1*q3
-    x3 = np.arctan2(np.sqrt(q1**2 + q2**2), np.sqrt(q0**2 + q3**2))
-    c0 = np.less_equal(x3, 5e-08)
-    c1 = np.greater_equal(x3, 1.5707962767948966)
-    np.arctan2(q2*q3 + x0, x1 - x2, out=angles[:, 0])
+    x3 = np.arctan(np.sqrt((q1**2 + q2**2)/(q0**2 + q3**2)))
+    np.arctan2(x0 + x4, x1 - x2, out=angles[:, 0])
     np.multiply(2.0, x3, out=angles[:, 1])
-    np.arctan2(q2*q3 - x0, x1 + x2, out=angles[:, 2])
-    g = np.flatnonzero(c1)
-    if g.size:
-        q1_, q2_ = q1[g], q2[g]
-        g1_0 = np.arctan2(q1_, q2_)
-        g1_1 = 2*g1_0
-        angles[g, 0] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
-        angles[g, 2] = 0.0
-    g = np.flatnonzero(c0)
-    if g.size:
-        q0_, q3_ = q0[g], q3[g]
-        g0_0 = np.arctan2(q3_, q0_)
-        g0_1 = 2*g0_0
-        angles[g, 0] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
-        angles[g, 2] = 0.0
+    np.arctan2(x4 - x0, x1 + x2, out=angles[:, 2])
+    if not x3.max(initial=-np.inf) < 1.5707962767948966:
+        g = np.flatnonzero(np.greater_equal(x3, 1.5707962767948966))
+        if g.size:
+            q1_, q2_ = q1[g], q2[g]
+            g1_0 = np.arctan2(q1_, q2_)
+            g1_1 = 2*g1_0
+            angles[g, 0] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
+            angles[g, 2] = 0.0
+    if not x3.min(initial=np.inf) > 5e-08:
+        g = np.flatnonzero(np.less_equal(x3, 5e-08))
+        if g.size:
+            q0_, q3_ = q0[g], q3[g]
+            g0_0 = np.arctan2(q3_, q0_)
+            g0_1 = 2*g0_0
+            angles[g, 0] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
+            angles[g, 2] = 0.0
 
 
 def _quat_to_complex_matrix(q, out, out_buf):
@@ -1965,33 +1983,33 @@ def quat_to_euler(q, seq, out=None):
     Notes
     -----
     Generated from the catalog: eq34, xyz-explicit, zxz-explicit (notebook 04_angles);
-    source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
+    source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler; the middle angle as 2 atan(√(B/A)) of the same sums of squares.
     Total ops per sequence:
 
     - ``XYZ``: 37
-    - ``XZY``: 38
-    - ``YXZ``: 38
+    - ``XZY``: 37
+    - ``YXZ``: 37
     - ``YZX``: 37
     - ``ZXY``: 37
-    - ``ZYX``: 38
-    - ``XYX``: 31
-    - ``XZX``: 32
-    - ``YXY``: 32
-    - ``YZY``: 31
-    - ``ZXZ``: 31
-    - ``ZYZ``: 32
-    - ``xyz``: 38
+    - ``ZYX``: 37
+    - ``XYX``: 30
+    - ``XZX``: 31
+    - ``YXY``: 31
+    - ``YZY``: 30
+    - ``ZXZ``: 30
+    - ``ZYZ``: 31
+    - ``xyz``: 37
     - ``xzy``: 37
     - ``yxz``: 37
-    - ``yzx``: 38
-    - ``zxy``: 38
+    - ``yzx``: 37
+    - ``zxy``: 37
     - ``zyx``: 37
-    - ``xyx``: 32
-    - ``xzx``: 31
-    - ``yxy``: 31
-    - ``yzy``: 32
-    - ``zxz``: 32
-    - ``zyz``: 31
+    - ``xyx``: 31
+    - ``xzx``: 30
+    - ``yxy``: 30
+    - ``yzy``: 31
+    - ``zxz``: 31
+    - ``zyz``: 30
 
     Examples
     --------

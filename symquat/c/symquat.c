@@ -1355,7 +1355,7 @@ void symquat_quat_to_euler_xyz_n(size_t n, const double *restrict q, double *res
 
 /* quat_to_euler_xzy: The angles of the X-Z-Y turns about the turned axes (intrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 38 (28 in the common case + 10 where a rare branch runs; 48 with every rare branch).
+ * Total ops: 37 (27 in the common case + 10 where a rare branch runs; 47 with every rare branch).
  * Arrays: q[4] -> angles[3] per element.
  * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
@@ -1367,6 +1367,7 @@ static void quat_to_euler_xzy_kernel(const double *q, double *angles)
     const double q3 = q[3];
     const double x0 = q0 + q3;
     const double x1 = q1 + q2;
+    const double x8 = x0*x1;
     const double x2 = q0 - q3;
     const double x3 = q1 - q2;
     const double x4 = x2*x3;
@@ -1375,9 +1376,9 @@ static void quat_to_euler_xzy_kernel(const double *q, double *angles)
     const double x7 = 2.0*atan2(sqrt((x0*x0) + (x3*x3)), sqrt((x1*x1) + (x2*x2))) - 1.5707963267948966;
     const int c0 = x7 <= -1.5707962267948967;
     const int c1 = x7 >= 1.5707962267948967;
-    angles[0] = atan2(x0*x1 + x4, x5 - x6);
+    angles[0] = atan2(x4 + x8, x5 - x6);
     angles[1] = x7;
-    angles[2] = atan2(x0*x1 - x4, x5 + x6);
+    angles[2] = atan2(x8 - x4, x5 + x6);
     if (c0) {
         const double g0_0 = atan2(q1 + q2, q0 - q3);
         const double g0_1 = 2.0*g0_0;
@@ -1405,7 +1406,7 @@ void symquat_quat_to_euler_xzy_n(size_t n, const double *restrict q, double *res
 
 /* quat_to_euler_yxz: The angles of the Y-X-Z turns about the turned axes (intrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 38 (28 in the common case + 10 where a rare branch runs; 48 with every rare branch).
+ * Total ops: 37 (27 in the common case + 10 where a rare branch runs; 47 with every rare branch).
  * Arrays: q[4] -> angles[3] per element.
  * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
@@ -1417,6 +1418,7 @@ static void quat_to_euler_yxz_kernel(const double *q, double *angles)
     const double q3 = q[3];
     const double x0 = q0 + q1;
     const double x1 = q2 + q3;
+    const double x8 = x0*x1;
     const double x2 = q0 - q1;
     const double x3 = q2 - q3;
     const double x4 = x2*x3;
@@ -1425,9 +1427,9 @@ static void quat_to_euler_yxz_kernel(const double *q, double *angles)
     const double x7 = 2.0*atan2(sqrt((x0*x0) + (x3*x3)), sqrt((x1*x1) + (x2*x2))) - 1.5707963267948966;
     const int c0 = x7 <= -1.5707962267948967;
     const int c1 = x7 >= 1.5707962267948967;
-    angles[0] = atan2(x0*x1 + x4, x5 - x6);
+    angles[0] = atan2(x4 + x8, x5 - x6);
     angles[1] = x7;
-    angles[2] = atan2(x0*x1 - x4, x5 + x6);
+    angles[2] = atan2(x8 - x4, x5 + x6);
     if (c0) {
         const double g0_0 = atan2(q2 + q3, q0 - q1);
         const double g0_1 = 2.0*g0_0;
@@ -1557,7 +1559,7 @@ void symquat_quat_to_euler_zxy_n(size_t n, const double *restrict q, double *res
 
 /* quat_to_euler_zyx: The angles of the Z-Y-X turns about the turned axes (intrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 38 (28 in the common case + 10 where a rare branch runs; 48 with every rare branch).
+ * Total ops: 37 (27 in the common case + 10 where a rare branch runs; 47 with every rare branch).
  * Arrays: q[4] -> angles[3] per element.
  * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
@@ -1569,6 +1571,7 @@ static void quat_to_euler_zyx_kernel(const double *q, double *angles)
     const double q3 = q[3];
     const double x0 = q0 + q2;
     const double x1 = q1 + q3;
+    const double x8 = x0*x1;
     const double x2 = q0 - q2;
     const double x3 = q3 - q1;
     const double x4 = x2*x3;
@@ -1577,9 +1580,9 @@ static void quat_to_euler_zyx_kernel(const double *q, double *angles)
     const double x7 = 2.0*atan2(sqrt((x0*x0) + (x3*x3)), sqrt((x1*x1) + (x2*x2))) - 1.5707963267948966;
     const int c0 = x7 <= -1.5707962267948967;
     const int c1 = x7 >= 1.5707962267948967;
-    angles[0] = atan2(x0*x1 + x4, x5 - x6);
+    angles[0] = atan2(x4 + x8, x5 - x6);
     angles[1] = x7;
-    angles[2] = atan2(x0*x1 - x4, x5 + x6);
+    angles[2] = atan2(x8 - x4, x5 + x6);
     if (c0) {
         const double g0_0 = atan2(q1 + q3, q0 - q2);
         const double g0_1 = 2.0*g0_0;
@@ -1607,7 +1610,7 @@ void symquat_quat_to_euler_zyx_n(size_t n, const double *restrict q, double *res
 
 /* quat_to_euler_xyx: The angles of the X-Y-X turns about the turned axes (intrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 31 (23 in the common case + 8 where a rare branch runs; 39 with every rare branch).
+ * Total ops: 30 (22 in the common case + 8 where a rare branch runs; 38 with every rare branch).
  * Arrays: q[4] -> angles[3] per element.
  * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
@@ -1617,15 +1620,16 @@ static void quat_to_euler_xyx_kernel(const double *q, double *angles)
     const double q1 = q[1];
     const double q2 = q[2];
     const double q3 = q[3];
+    const double x4 = q1*q2;
     const double x0 = q0*q3;
     const double x1 = q0*q2;
     const double x2 = q1*q3;
     const double x3 = atan2(sqrt((q2*q2) + (q3*q3)), sqrt((q0*q0) + (q1*q1)));
     const int c0 = x3 <= 5e-08;
     const int c1 = x3 >= 1.5707962767948966;
-    angles[0] = atan2(q1*q2 + x0, x1 - x2);
+    angles[0] = atan2(x0 + x4, x1 - x2);
     angles[1] = 2.0*x3;
-    angles[2] = atan2(q1*q2 - x0, x1 + x2);
+    angles[2] = atan2(x4 - x0, x1 + x2);
     if (c0) {
         const double g0_0 = atan2(q1, q0);
         const double g0_1 = 2.0*g0_0;
@@ -1653,7 +1657,7 @@ void symquat_quat_to_euler_xyx_n(size_t n, const double *restrict q, double *res
 
 /* quat_to_euler_xzx: The angles of the X-Z-X turns about the turned axes (intrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 32 (23 in the common case + 9 where a rare branch runs; 40 with every rare branch).
+ * Total ops: 31 (22 in the common case + 9 where a rare branch runs; 39 with every rare branch).
  * Arrays: q[4] -> angles[3] per element.
  * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
@@ -1663,15 +1667,16 @@ static void quat_to_euler_xzx_kernel(const double *q, double *angles)
     const double q1 = q[1];
     const double q2 = q[2];
     const double q3 = q[3];
+    const double x4 = q1*q3;
     const double x0 = q0*q2;
     const double x1 = q0*q3;
     const double x2 = q1*q2;
     const double x3 = atan2(sqrt((q2*q2) + (q3*q3)), sqrt((q0*q0) + (q1*q1)));
     const int c0 = x3 <= 5e-08;
     const int c1 = x3 >= 1.5707962767948966;
-    angles[0] = atan2(q1*q3 - x0, x1 + x2);
+    angles[0] = atan2(x4 - x0, x1 + x2);
     angles[1] = 2.0*x3;
-    angles[2] = atan2(q1*q3 + x0, x1 - x2);
+    angles[2] = atan2(x0 + x4, x1 - x2);
     if (c0) {
         const double g0_0 = atan2(q1, q0);
         const double g0_1 = 2.0*g0_0;
@@ -1699,7 +1704,7 @@ void symquat_quat_to_euler_xzx_n(size_t n, const double *restrict q, double *res
 
 /* quat_to_euler_yxy: The angles of the Y-X-Y turns about the turned axes (intrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 32 (23 in the common case + 9 where a rare branch runs; 40 with every rare branch).
+ * Total ops: 31 (22 in the common case + 9 where a rare branch runs; 39 with every rare branch).
  * Arrays: q[4] -> angles[3] per element.
  * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
@@ -1709,15 +1714,16 @@ static void quat_to_euler_yxy_kernel(const double *q, double *angles)
     const double q1 = q[1];
     const double q2 = q[2];
     const double q3 = q[3];
+    const double x4 = q1*q2;
     const double x0 = q0*q3;
     const double x1 = q0*q1;
     const double x2 = q2*q3;
     const double x3 = atan2(sqrt((q1*q1) + (q3*q3)), sqrt((q0*q0) + (q2*q2)));
     const int c0 = x3 <= 5e-08;
     const int c1 = x3 >= 1.5707962767948966;
-    angles[0] = atan2(q1*q2 - x0, x1 + x2);
+    angles[0] = atan2(x4 - x0, x1 + x2);
     angles[1] = 2.0*x3;
-    angles[2] = atan2(q1*q2 + x0, x1 - x2);
+    angles[2] = atan2(x0 + x4, x1 - x2);
     if (c0) {
         const double g0_0 = atan2(q2, q0);
         const double g0_1 = 2.0*g0_0;
@@ -1745,7 +1751,7 @@ void symquat_quat_to_euler_yxy_n(size_t n, const double *restrict q, double *res
 
 /* quat_to_euler_yzy: The angles of the Y-Z-Y turns about the turned axes (intrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 31 (23 in the common case + 8 where a rare branch runs; 39 with every rare branch).
+ * Total ops: 30 (22 in the common case + 8 where a rare branch runs; 38 with every rare branch).
  * Arrays: q[4] -> angles[3] per element.
  * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
@@ -1755,15 +1761,16 @@ static void quat_to_euler_yzy_kernel(const double *q, double *angles)
     const double q1 = q[1];
     const double q2 = q[2];
     const double q3 = q[3];
+    const double x4 = q2*q3;
     const double x0 = q0*q1;
     const double x1 = q0*q3;
     const double x2 = q1*q2;
     const double x3 = atan2(sqrt((q1*q1) + (q3*q3)), sqrt((q0*q0) + (q2*q2)));
     const int c0 = x3 <= 5e-08;
     const int c1 = x3 >= 1.5707962767948966;
-    angles[0] = atan2(q2*q3 + x0, x1 - x2);
+    angles[0] = atan2(x0 + x4, x1 - x2);
     angles[1] = 2.0*x3;
-    angles[2] = atan2(q2*q3 - x0, x1 + x2);
+    angles[2] = atan2(x4 - x0, x1 + x2);
     if (c0) {
         const double g0_0 = atan2(q2, q0);
         const double g0_1 = 2.0*g0_0;
@@ -1791,7 +1798,7 @@ void symquat_quat_to_euler_yzy_n(size_t n, const double *restrict q, double *res
 
 /* quat_to_euler_zxz: The angles of the Z-X-Z turns about the turned axes (intrinsic) that give the rotation of q.
  * Catalog: eq34, zxz-explicit (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 31 (23 in the common case + 8 where a rare branch runs; 39 with every rare branch).
+ * Total ops: 30 (22 in the common case + 8 where a rare branch runs; 38 with every rare branch).
  * Arrays: q[4] -> angles[3] per element.
  * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
@@ -1801,15 +1808,16 @@ static void quat_to_euler_zxz_kernel(const double *q, double *angles)
     const double q1 = q[1];
     const double q2 = q[2];
     const double q3 = q[3];
+    const double x4 = q1*q3;
     const double x0 = q0*q2;
     const double x1 = q0*q1;
     const double x2 = q2*q3;
     const double x3 = atan2(sqrt((q1*q1) + (q2*q2)), sqrt((q0*q0) + (q3*q3)));
     const int c0 = x3 <= 5e-08;
     const int c1 = x3 >= 1.5707962767948966;
-    angles[0] = atan2(q1*q3 + x0, x1 - x2);
+    angles[0] = atan2(x0 + x4, x1 - x2);
     angles[1] = 2.0*x3;
-    angles[2] = atan2(q1*q3 - x0, x1 + x2);
+    angles[2] = atan2(x4 - x0, x1 + x2);
     if (c0) {
         const double g0_0 = atan2(q3, q0);
         const double g0_1 = 2.0*g0_0;
@@ -1837,7 +1845,7 @@ void symquat_quat_to_euler_zxz_n(size_t n, const double *restrict q, double *res
 
 /* quat_to_euler_zyz: The angles of the Z-Y-Z turns about the turned axes (intrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 32 (23 in the common case + 9 where a rare branch runs; 40 with every rare branch).
+ * Total ops: 31 (22 in the common case + 9 where a rare branch runs; 39 with every rare branch).
  * Arrays: q[4] -> angles[3] per element.
  * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
@@ -1847,15 +1855,16 @@ static void quat_to_euler_zyz_kernel(const double *q, double *angles)
     const double q1 = q[1];
     const double q2 = q[2];
     const double q3 = q[3];
+    const double x4 = q2*q3;
     const double x0 = q0*q1;
     const double x1 = q0*q2;
     const double x2 = q1*q3;
     const double x3 = atan2(sqrt((q1*q1) + (q2*q2)), sqrt((q0*q0) + (q3*q3)));
     const int c0 = x3 <= 5e-08;
     const int c1 = x3 >= 1.5707962767948966;
-    angles[0] = atan2(q2*q3 - x0, x1 + x2);
+    angles[0] = atan2(x4 - x0, x1 + x2);
     angles[1] = 2.0*x3;
-    angles[2] = atan2(q2*q3 + x0, x1 - x2);
+    angles[2] = atan2(x0 + x4, x1 - x2);
     if (c0) {
         const double g0_0 = atan2(q3, q0);
         const double g0_1 = 2.0*g0_0;
@@ -1883,7 +1892,7 @@ void symquat_quat_to_euler_zyz_n(size_t n, const double *restrict q, double *res
 
 /* quat_to_euler_xyz_fixed: The angles of the X-Y-Z turns about the fixed axes (extrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 38 (28 in the common case + 10 where a rare branch runs; 48 with every rare branch).
+ * Total ops: 37 (27 in the common case + 10 where a rare branch runs; 47 with every rare branch).
  * Arrays: q[4] -> angles[3] per element.
  * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
@@ -1895,6 +1904,7 @@ static void quat_to_euler_xyz_fixed_kernel(const double *q, double *angles)
     const double q3 = q[3];
     const double x0 = q0 + q2;
     const double x1 = q1 + q3;
+    const double x8 = x0*x1;
     const double x2 = q0 - q2;
     const double x3 = q3 - q1;
     const double x4 = x2*x3;
@@ -1903,9 +1913,9 @@ static void quat_to_euler_xyz_fixed_kernel(const double *q, double *angles)
     const double x7 = 2.0*atan2(sqrt((x0*x0) + (x3*x3)), sqrt((x1*x1) + (x2*x2))) - 1.5707963267948966;
     const int c0 = x7 <= -1.5707962267948967;
     const int c1 = x7 >= 1.5707962267948967;
-    angles[0] = atan2(x0*x1 - x4, x5 + x6);
+    angles[0] = atan2(x8 - x4, x5 + x6);
     angles[1] = x7;
-    angles[2] = atan2(x0*x1 + x4, x5 - x6);
+    angles[2] = atan2(x4 + x8, x5 - x6);
     if (c0) {
         const double g0_0 = atan2(q1 + q3, q0 - q2);
         const double g0_1 = 2.0*g0_0;
@@ -2035,7 +2045,7 @@ void symquat_quat_to_euler_yxz_fixed_n(size_t n, const double *restrict q, doubl
 
 /* quat_to_euler_yzx_fixed: The angles of the Y-Z-X turns about the fixed axes (extrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 38 (28 in the common case + 10 where a rare branch runs; 48 with every rare branch).
+ * Total ops: 37 (27 in the common case + 10 where a rare branch runs; 47 with every rare branch).
  * Arrays: q[4] -> angles[3] per element.
  * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
@@ -2047,6 +2057,7 @@ static void quat_to_euler_yzx_fixed_kernel(const double *q, double *angles)
     const double q3 = q[3];
     const double x0 = q0 + q3;
     const double x1 = q1 + q2;
+    const double x8 = x0*x1;
     const double x2 = q0 - q3;
     const double x3 = q1 - q2;
     const double x4 = x2*x3;
@@ -2055,9 +2066,9 @@ static void quat_to_euler_yzx_fixed_kernel(const double *q, double *angles)
     const double x7 = 2.0*atan2(sqrt((x0*x0) + (x3*x3)), sqrt((x1*x1) + (x2*x2))) - 1.5707963267948966;
     const int c0 = x7 <= -1.5707962267948967;
     const int c1 = x7 >= 1.5707962267948967;
-    angles[0] = atan2(x0*x1 - x4, x5 + x6);
+    angles[0] = atan2(x8 - x4, x5 + x6);
     angles[1] = x7;
-    angles[2] = atan2(x0*x1 + x4, x5 - x6);
+    angles[2] = atan2(x4 + x8, x5 - x6);
     if (c0) {
         const double g0_0 = atan2(q1 + q2, q0 - q3);
         const double g0_1 = 2.0*g0_0;
@@ -2085,7 +2096,7 @@ void symquat_quat_to_euler_yzx_fixed_n(size_t n, const double *restrict q, doubl
 
 /* quat_to_euler_zxy_fixed: The angles of the Z-X-Y turns about the fixed axes (extrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 38 (28 in the common case + 10 where a rare branch runs; 48 with every rare branch).
+ * Total ops: 37 (27 in the common case + 10 where a rare branch runs; 47 with every rare branch).
  * Arrays: q[4] -> angles[3] per element.
  * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
@@ -2097,6 +2108,7 @@ static void quat_to_euler_zxy_fixed_kernel(const double *q, double *angles)
     const double q3 = q[3];
     const double x0 = q0 + q1;
     const double x1 = q2 + q3;
+    const double x8 = x0*x1;
     const double x2 = q0 - q1;
     const double x3 = q2 - q3;
     const double x4 = x2*x3;
@@ -2105,9 +2117,9 @@ static void quat_to_euler_zxy_fixed_kernel(const double *q, double *angles)
     const double x7 = 2.0*atan2(sqrt((x0*x0) + (x3*x3)), sqrt((x1*x1) + (x2*x2))) - 1.5707963267948966;
     const int c0 = x7 <= -1.5707962267948967;
     const int c1 = x7 >= 1.5707962267948967;
-    angles[0] = atan2(x0*x1 - x4, x5 + x6);
+    angles[0] = atan2(x8 - x4, x5 + x6);
     angles[1] = x7;
-    angles[2] = atan2(x0*x1 + x4, x5 - x6);
+    angles[2] = atan2(x4 + x8, x5 - x6);
     if (c0) {
         const double g0_0 = atan2(q2 + q3, q0 - q1);
         const double g0_1 = 2.0*g0_0;
@@ -2186,7 +2198,7 @@ void symquat_quat_to_euler_zyx_fixed_n(size_t n, const double *restrict q, doubl
 
 /* quat_to_euler_xyx_fixed: The angles of the X-Y-X turns about the fixed axes (extrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 32 (23 in the common case + 9 where a rare branch runs; 40 with every rare branch).
+ * Total ops: 31 (22 in the common case + 9 where a rare branch runs; 39 with every rare branch).
  * Arrays: q[4] -> angles[3] per element.
  * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
@@ -2196,15 +2208,16 @@ static void quat_to_euler_xyx_fixed_kernel(const double *q, double *angles)
     const double q1 = q[1];
     const double q2 = q[2];
     const double q3 = q[3];
+    const double x4 = q1*q2;
     const double x0 = q0*q3;
     const double x1 = q0*q2;
     const double x2 = q1*q3;
     const double x3 = atan2(sqrt((q2*q2) + (q3*q3)), sqrt((q0*q0) + (q1*q1)));
     const int c0 = x3 <= 5e-08;
     const int c1 = x3 >= 1.5707962767948966;
-    angles[0] = atan2(q1*q2 - x0, x1 + x2);
+    angles[0] = atan2(x4 - x0, x1 + x2);
     angles[1] = 2.0*x3;
-    angles[2] = atan2(q1*q2 + x0, x1 - x2);
+    angles[2] = atan2(x0 + x4, x1 - x2);
     if (c0) {
         const double g0_0 = atan2(q1, q0);
         const double g0_1 = 2.0*g0_0;
@@ -2232,7 +2245,7 @@ void symquat_quat_to_euler_xyx_fixed_n(size_t n, const double *restrict q, doubl
 
 /* quat_to_euler_xzx_fixed: The angles of the X-Z-X turns about the fixed axes (extrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 31 (23 in the common case + 8 where a rare branch runs; 39 with every rare branch).
+ * Total ops: 30 (22 in the common case + 8 where a rare branch runs; 38 with every rare branch).
  * Arrays: q[4] -> angles[3] per element.
  * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
@@ -2242,15 +2255,16 @@ static void quat_to_euler_xzx_fixed_kernel(const double *q, double *angles)
     const double q1 = q[1];
     const double q2 = q[2];
     const double q3 = q[3];
+    const double x4 = q1*q3;
     const double x0 = q0*q2;
     const double x1 = q0*q3;
     const double x2 = q1*q2;
     const double x3 = atan2(sqrt((q2*q2) + (q3*q3)), sqrt((q0*q0) + (q1*q1)));
     const int c0 = x3 <= 5e-08;
     const int c1 = x3 >= 1.5707962767948966;
-    angles[0] = atan2(q1*q3 + x0, x1 - x2);
+    angles[0] = atan2(x0 + x4, x1 - x2);
     angles[1] = 2.0*x3;
-    angles[2] = atan2(q1*q3 - x0, x1 + x2);
+    angles[2] = atan2(x4 - x0, x1 + x2);
     if (c0) {
         const double g0_0 = atan2(q1, q0);
         const double g0_1 = 2.0*g0_0;
@@ -2278,7 +2292,7 @@ void symquat_quat_to_euler_xzx_fixed_n(size_t n, const double *restrict q, doubl
 
 /* quat_to_euler_yxy_fixed: The angles of the Y-X-Y turns about the fixed axes (extrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 31 (23 in the common case + 8 where a rare branch runs; 39 with every rare branch).
+ * Total ops: 30 (22 in the common case + 8 where a rare branch runs; 38 with every rare branch).
  * Arrays: q[4] -> angles[3] per element.
  * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
@@ -2288,15 +2302,16 @@ static void quat_to_euler_yxy_fixed_kernel(const double *q, double *angles)
     const double q1 = q[1];
     const double q2 = q[2];
     const double q3 = q[3];
+    const double x4 = q1*q2;
     const double x0 = q0*q3;
     const double x1 = q0*q1;
     const double x2 = q2*q3;
     const double x3 = atan2(sqrt((q1*q1) + (q3*q3)), sqrt((q0*q0) + (q2*q2)));
     const int c0 = x3 <= 5e-08;
     const int c1 = x3 >= 1.5707962767948966;
-    angles[0] = atan2(q1*q2 + x0, x1 - x2);
+    angles[0] = atan2(x0 + x4, x1 - x2);
     angles[1] = 2.0*x3;
-    angles[2] = atan2(q1*q2 - x0, x1 + x2);
+    angles[2] = atan2(x4 - x0, x1 + x2);
     if (c0) {
         const double g0_0 = atan2(q2, q0);
         const double g0_1 = 2.0*g0_0;
@@ -2324,7 +2339,7 @@ void symquat_quat_to_euler_yxy_fixed_n(size_t n, const double *restrict q, doubl
 
 /* quat_to_euler_yzy_fixed: The angles of the Y-Z-Y turns about the fixed axes (extrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 32 (23 in the common case + 9 where a rare branch runs; 40 with every rare branch).
+ * Total ops: 31 (22 in the common case + 9 where a rare branch runs; 39 with every rare branch).
  * Arrays: q[4] -> angles[3] per element.
  * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
@@ -2334,15 +2349,16 @@ static void quat_to_euler_yzy_fixed_kernel(const double *q, double *angles)
     const double q1 = q[1];
     const double q2 = q[2];
     const double q3 = q[3];
+    const double x4 = q2*q3;
     const double x0 = q0*q1;
     const double x1 = q0*q3;
     const double x2 = q1*q2;
     const double x3 = atan2(sqrt((q1*q1) + (q3*q3)), sqrt((q0*q0) + (q2*q2)));
     const int c0 = x3 <= 5e-08;
     const int c1 = x3 >= 1.5707962767948966;
-    angles[0] = atan2(q2*q3 - x0, x1 + x2);
+    angles[0] = atan2(x4 - x0, x1 + x2);
     angles[1] = 2.0*x3;
-    angles[2] = atan2(q2*q3 + x0, x1 - x2);
+    angles[2] = atan2(x0 + x4, x1 - x2);
     if (c0) {
         const double g0_0 = atan2(q2, q0);
         const double g0_1 = 2.0*g0_0;
@@ -2370,7 +2386,7 @@ void symquat_quat_to_euler_yzy_fixed_n(size_t n, const double *restrict q, doubl
 
 /* quat_to_euler_zxz_fixed: The angles of the Z-X-Z turns about the fixed axes (extrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 32 (23 in the common case + 9 where a rare branch runs; 40 with every rare branch).
+ * Total ops: 31 (22 in the common case + 9 where a rare branch runs; 39 with every rare branch).
  * Arrays: q[4] -> angles[3] per element.
  * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
@@ -2380,15 +2396,16 @@ static void quat_to_euler_zxz_fixed_kernel(const double *q, double *angles)
     const double q1 = q[1];
     const double q2 = q[2];
     const double q3 = q[3];
+    const double x4 = q1*q3;
     const double x0 = q0*q2;
     const double x1 = q0*q1;
     const double x2 = q2*q3;
     const double x3 = atan2(sqrt((q1*q1) + (q2*q2)), sqrt((q0*q0) + (q3*q3)));
     const int c0 = x3 <= 5e-08;
     const int c1 = x3 >= 1.5707962767948966;
-    angles[0] = atan2(q1*q3 - x0, x1 + x2);
+    angles[0] = atan2(x4 - x0, x1 + x2);
     angles[1] = 2.0*x3;
-    angles[2] = atan2(q1*q3 + x0, x1 - x2);
+    angles[2] = atan2(x0 + x4, x1 - x2);
     if (c0) {
         const double g0_0 = atan2(q3, q0);
         const double g0_1 = 2.0*g0_0;
@@ -2416,7 +2433,7 @@ void symquat_quat_to_euler_zxz_fixed_n(size_t n, const double *restrict q, doubl
 
 /* quat_to_euler_zyz_fixed: The angles of the Z-Y-Z turns about the fixed axes (extrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 31 (23 in the common case + 8 where a rare branch runs; 39 with every rare branch).
+ * Total ops: 30 (22 in the common case + 8 where a rare branch runs; 38 with every rare branch).
  * Arrays: q[4] -> angles[3] per element.
  * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
@@ -2426,15 +2443,16 @@ static void quat_to_euler_zyz_fixed_kernel(const double *q, double *angles)
     const double q1 = q[1];
     const double q2 = q[2];
     const double q3 = q[3];
+    const double x4 = q2*q3;
     const double x0 = q0*q1;
     const double x1 = q0*q2;
     const double x2 = q1*q3;
     const double x3 = atan2(sqrt((q1*q1) + (q2*q2)), sqrt((q0*q0) + (q3*q3)));
     const int c0 = x3 <= 5e-08;
     const int c1 = x3 >= 1.5707962767948966;
-    angles[0] = atan2(q2*q3 + x0, x1 - x2);
+    angles[0] = atan2(x0 + x4, x1 - x2);
     angles[1] = 2.0*x3;
-    angles[2] = atan2(q2*q3 - x0, x1 + x2);
+    angles[2] = atan2(x4 - x0, x1 + x2);
     if (c0) {
         const double g0_0 = atan2(q3, q0);
         const double g0_1 = 2.0*g0_0;
