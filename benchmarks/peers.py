@@ -457,8 +457,10 @@ def build_ops(d, mods, sq, csym):
         op.notes.append("quaternion/quaternionic: only Z-Y-Z Euler angles")
         cols(op, "quat_to_euler", (q,), (n, 3), [f"symquat_quat_to_euler_{seq.lower()}_n"],
              [e((n, 3))], kw={"seq": seq})
-        # three arctan2 (two half-angle sums/differences and the middle angle), two hypot
-        op.calls["libm floor"] = libm_floor([(np.arctan2, (an, an))] * 3 + [(np.hypot, (an, an))] * 2)
+        # what symquat's numpy form calls: two arctan2 (the outer angles), one arctan and one
+        # sqrt (the middle angle 2 atan(√(B/A)))
+        op.calls["libm floor"] = libm_floor([(np.arctan2, (an, an))] * 2 + [(np.arctan, (an,)),
+                                                                           (np.sqrt, (np.abs(an),))])
 
     op = add("quat → 2×2 complex", textbook=lambda: tb_to_complex_matrix(q))
     op.notes.append("no peer has this form")
