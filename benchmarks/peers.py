@@ -201,7 +201,11 @@ def median_ms_interleaved(calls: dict, repeat: int, notes: list) -> dict:
     On a shared machine the load changes over seconds: taking one call of every column per
     round makes the columns of one row see the same conditions, so their ratios hold even when
     the absolute times drift.  One warm-up call each first; a column that raises is dropped
-    with a note.
+    with a note.  Each timed call follows an untimed call of the same column, so that no
+    column pays for the allocator state its neighbour left behind: after the textbook's large
+    temporaries are freed, the next fresh output array of 24 MB page-faults again (measured:
+    206 faults, +4 ms on quaternion → Euler), which a column timed right after another one
+    would otherwise be charged for in one row and not in another.
     """
     live = {}
     for col, fn in calls.items():
@@ -216,6 +220,7 @@ def median_ms_interleaved(calls: dict, repeat: int, notes: list) -> dict:
     try:
         for _ in range(repeat):
             for col, fn in live.items():
+                fn()  # the same column's own state, not its neighbour's
                 t0 = time.perf_counter()
                 fn()
                 times[col].append(time.perf_counter() - t0)
