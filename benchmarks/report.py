@@ -37,9 +37,13 @@ OPS_ROWS = [
      "the homogeneous matrix times v"),
     ("Euler → quaternion, symmetric (ZXZ, …)", "euler_sym", "25 (17 factored)", "half-angle sum and difference"),
     ("Euler → quaternion, asymmetric (XYZ, …)", "euler_asym", "25", "shared products named once"),
-    ("axis-angle → quaternion", ["axis_angle_to_quat"], "6", "trig form"),
-    ("quaternion → axis-angle", ["quat_to_axis_angle"], "—", "atan2, no arccos; scaled by max \\|λk\\|"),
-    ("conjugate / norm / inverse", ["quat_conj", "quat_norm", "quat_inv"], "—", "eq11 / eq12 / eq13"),
+    ("axis-angle → quaternion", ["axis_angle_to_quat"], "6",
+     "trig form (the numpy form: 10, one tan instead of sin and cos)"),
+    ("quaternion → axis-angle", ["quat_to_axis_angle"], "—",
+     "atan2, no arccos: 17 in the common case; where \\|λ\\|² under- or overflows, the vector part "
+     "scaled by max \\|λk\\| first (rare branch, 28 more)"),
+    ("conjugate / norm / inverse", ["quat_conj", "quat_norm", "quat_inv"], "—",
+     "eq11 / eq12 / eq13 (the numpy inverse: x / ((x∘x) @ W))"),
     ("quaternion → Euler, symmetric", "to_euler_sym", "—", "atan2 forms and the gimbal-lock branches"),
     ("quaternion → Euler, asymmetric", "to_euler_asym", "—",
      "atan2 of products of the linear forms (1 ± i_j)∘Λ, and the gimbal-lock branches"),
@@ -88,7 +92,8 @@ def machine(peers: dict) -> str:
             f"numpy {m['numpy']}, scipy {m.get('scipy', '—')}, numpy-quaternion "
             f"{m.get('quaternion', '—')}, quaternionic {m.get('quaternionic', '—')}, mpmath; "
             f"C: {m['cc']}, `{m['cflags']}`. N = {peers['n']:,} elements per call, median of "
-            f"{peers['repeat']} calls after one warm-up. STREAM-like triad, {peers['triad_mb']} MB "
+            f"{peers['repeat']} calls after one warm-up, each timed call right after an untimed "
+            f"call of the same column. STREAM-like triad, {peers['triad_mb']} MB "
             f"per array, before / after the timing run: "
             + " / ".join(f"{x:.1f}" for x in peers.get("triad_gbs_before_after", [peers["triad_gbs"]]))
             + f" GB/s; the floors use **{peers['triad_gbs']:.1f} GB/s**.")
