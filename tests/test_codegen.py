@@ -182,3 +182,61 @@ def test_every_function_names_catalog_ids_that_exist():
     for f in functions():
         assert f.ids and all(i in INDEX for i in f.ids), f.name
         assert not f.source.startswith("FALLBACK"), (f.name, f.source)
+
+
+def test_a_wrong_tan_form_of_the_trig_form_is_refused():
+    """The numpy form of axis_angle_to_quat (one tan) is proved against the trig form: given a
+    trig form with sine and cosine swapped, the proof fails and nothing is printed."""
+    from symquat.codegen.spec import _axis_angle_tan_form, functions
+
+    fn = next(f for f in functions() if f.name == "axis_angle_to_quat")
+    assert fn.numpy_form is not None and fn.numpy_form.pre[0][1].has(sympy.tan)
+    assert not any(e.has(sympy.sin, sympy.cos) for e in fn.numpy_form.outputs[0].exprs)
+    (ea, ang), trig = fn.args, fn.outputs[0].exprs
+    swapped = tuple(e.xreplace({sympy.cos(ang.symbols[0] / 2): sympy.sin(ang.symbols[0] / 2),
+                                sympy.sin(ang.symbols[0] / 2): sympy.cos(ang.symbols[0] / 2)})
+                    for e in trig)
+    assert swapped != trig
+    with pytest.raises(AssertionError, match="not proved"):
+        _axis_angle_tan_form(fn.summary, ea, ang, swapped, fn.source)
+
+
+def test_the_inverse_is_printed_as_one_division_by_blas_denominators():
+    """quat_inv is s_k x_k / Σ x_j²: the printer finds W (each row the signs s) and prints three
+    array operations; the conjugate (no denominator) and the product are not matched."""
+    import inspect
+
+    import numpy as np
+
+    import symquat.numeric as N
+    from symquat.codegen.lower import lower
+    from symquat.codegen.numpy_printer import _quadratic_scale
+    from symquat.codegen.spec import functions
+
+    fns = {f.name: f for f in functions()}
+    W = _quadratic_scale(fns["quat_inv"], lower(fns["quat_inv"]))
+    assert W == [[1.0, -1.0, -1.0, -1.0]] * 4
+    for name in ("quat_conj", "quat_mul", "quat_norm", "quat_to_matrix"):
+        assert _quadratic_scale(fns[name], lower(fns[name])) is None, name
+    np.testing.assert_array_equal(N._QUAT_INV_W, W)
+    text = inspect.getsource(N._quat_inv)
+    assert text.count("np.") == 3 and "np.divide" in text and "np.matmul" in text
+
+
+def test_a_rare_branch_gets_its_own_pre_assignments():
+    """quat_to_axis_angle's scaled form (u = λ/s before squaring) is computed in the rare
+    branch only, as written: not in the common path, and not folded into λ²/s²."""
+    import inspect
+
+    import symquat.numeric as N
+
+    text = inspect.getsource(N._quat_to_axis_angle)
+    common, rare = text.split("g = np.flatnonzero", 1)
+    assert "np.fmax" not in common and "/s" not in common
+    assert "s = np.fmax(np.fmax(np.abs(q1_), np.abs(q2_)), np.abs(q3_))" in rare
+    assert "u1 = q1_/s" in rare and "u1**2" in rare
+    c = (ROOT / "symquat" / "c" / "symquat.c").read_text(encoding="utf-8")
+    body = c[c.index("quat_to_axis_angle_kernel(const double"):]
+    body = body[:body.index("\n}")]
+    head, branch = body.split("if (c0) {", 1)
+    assert "fmax" not in head and "const double u1 = q1/s;" in branch

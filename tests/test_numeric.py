@@ -444,3 +444,21 @@ def test_importing_numeric_does_not_import_sympy():
     code = "import sys, symquat.numeric; print('sympy' in sys.modules, 'symquat.algebra' in sys.modules)"
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
     assert out.stdout.split() == ["False", "False"]
+
+
+def test_axis_angle_rare_elements_among_common_ones():
+    """The rare (scaled) branch of quat_to_axis_angle patches only its own elements, in any
+    block: tiny and huge quaternions scattered among ordinary ones, across block boundaries."""
+    r = rng()
+    n = 20000  # more than two blocks of 8192
+    q = unit_quats(n, r)
+    where = r.choice(n, 40, replace=False)
+    scale = np.where(np.arange(40) % 2, 1e-170, 1e170)
+    q[where, 1:] *= scale[:, None]  # a tiny turn, or a huge vector part
+    axis, angle = N.quat_to_axis_angle(q)
+    for k in range(n):
+        a1, g1 = N.quat_to_axis_angle(q[k])
+        assert np.array_equal(axis[k], a1) and angle[k] == g1
+    u = q[:, 1:] / np.abs(q[:, 1:]).max(-1, keepdims=True)
+    np.testing.assert_allclose(axis, np.sign(q[:, :1]) * u / np.linalg.norm(u, axis=-1, keepdims=True),
+                               rtol=0, atol=4 * EPS)
