@@ -67,12 +67,8 @@ def _banner(what: str) -> str:
 
 
 def _ops(prog) -> str:
-    if prog.body is not None and prog.guards:
-        rare = prog.ops - prog.body.ops
-        return (f"Total ops: {prog.ops} ({prog.body.ops} in the common case + {rare} where a rare "
-                f"branch runs; {prog.total_ops} with every rare branch)")
     if prog.body is not None:
-        return f"Total ops: {prog.ops}"
+        return f"Total ops: {prog.ops_text()}"
     return f"Total ops: {prog.ops} (selection {prog.selection_ops} + longest branch; {prog.total_ops} in all branches)"
 
 

@@ -52,6 +52,14 @@ class Program:
             return self.body.ops + max((g.ops for _, _, g in self.guards), default=0)
         return self.selection_ops + max(c.ops for c in self.cases)
 
+    def ops_text(self) -> str:
+        """The count written beside a straight-line function; with rare branches, its parts."""
+        if self.guards:
+            rare = self.ops - self.body.ops
+            return (f"{self.ops} ({self.body.ops} in the common case + {rare} where a rare branch "
+                    f"runs; {self.total_ops} with every rare branch)")
+        return str(self.ops)
+
     @property
     def selection_ops(self) -> int:
         # the selectors, and the comparisons of the if/else chain (3 + 2 + 1, joined by 3 ands)

@@ -455,12 +455,8 @@ def _kernel(fn, prog) -> list[str]:
 
 
 def _ops_note(fn, prog) -> str:
-    if prog.body is not None and prog.guards:
-        rare = prog.ops - prog.body.ops
-        return (f"Total ops: {prog.ops} ({prog.body.ops} in the common case + {rare} where a rare "
-                f"branch runs; {prog.total_ops} with every rare branch)")
     if prog.body is not None:
-        return f"Total ops: {prog.ops}"
+        return f"Total ops: {prog.ops_text()}"
     return (f"Total ops: {prog.ops} per element (the selection {prog.selection_ops} and the longest "
             f"branch), {prog.total_ops} in all branches")
 
