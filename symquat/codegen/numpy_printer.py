@@ -284,7 +284,10 @@ def _quadratic_scale(fn, prog):
         if sympy.expand(d - sign * denominator) != 0:
             return None
         W.append(sign)
-    poly = sympy.Poly(denominator, *xs)
+    try:
+        poly = sympy.Poly(denominator, *xs)
+    except sympy.PolynomialError:  # not a polynomial in the components (a root, a quotient)
+        return None
     a = [poly.coeff_monomial(x**2) for x in xs]
     if sympy.expand(sum(c * x**2 for c, x in zip(a, xs)) - denominator) != 0:
         return None
