@@ -554,11 +554,10 @@ def _axis_angle_tan_form(summary, ea, ang, trig, src):
     phi = ang.symbols[0]
     t, h, psi = Symbol("t", real=True), Symbol("h", real=True), Symbol("psi", real=True)
     tan_form = (h - 1,) + tuple(c * (t * h) for c in ea.symbols)
-    half = {h: 2 / (1 + t**2)}
-    half = {**half, t: sympy.sin(psi) / sympy.cos(psi)}
-    # each entry, t = tan ψ, minus the trig form at φ = 4ψ, over a common denominator: its
-    # numerator must reduce to 0 (the denominators cos²ψ (1 + tan²ψ) are positive)
-    numerators = [sympy.fraction(sympy.together(c.xreplace({h: half[h]}).xreplace({t: half[t]})
+    # each entry, with h = 2/(1 + t²) and t = tan ψ, minus the trig form at φ = 4ψ, over a
+    # common denominator: its numerator must reduce to 0 (the denominators are positive)
+    on_h, on_t = {h: 2 / (1 + t**2)}, {t: sympy.sin(psi) / sympy.cos(psi)}
+    numerators = [sympy.fraction(sympy.together(c.xreplace(on_h).xreplace(on_t)
                                                  - r.xreplace({phi: 4 * psi})))[0]
                   for c, r in zip(tan_form, trig, strict=True)]
     prove(numerators, [0] * len(numerators), strategy="trig",
