@@ -591,25 +591,25 @@ def _quat_to_axis_angle(q, axis, angle):
     x0 = q1**2 + q2**2 + q3**2
     x1 = np.sqrt(x0)
     y0 = np.copysign(1, q0)/x1
-    c0 = np.logical_or(np.greater(x0, 1.0715086071862673e+301), np.less(x0, 4.008336720017946e-292))
     np.multiply(q1, y0, out=axis[:, 0])
     np.multiply(q2, y0, out=axis[:, 1])
     np.multiply(q3, y0, out=axis[:, 2])
     np.multiply(2.0, np.arctan2(x1, np.abs(q0)), out=angle)
-    g = np.flatnonzero(c0)
-    if g.size:
-        q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
-        s = np.fmax(np.fmax(np.abs(q1_), np.abs(q2_)), np.abs(q3_))
-        u1 = q1_/s
-        u2 = q2_/s
-        u3 = q3_/s
-        g0_0 = np.sqrt(u1**2 + u2**2 + u3**2)
-        g0_1 = np.copysign(1, q0_)/g0_0
-        g0_2 = np.greater(s, 0)
-        axis[g, 0] = np.where(g0_2, g0_1*u1, 1)
-        axis[g, 1] = np.where(g0_2, g0_1*u2, 0)
-        axis[g, 2] = np.where(g0_2, g0_1*u3, 0)
-        angle[g] = np.where(g0_2, 2*np.arctan2(g0_0*s, np.abs(q0_)), 0)
+    if not (x0.min(initial=np.inf) >= 4.008336720017946e-292 and x0.max(initial=-np.inf) <= 1.0715086071862673e+301):
+        g = np.flatnonzero(np.logical_or(np.greater(x0, 1.0715086071862673e+301), np.less(x0, 4.008336720017946e-292)))
+        if g.size:
+            q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
+            s = np.fmax(np.fmax(np.abs(q1_), np.abs(q2_)), np.abs(q3_))
+            u1 = q1_/s
+            u2 = q2_/s
+            u3 = q3_/s
+            g0_0 = np.sqrt(u1**2 + u2**2 + u3**2)
+            g0_1 = np.copysign(1, q0_)/g0_0
+            g0_2 = np.greater(s, 0)
+            axis[g, 0] = np.where(g0_2, g0_1*u1, 1)
+            axis[g, 1] = np.where(g0_2, g0_1*u2, 0)
+            axis[g, 2] = np.where(g0_2, g0_1*u3, 0)
+            angle[g] = np.where(g0_2, 2*np.arctan2(g0_0*s, np.abs(q0_)), 0)
 
 
 def quat_to_axis_angle(q, out=None):
@@ -1090,90 +1090,190 @@ def _quat_to_euler_xyz(q, angles):
     x5 = x3*x4
     x6 = x1*x3
     x7 = x0*x4
-    x8 = np.arctan(np.sqrt((x0**2 + x3**2)/(x1**2 + x4**2)))
+    x8 = x0**2 + x3**2
+    x9 = x1**2 + x4**2
+    x10 = np.arctan(np.sqrt((x8)/(x9)))
+    x11_clear = (x8.min(initial=np.inf) >= 4.008336720017946e-292 or x9.min(initial=np.inf) >= 4.008336720017946e-292) and x9.max(initial=-np.inf) <= 1.339385758982825e+286
+    del x8, x9
     np.arctan2(x2 - x5, x6 + x7, out=angles[:, 0])
-    np.subtract(2*x8, 1.5707963267948966, out=angles[:, 1])
+    np.subtract(2*x10, 1.5707963267948966, out=angles[:, 1])
     np.arctan2(x2 + x5, x6 - x7, out=angles[:, 2])
-    if not x8.max(initial=-np.inf) < 1.5707962767948966:
-        g = np.flatnonzero(np.greater_equal(x8, 1.5707962767948966))
+    x10_max = x10.max(initial=-np.inf)
+    if not x10_max < 1.5707962767948966:
+        g = np.flatnonzero(np.greater_equal(x10, 1.5707962767948966))
         if g.size:
             q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
-            g1_0 = np.arctan2(q1_ + q3_, q0_ + q2_)
+            g2_0 = np.arctan2(q1_ + q3_, q0_ + q2_)
+            g2_1 = 2*g2_0
+            angles[g, 0] = np.select([np.greater(g2_0, 1.5707963267948966),np.less(g2_0, -1.5707963267948966),True], [g2_1 - 6.283185307179586,g2_1 + 6.283185307179586,g2_1], default=np.nan)
+            angles[g, 2] = 0.0
+    if not x10.min(initial=np.inf) > 5e-08:
+        g = np.flatnonzero(np.less_equal(x10, 5e-08))
+        if g.size:
+            q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
+            g1_0 = np.arctan2(q1_ - q3_, q0_ - q2_)
             g1_1 = 2*g1_0
             angles[g, 0] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
             angles[g, 2] = 0.0
-    if not x8.min(initial=np.inf) > 5e-08:
-        g = np.flatnonzero(np.less_equal(x8, 5e-08))
+    if not (x11_clear and x10_max < 1.5707962767948966):
+        x11 = (x0**2 + x3**2) + (x1**2 + x4**2)
+        g = np.flatnonzero(np.logical_or(np.greater(x11, 1.0715086071862673e+301), np.less(x11, 4.008336720017946e-292)))
         if g.size:
             q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
-            g0_0 = np.arctan2(q1_ - q3_, q0_ - q2_)
-            g0_1 = 2*g0_0
-            angles[g, 0] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
-            angles[g, 2] = 0.0
+            s = np.fmax(np.fmax(np.abs(q0_), np.abs(q1_)), np.fmax(np.abs(q2_), np.abs(q3_)))
+            u0 = q0_/s
+            u1 = q1_/s
+            u2 = q2_/s
+            u3 = q3_/s
+            g0_0 = u1 - u3
+            g0_1 = u0 - u2
+            g0_2 = np.arctan2(g0_0, g0_1)
+            g0_3 = 2*g0_2
+            g0_4 = u0 + u2
+            g0_5 = u1 + u3
+            g0_6 = -g0_0
+            g0_7 = np.arctan(np.sqrt((g0_4**2 + g0_5**2)/(g0_1**2 + g0_6**2)))
+            g0_8 = np.less_equal(g0_7, 5e-08)
+            g0_9 = np.arctan2(g0_5, g0_4)
+            g0_10 = 2*g0_9
+            g0_11 = np.greater_equal(g0_7, 1.5707962767948966)
+            g0_12 = g0_1*g0_5
+            g0_13 = g0_4*g0_6
+            g0_14 = g0_1*g0_4
+            g0_15 = g0_5*g0_6
+            angles[g, 0] = np.select([g0_8,g0_11,True], [np.select([np.greater(g0_2, 1.5707963267948966),np.less(g0_2, -1.5707963267948966),True], [g0_3 - 6.283185307179586,g0_3 + 6.283185307179586,g0_3], default=np.nan),np.select([np.greater(g0_9, 1.5707963267948966),np.less(g0_9, -1.5707963267948966),True], [g0_10 - 6.283185307179586,g0_10 + 6.283185307179586,g0_10], default=np.nan),np.arctan2(g0_12 - g0_13, g0_14 + g0_15)], default=np.nan)
+            angles[g, 1] = 2*g0_7 - 1.5707963267948966
+            angles[g, 2] = np.where(np.logical_or(g0_11, g0_8), 0, np.arctan2(g0_12 + g0_13, g0_14 - g0_15))
 
 
 def _quat_to_euler_xzy(q, angles):
     q0, q1, q2, q3 = q.T
     x0 = q0 + q3
     x1 = q1 + q2
-    x8 = x0*x1
+    x11 = x0*x1
     x2 = q0 - q3
     x3 = q1 - q2
     x4 = x2*x3
     x5 = x0*x2
     x6 = x1*x3
-    x7 = np.arctan(np.sqrt((x0**2 + x3**2)/(x1**2 + x2**2)))
-    np.arctan2(x4 + x8, x5 - x6, out=angles[:, 0])
-    np.subtract(2*x7, 1.5707963267948966, out=angles[:, 1])
-    np.arctan2(x8 - x4, x5 + x6, out=angles[:, 2])
-    if not x7.max(initial=-np.inf) < 1.5707962767948966:
-        g = np.flatnonzero(np.greater_equal(x7, 1.5707962767948966))
+    x7 = x0**2 + x3**2
+    x8 = x1**2 + x2**2
+    x9 = np.arctan(np.sqrt((x7)/(x8)))
+    x10_clear = (x7.min(initial=np.inf) >= 4.008336720017946e-292 or x8.min(initial=np.inf) >= 4.008336720017946e-292) and x8.max(initial=-np.inf) <= 1.339385758982825e+286
+    del x7, x8
+    np.arctan2(x11 + x4, x5 - x6, out=angles[:, 0])
+    np.subtract(2*x9, 1.5707963267948966, out=angles[:, 1])
+    np.arctan2(x11 - x4, x5 + x6, out=angles[:, 2])
+    x9_max = x9.max(initial=-np.inf)
+    if not x9_max < 1.5707962767948966:
+        g = np.flatnonzero(np.greater_equal(x9, 1.5707962767948966))
         if g.size:
             q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
-            g1_0 = np.arctan2(q1_ - q2_, q0_ + q3_)
+            g2_0 = np.arctan2(q1_ - q2_, q0_ + q3_)
+            g2_1 = 2*g2_0
+            angles[g, 0] = np.select([np.greater(g2_0, 1.5707963267948966),np.less(g2_0, -1.5707963267948966),True], [g2_1 - 6.283185307179586,g2_1 + 6.283185307179586,g2_1], default=np.nan)
+            angles[g, 2] = 0.0
+    if not x9.min(initial=np.inf) > 5e-08:
+        g = np.flatnonzero(np.less_equal(x9, 5e-08))
+        if g.size:
+            q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
+            g1_0 = np.arctan2(q1_ + q2_, q0_ - q3_)
             g1_1 = 2*g1_0
             angles[g, 0] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
             angles[g, 2] = 0.0
-    if not x7.min(initial=np.inf) > 5e-08:
-        g = np.flatnonzero(np.less_equal(x7, 5e-08))
+    if not (x10_clear and x9_max < 1.5707962767948966):
+        x10 = (x0**2 + x3**2) + (x1**2 + x2**2)
+        g = np.flatnonzero(np.logical_or(np.greater(x10, 1.0715086071862673e+301), np.less(x10, 4.008336720017946e-292)))
         if g.size:
             q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
-            g0_0 = np.arctan2(q1_ + q2_, q0_ - q3_)
-            g0_1 = 2*g0_0
-            angles[g, 0] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
-            angles[g, 2] = 0.0
+            s = np.fmax(np.fmax(np.abs(q0_), np.abs(q1_)), np.fmax(np.abs(q2_), np.abs(q3_)))
+            u0 = q0_/s
+            u1 = q1_/s
+            u2 = q2_/s
+            u3 = q3_/s
+            g0_0 = u1 + u2
+            g0_1 = u0 - u3
+            g0_2 = np.arctan2(g0_0, g0_1)
+            g0_3 = 2*g0_2
+            g0_4 = u0 + u3
+            g0_14 = g0_0*g0_4
+            g0_5 = u1 - u2
+            g0_6 = np.arctan(np.sqrt((g0_4**2 + g0_5**2)/(g0_0**2 + g0_1**2)))
+            g0_7 = np.less_equal(g0_6, 5e-08)
+            g0_8 = np.arctan2(g0_5, g0_4)
+            g0_9 = 2*g0_8
+            g0_10 = np.greater_equal(g0_6, 1.5707962767948966)
+            g0_11 = g0_1*g0_5
+            g0_12 = g0_1*g0_4
+            g0_13 = g0_0*g0_5
+            angles[g, 0] = np.select([g0_7,g0_10,True], [np.select([np.greater(g0_2, 1.5707963267948966),np.less(g0_2, -1.5707963267948966),True], [g0_3 - 6.283185307179586,g0_3 + 6.283185307179586,g0_3], default=np.nan),np.select([np.greater(g0_8, 1.5707963267948966),np.less(g0_8, -1.5707963267948966),True], [g0_9 - 6.283185307179586,g0_9 + 6.283185307179586,g0_9], default=np.nan),np.arctan2(g0_11 + g0_14, g0_12 - g0_13)], default=np.nan)
+            angles[g, 1] = 2*g0_6 - 1.5707963267948966
+            angles[g, 2] = np.where(np.logical_or(g0_10, g0_7), 0, np.arctan2(g0_14 - g0_11, g0_12 + g0_13))
 
 
 def _quat_to_euler_yxz(q, angles):
     q0, q1, q2, q3 = q.T
     x0 = q0 + q1
     x1 = q2 + q3
-    x8 = x0*x1
+    x11 = x0*x1
     x2 = q0 - q1
     x3 = q2 - q3
     x4 = x2*x3
     x5 = x0*x2
     x6 = x1*x3
-    x7 = np.arctan(np.sqrt((x0**2 + x3**2)/(x1**2 + x2**2)))
-    np.arctan2(x4 + x8, x5 - x6, out=angles[:, 0])
-    np.subtract(2*x7, 1.5707963267948966, out=angles[:, 1])
-    np.arctan2(x8 - x4, x5 + x6, out=angles[:, 2])
-    if not x7.max(initial=-np.inf) < 1.5707962767948966:
-        g = np.flatnonzero(np.greater_equal(x7, 1.5707962767948966))
+    x7 = x0**2 + x3**2
+    x8 = x1**2 + x2**2
+    x9 = np.arctan(np.sqrt((x7)/(x8)))
+    x10_clear = (x7.min(initial=np.inf) >= 4.008336720017946e-292 or x8.min(initial=np.inf) >= 4.008336720017946e-292) and x8.max(initial=-np.inf) <= 1.339385758982825e+286
+    del x7, x8
+    np.arctan2(x11 + x4, x5 - x6, out=angles[:, 0])
+    np.subtract(2*x9, 1.5707963267948966, out=angles[:, 1])
+    np.arctan2(x11 - x4, x5 + x6, out=angles[:, 2])
+    x9_max = x9.max(initial=-np.inf)
+    if not x9_max < 1.5707962767948966:
+        g = np.flatnonzero(np.greater_equal(x9, 1.5707962767948966))
         if g.size:
             q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
-            g1_0 = np.arctan2(q2_ - q3_, q0_ + q1_)
+            g2_0 = np.arctan2(q2_ - q3_, q0_ + q1_)
+            g2_1 = 2*g2_0
+            angles[g, 0] = np.select([np.greater(g2_0, 1.5707963267948966),np.less(g2_0, -1.5707963267948966),True], [g2_1 - 6.283185307179586,g2_1 + 6.283185307179586,g2_1], default=np.nan)
+            angles[g, 2] = 0.0
+    if not x9.min(initial=np.inf) > 5e-08:
+        g = np.flatnonzero(np.less_equal(x9, 5e-08))
+        if g.size:
+            q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
+            g1_0 = np.arctan2(q2_ + q3_, q0_ - q1_)
             g1_1 = 2*g1_0
             angles[g, 0] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
             angles[g, 2] = 0.0
-    if not x7.min(initial=np.inf) > 5e-08:
-        g = np.flatnonzero(np.less_equal(x7, 5e-08))
+    if not (x10_clear and x9_max < 1.5707962767948966):
+        x10 = (x0**2 + x3**2) + (x1**2 + x2**2)
+        g = np.flatnonzero(np.logical_or(np.greater(x10, 1.0715086071862673e+301), np.less(x10, 4.008336720017946e-292)))
         if g.size:
             q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
-            g0_0 = np.arctan2(q2_ + q3_, q0_ - q1_)
-            g0_1 = 2*g0_0
-            angles[g, 0] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
-            angles[g, 2] = 0.0
+            s = np.fmax(np.fmax(np.abs(q0_), np.abs(q1_)), np.fmax(np.abs(q2_), np.abs(q3_)))
+            u0 = q0_/s
+            u1 = q1_/s
+            u2 = q2_/s
+            u3 = q3_/s
+            g0_0 = u2 + u3
+            g0_1 = u0 - u1
+            g0_2 = np.arctan2(g0_0, g0_1)
+            g0_3 = 2*g0_2
+            g0_4 = u0 + u1
+            g0_14 = g0_0*g0_4
+            g0_5 = u2 - u3
+            g0_6 = np.arctan(np.sqrt((g0_4**2 + g0_5**2)/(g0_0**2 + g0_1**2)))
+            g0_7 = np.less_equal(g0_6, 5e-08)
+            g0_8 = np.arctan2(g0_5, g0_4)
+            g0_9 = 2*g0_8
+            g0_10 = np.greater_equal(g0_6, 1.5707962767948966)
+            g0_11 = g0_1*g0_5
+            g0_12 = g0_1*g0_4
+            g0_13 = g0_0*g0_5
+            angles[g, 0] = np.select([g0_7,g0_10,True], [np.select([np.greater(g0_2, 1.5707963267948966),np.less(g0_2, -1.5707963267948966),True], [g0_3 - 6.283185307179586,g0_3 + 6.283185307179586,g0_3], default=np.nan),np.select([np.greater(g0_8, 1.5707963267948966),np.less(g0_8, -1.5707963267948966),True], [g0_9 - 6.283185307179586,g0_9 + 6.283185307179586,g0_9], default=np.nan),np.arctan2(g0_11 + g0_14, g0_12 - g0_13)], default=np.nan)
+            angles[g, 1] = 2*g0_6 - 1.5707963267948966
+            angles[g, 2] = np.where(np.logical_or(g0_10, g0_7), 0, np.arctan2(g0_14 - g0_11, g0_12 + g0_13))
 
 
 def _quat_to_euler_yzx(q, angles):
@@ -1186,26 +1286,59 @@ def _quat_to_euler_yzx(q, angles):
     x5 = x3*x4
     x6 = x1*x3
     x7 = x0*x4
-    x8 = np.arctan(np.sqrt((x0**2 + x3**2)/(x1**2 + x4**2)))
+    x8 = x0**2 + x3**2
+    x9 = x1**2 + x4**2
+    x10 = np.arctan(np.sqrt((x8)/(x9)))
+    x11_clear = (x8.min(initial=np.inf) >= 4.008336720017946e-292 or x9.min(initial=np.inf) >= 4.008336720017946e-292) and x9.max(initial=-np.inf) <= 1.339385758982825e+286
+    del x8, x9
     np.arctan2(x2 - x5, x6 + x7, out=angles[:, 0])
-    np.subtract(2*x8, 1.5707963267948966, out=angles[:, 1])
+    np.subtract(2*x10, 1.5707963267948966, out=angles[:, 1])
     np.arctan2(x2 + x5, x6 - x7, out=angles[:, 2])
-    if not x8.max(initial=-np.inf) < 1.5707962767948966:
-        g = np.flatnonzero(np.greater_equal(x8, 1.5707962767948966))
+    x10_max = x10.max(initial=-np.inf)
+    if not x10_max < 1.5707962767948966:
+        g = np.flatnonzero(np.greater_equal(x10, 1.5707962767948966))
         if g.size:
             q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
-            g1_0 = np.arctan2(q1_ + q2_, q0_ + q3_)
+            g2_0 = np.arctan2(q1_ + q2_, q0_ + q3_)
+            g2_1 = 2*g2_0
+            angles[g, 0] = np.select([np.greater(g2_0, 1.5707963267948966),np.less(g2_0, -1.5707963267948966),True], [g2_1 - 6.283185307179586,g2_1 + 6.283185307179586,g2_1], default=np.nan)
+            angles[g, 2] = 0.0
+    if not x10.min(initial=np.inf) > 5e-08:
+        g = np.flatnonzero(np.less_equal(x10, 5e-08))
+        if g.size:
+            q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
+            g1_0 = np.arctan2(q2_ - q1_, q0_ - q3_)
             g1_1 = 2*g1_0
             angles[g, 0] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
             angles[g, 2] = 0.0
-    if not x8.min(initial=np.inf) > 5e-08:
-        g = np.flatnonzero(np.less_equal(x8, 5e-08))
+    if not (x11_clear and x10_max < 1.5707962767948966):
+        x11 = (x0**2 + x3**2) + (x1**2 + x4**2)
+        g = np.flatnonzero(np.logical_or(np.greater(x11, 1.0715086071862673e+301), np.less(x11, 4.008336720017946e-292)))
         if g.size:
             q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
-            g0_0 = np.arctan2(q2_ - q1_, q0_ - q3_)
-            g0_1 = 2*g0_0
-            angles[g, 0] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
-            angles[g, 2] = 0.0
+            s = np.fmax(np.fmax(np.abs(q0_), np.abs(q1_)), np.fmax(np.abs(q2_), np.abs(q3_)))
+            u0 = q0_/s
+            u1 = q1_/s
+            u2 = q2_/s
+            u3 = q3_/s
+            g0_0 = u1 - u2
+            g0_1 = u0 - u3
+            g0_2 = np.arctan2(-g0_0, g0_1)
+            g0_3 = 2*g0_2
+            g0_4 = u0 + u3
+            g0_5 = u1 + u2
+            g0_6 = np.arctan(np.sqrt((g0_4**2 + g0_5**2)/(g0_0**2 + g0_1**2)))
+            g0_7 = np.less_equal(g0_6, 5e-08)
+            g0_8 = np.arctan2(g0_5, g0_4)
+            g0_9 = 2*g0_8
+            g0_10 = np.greater_equal(g0_6, 1.5707962767948966)
+            g0_11 = g0_1*g0_5
+            g0_12 = g0_0*g0_4
+            g0_13 = g0_1*g0_4
+            g0_14 = g0_0*g0_5
+            angles[g, 0] = np.select([g0_7,g0_10,True], [np.select([np.greater(g0_2, 1.5707963267948966),np.less(g0_2, -1.5707963267948966),True], [g0_3 - 6.283185307179586,g0_3 + 6.283185307179586,g0_3], default=np.nan),np.select([np.greater(g0_8, 1.5707963267948966),np.less(g0_8, -1.5707963267948966),True], [g0_9 - 6.283185307179586,g0_9 + 6.283185307179586,g0_9], default=np.nan),np.arctan2(g0_11 - g0_12, g0_13 + g0_14)], default=np.nan)
+            angles[g, 1] = 2*g0_6 - 1.5707963267948966
+            angles[g, 2] = np.where(np.logical_or(g0_10, g0_7), 0, np.arctan2(g0_11 + g0_12, g0_13 - g0_14))
 
 
 def _quat_to_euler_zxy(q, angles):
@@ -1218,258 +1351,532 @@ def _quat_to_euler_zxy(q, angles):
     x5 = x3*x4
     x6 = x1*x3
     x7 = x0*x4
-    x8 = np.arctan(np.sqrt((x0**2 + x3**2)/(x1**2 + x4**2)))
+    x8 = x0**2 + x3**2
+    x9 = x1**2 + x4**2
+    x10 = np.arctan(np.sqrt((x8)/(x9)))
+    x11_clear = (x8.min(initial=np.inf) >= 4.008336720017946e-292 or x9.min(initial=np.inf) >= 4.008336720017946e-292) and x9.max(initial=-np.inf) <= 1.339385758982825e+286
+    del x8, x9
     np.arctan2(x2 - x5, x6 + x7, out=angles[:, 0])
-    np.subtract(2*x8, 1.5707963267948966, out=angles[:, 1])
+    np.subtract(2*x10, 1.5707963267948966, out=angles[:, 1])
     np.arctan2(x2 + x5, x6 - x7, out=angles[:, 2])
-    if not x8.max(initial=-np.inf) < 1.5707962767948966:
-        g = np.flatnonzero(np.greater_equal(x8, 1.5707962767948966))
+    x10_max = x10.max(initial=-np.inf)
+    if not x10_max < 1.5707962767948966:
+        g = np.flatnonzero(np.greater_equal(x10, 1.5707962767948966))
         if g.size:
             q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
-            g1_0 = np.arctan2(q2_ + q3_, q0_ + q1_)
+            g2_0 = np.arctan2(q2_ + q3_, q0_ + q1_)
+            g2_1 = 2*g2_0
+            angles[g, 0] = np.select([np.greater(g2_0, 1.5707963267948966),np.less(g2_0, -1.5707963267948966),True], [g2_1 - 6.283185307179586,g2_1 + 6.283185307179586,g2_1], default=np.nan)
+            angles[g, 2] = 0.0
+    if not x10.min(initial=np.inf) > 5e-08:
+        g = np.flatnonzero(np.less_equal(x10, 5e-08))
+        if g.size:
+            q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
+            g1_0 = np.arctan2(q3_ - q2_, q0_ - q1_)
             g1_1 = 2*g1_0
             angles[g, 0] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
             angles[g, 2] = 0.0
-    if not x8.min(initial=np.inf) > 5e-08:
-        g = np.flatnonzero(np.less_equal(x8, 5e-08))
+    if not (x11_clear and x10_max < 1.5707962767948966):
+        x11 = (x0**2 + x3**2) + (x1**2 + x4**2)
+        g = np.flatnonzero(np.logical_or(np.greater(x11, 1.0715086071862673e+301), np.less(x11, 4.008336720017946e-292)))
         if g.size:
             q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
-            g0_0 = np.arctan2(q3_ - q2_, q0_ - q1_)
-            g0_1 = 2*g0_0
-            angles[g, 0] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
-            angles[g, 2] = 0.0
+            s = np.fmax(np.fmax(np.abs(q0_), np.abs(q1_)), np.fmax(np.abs(q2_), np.abs(q3_)))
+            u0 = q0_/s
+            u1 = q1_/s
+            u2 = q2_/s
+            u3 = q3_/s
+            g0_0 = u2 - u3
+            g0_1 = u0 - u1
+            g0_2 = np.arctan2(-g0_0, g0_1)
+            g0_3 = 2*g0_2
+            g0_4 = u0 + u1
+            g0_5 = u2 + u3
+            g0_6 = np.arctan(np.sqrt((g0_4**2 + g0_5**2)/(g0_0**2 + g0_1**2)))
+            g0_7 = np.less_equal(g0_6, 5e-08)
+            g0_8 = np.arctan2(g0_5, g0_4)
+            g0_9 = 2*g0_8
+            g0_10 = np.greater_equal(g0_6, 1.5707962767948966)
+            g0_11 = g0_1*g0_5
+            g0_12 = g0_0*g0_4
+            g0_13 = g0_1*g0_4
+            g0_14 = g0_0*g0_5
+            angles[g, 0] = np.select([g0_7,g0_10,True], [np.select([np.greater(g0_2, 1.5707963267948966),np.less(g0_2, -1.5707963267948966),True], [g0_3 - 6.283185307179586,g0_3 + 6.283185307179586,g0_3], default=np.nan),np.select([np.greater(g0_8, 1.5707963267948966),np.less(g0_8, -1.5707963267948966),True], [g0_9 - 6.283185307179586,g0_9 + 6.283185307179586,g0_9], default=np.nan),np.arctan2(g0_11 - g0_12, g0_13 + g0_14)], default=np.nan)
+            angles[g, 1] = 2*g0_6 - 1.5707963267948966
+            angles[g, 2] = np.where(np.logical_or(g0_10, g0_7), 0, np.arctan2(g0_11 + g0_12, g0_13 - g0_14))
 
 
 def _quat_to_euler_zyx(q, angles):
     q0, q1, q2, q3 = q.T
     x0 = q0 + q2
     x1 = q1 + q3
-    x8 = x0*x1
+    x11 = x0*x1
     x2 = q0 - q2
     x3 = q3 - q1
     x4 = x2*x3
     x5 = x0*x2
     x6 = x1*x3
-    x7 = np.arctan(np.sqrt((x0**2 + x3**2)/(x1**2 + x2**2)))
-    np.arctan2(x4 + x8, x5 - x6, out=angles[:, 0])
-    np.subtract(2*x7, 1.5707963267948966, out=angles[:, 1])
-    np.arctan2(x8 - x4, x5 + x6, out=angles[:, 2])
-    if not x7.max(initial=-np.inf) < 1.5707962767948966:
-        g = np.flatnonzero(np.greater_equal(x7, 1.5707962767948966))
+    x7 = x0**2 + x3**2
+    x8 = x1**2 + x2**2
+    x9 = np.arctan(np.sqrt((x7)/(x8)))
+    x10_clear = (x7.min(initial=np.inf) >= 4.008336720017946e-292 or x8.min(initial=np.inf) >= 4.008336720017946e-292) and x8.max(initial=-np.inf) <= 1.339385758982825e+286
+    del x7, x8
+    np.arctan2(x11 + x4, x5 - x6, out=angles[:, 0])
+    np.subtract(2*x9, 1.5707963267948966, out=angles[:, 1])
+    np.arctan2(x11 - x4, x5 + x6, out=angles[:, 2])
+    x9_max = x9.max(initial=-np.inf)
+    if not x9_max < 1.5707962767948966:
+        g = np.flatnonzero(np.greater_equal(x9, 1.5707962767948966))
         if g.size:
             q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
-            g1_0 = np.arctan2(q3_ - q1_, q0_ + q2_)
+            g2_0 = np.arctan2(q3_ - q1_, q0_ + q2_)
+            g2_1 = 2*g2_0
+            angles[g, 0] = np.select([np.greater(g2_0, 1.5707963267948966),np.less(g2_0, -1.5707963267948966),True], [g2_1 - 6.283185307179586,g2_1 + 6.283185307179586,g2_1], default=np.nan)
+            angles[g, 2] = 0.0
+    if not x9.min(initial=np.inf) > 5e-08:
+        g = np.flatnonzero(np.less_equal(x9, 5e-08))
+        if g.size:
+            q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
+            g1_0 = np.arctan2(q1_ + q3_, q0_ - q2_)
             g1_1 = 2*g1_0
             angles[g, 0] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
             angles[g, 2] = 0.0
-    if not x7.min(initial=np.inf) > 5e-08:
-        g = np.flatnonzero(np.less_equal(x7, 5e-08))
+    if not (x10_clear and x9_max < 1.5707962767948966):
+        x10 = (x0**2 + x3**2) + (x1**2 + x2**2)
+        g = np.flatnonzero(np.logical_or(np.greater(x10, 1.0715086071862673e+301), np.less(x10, 4.008336720017946e-292)))
         if g.size:
             q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
-            g0_0 = np.arctan2(q1_ + q3_, q0_ - q2_)
-            g0_1 = 2*g0_0
-            angles[g, 0] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
-            angles[g, 2] = 0.0
+            s = np.fmax(np.fmax(np.abs(q0_), np.abs(q1_)), np.fmax(np.abs(q2_), np.abs(q3_)))
+            u0 = q0_/s
+            u1 = q1_/s
+            u2 = q2_/s
+            u3 = q3_/s
+            g0_0 = u1 + u3
+            g0_1 = u0 - u2
+            g0_2 = np.arctan2(g0_0, g0_1)
+            g0_3 = 2*g0_2
+            g0_4 = u0 + u2
+            g0_14 = g0_0*g0_4
+            g0_5 = u3 - u1
+            g0_6 = np.arctan(np.sqrt((g0_4**2 + g0_5**2)/(g0_0**2 + g0_1**2)))
+            g0_7 = np.less_equal(g0_6, 5e-08)
+            g0_8 = np.arctan2(g0_5, g0_4)
+            g0_9 = 2*g0_8
+            g0_10 = np.greater_equal(g0_6, 1.5707962767948966)
+            g0_11 = g0_1*g0_5
+            g0_12 = g0_1*g0_4
+            g0_13 = g0_0*g0_5
+            angles[g, 0] = np.select([g0_7,g0_10,True], [np.select([np.greater(g0_2, 1.5707963267948966),np.less(g0_2, -1.5707963267948966),True], [g0_3 - 6.283185307179586,g0_3 + 6.283185307179586,g0_3], default=np.nan),np.select([np.greater(g0_8, 1.5707963267948966),np.less(g0_8, -1.5707963267948966),True], [g0_9 - 6.283185307179586,g0_9 + 6.283185307179586,g0_9], default=np.nan),np.arctan2(g0_11 + g0_14, g0_12 - g0_13)], default=np.nan)
+            angles[g, 1] = 2*g0_6 - 1.5707963267948966
+            angles[g, 2] = np.where(np.logical_or(g0_10, g0_7), 0, np.arctan2(g0_14 - g0_11, g0_12 + g0_13))
 
 
 def _quat_to_euler_xyx(q, angles):
     q0, q1, q2, q3 = q.T
-    x4 = q1*q2
+    x7 = q1*q2
     x0 = q0*q3
     x1 = q0*q2
     x2 = q1*q3
-    x3 = np.arctan(np.sqrt((q2**2 + q3**2)/(q0**2 + q1**2)))
-    np.arctan2(x0 + x4, x1 - x2, out=angles[:, 0])
-    np.multiply(2.0, x3, out=angles[:, 1])
-    np.arctan2(x4 - x0, x1 + x2, out=angles[:, 2])
-    if not x3.max(initial=-np.inf) < 1.5707962767948966:
-        g = np.flatnonzero(np.greater_equal(x3, 1.5707962767948966))
+    x3 = q2**2 + q3**2
+    x4 = q0**2 + q1**2
+    x5 = np.arctan(np.sqrt((x3)/(x4)))
+    x6_clear = (x3.min(initial=np.inf) >= 4.008336720017946e-292 or x4.min(initial=np.inf) >= 4.008336720017946e-292) and x4.max(initial=-np.inf) <= 1.339385758982825e+286
+    del x3, x4
+    np.arctan2(x0 + x7, x1 - x2, out=angles[:, 0])
+    np.multiply(2.0, x5, out=angles[:, 1])
+    np.arctan2(x7 - x0, x1 + x2, out=angles[:, 2])
+    x5_max = x5.max(initial=-np.inf)
+    if not x5_max < 1.5707962767948966:
+        g = np.flatnonzero(np.greater_equal(x5, 1.5707962767948966))
         if g.size:
             q2_, q3_ = q2[g], q3[g]
-            g1_0 = np.arctan2(q3_, q2_)
+            g2_0 = np.arctan2(q3_, q2_)
+            g2_1 = 2*g2_0
+            angles[g, 0] = np.select([np.greater(g2_0, 1.5707963267948966),np.less(g2_0, -1.5707963267948966),True], [g2_1 - 6.283185307179586,g2_1 + 6.283185307179586,g2_1], default=np.nan)
+            angles[g, 2] = 0.0
+    if not x5.min(initial=np.inf) > 5e-08:
+        g = np.flatnonzero(np.less_equal(x5, 5e-08))
+        if g.size:
+            q0_, q1_ = q0[g], q1[g]
+            g1_0 = np.arctan2(q1_, q0_)
             g1_1 = 2*g1_0
             angles[g, 0] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
             angles[g, 2] = 0.0
-    if not x3.min(initial=np.inf) > 5e-08:
-        g = np.flatnonzero(np.less_equal(x3, 5e-08))
+    if not (x6_clear and x5_max < 1.5707962767948966):
+        x6 = (q2**2 + q3**2) + (q0**2 + q1**2)
+        g = np.flatnonzero(np.logical_or(np.greater(x6, 1.0715086071862673e+301), np.less(x6, 4.008336720017946e-292)))
         if g.size:
-            q0_, q1_ = q0[g], q1[g]
-            g0_0 = np.arctan2(q1_, q0_)
+            q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
+            s = np.fmax(np.fmax(np.abs(q0_), np.abs(q1_)), np.fmax(np.abs(q2_), np.abs(q3_)))
+            u0 = q0_/s
+            u1 = q1_/s
+            u2 = q2_/s
+            u3 = q3_/s
+            g0_10 = u1*u2
+            g0_0 = np.arctan2(u1, u0)
             g0_1 = 2*g0_0
-            angles[g, 0] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
-            angles[g, 2] = 0.0
+            g0_2 = np.arctan(np.sqrt((u2**2 + u3**2)/(u0**2 + u1**2)))
+            g0_3 = np.less_equal(g0_2, 5e-08)
+            g0_4 = np.arctan2(u3, u2)
+            g0_5 = 2*g0_4
+            g0_6 = np.greater_equal(g0_2, 1.5707962767948966)
+            g0_7 = u0*u3
+            g0_8 = u0*u2
+            g0_9 = u1*u3
+            angles[g, 0] = np.select([g0_3,g0_6,True], [np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan),np.select([np.greater(g0_4, 1.5707963267948966),np.less(g0_4, -1.5707963267948966),True], [g0_5 - 6.283185307179586,g0_5 + 6.283185307179586,g0_5], default=np.nan),np.arctan2(g0_10 + g0_7, g0_8 - g0_9)], default=np.nan)
+            angles[g, 1] = 2*g0_2
+            angles[g, 2] = np.where(np.logical_or(g0_3, g0_6), 0, np.arctan2(g0_10 - g0_7, g0_8 + g0_9))
 
 
 def _quat_to_euler_xzx(q, angles):
     q0, q1, q2, q3 = q.T
-    x4 = q1*q3
+    x7 = q1*q3
     x0 = q0*q2
     x1 = q0*q3
     x2 = q1*q2
-    x3 = np.arctan(np.sqrt((q2**2 + q3**2)/(q0**2 + q1**2)))
-    np.arctan2(x4 - x0, x1 + x2, out=angles[:, 0])
-    np.multiply(2.0, x3, out=angles[:, 1])
-    np.arctan2(x0 + x4, x1 - x2, out=angles[:, 2])
-    if not x3.max(initial=-np.inf) < 1.5707962767948966:
-        g = np.flatnonzero(np.greater_equal(x3, 1.5707962767948966))
+    x3 = q2**2 + q3**2
+    x4 = q0**2 + q1**2
+    x5 = np.arctan(np.sqrt((x3)/(x4)))
+    x6_clear = (x3.min(initial=np.inf) >= 4.008336720017946e-292 or x4.min(initial=np.inf) >= 4.008336720017946e-292) and x4.max(initial=-np.inf) <= 1.339385758982825e+286
+    del x3, x4
+    np.arctan2(x7 - x0, x1 + x2, out=angles[:, 0])
+    np.multiply(2.0, x5, out=angles[:, 1])
+    np.arctan2(x0 + x7, x1 - x2, out=angles[:, 2])
+    x5_max = x5.max(initial=-np.inf)
+    if not x5_max < 1.5707962767948966:
+        g = np.flatnonzero(np.greater_equal(x5, 1.5707962767948966))
         if g.size:
             q2_, q3_ = q2[g], q3[g]
-            g1_0 = np.arctan2(-q2_, q3_)
+            g2_0 = np.arctan2(-q2_, q3_)
+            g2_1 = 2*g2_0
+            angles[g, 0] = np.select([np.greater(g2_0, 1.5707963267948966),np.less(g2_0, -1.5707963267948966),True], [g2_1 - 6.283185307179586,g2_1 + 6.283185307179586,g2_1], default=np.nan)
+            angles[g, 2] = 0.0
+    if not x5.min(initial=np.inf) > 5e-08:
+        g = np.flatnonzero(np.less_equal(x5, 5e-08))
+        if g.size:
+            q0_, q1_ = q0[g], q1[g]
+            g1_0 = np.arctan2(q1_, q0_)
             g1_1 = 2*g1_0
             angles[g, 0] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
             angles[g, 2] = 0.0
-    if not x3.min(initial=np.inf) > 5e-08:
-        g = np.flatnonzero(np.less_equal(x3, 5e-08))
+    if not (x6_clear and x5_max < 1.5707962767948966):
+        x6 = (q2**2 + q3**2) + (q0**2 + q1**2)
+        g = np.flatnonzero(np.logical_or(np.greater(x6, 1.0715086071862673e+301), np.less(x6, 4.008336720017946e-292)))
         if g.size:
-            q0_, q1_ = q0[g], q1[g]
-            g0_0 = np.arctan2(q1_, q0_)
+            q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
+            s = np.fmax(np.fmax(np.abs(q0_), np.abs(q1_)), np.fmax(np.abs(q2_), np.abs(q3_)))
+            u0 = q0_/s
+            u1 = q1_/s
+            u2 = q2_/s
+            u3 = q3_/s
+            g0_10 = u1*u3
+            g0_0 = np.arctan2(u1, u0)
             g0_1 = 2*g0_0
-            angles[g, 0] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
-            angles[g, 2] = 0.0
+            g0_2 = np.arctan(np.sqrt((u2**2 + u3**2)/(u0**2 + u1**2)))
+            g0_3 = np.less_equal(g0_2, 5e-08)
+            g0_4 = np.arctan2(-u2, u3)
+            g0_5 = 2*g0_4
+            g0_6 = np.greater_equal(g0_2, 1.5707962767948966)
+            g0_7 = u0*u2
+            g0_8 = u0*u3
+            g0_9 = u1*u2
+            angles[g, 0] = np.select([g0_3,g0_6,True], [np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan),np.select([np.greater(g0_4, 1.5707963267948966),np.less(g0_4, -1.5707963267948966),True], [g0_5 - 6.283185307179586,g0_5 + 6.283185307179586,g0_5], default=np.nan),np.arctan2(g0_10 - g0_7, g0_8 + g0_9)], default=np.nan)
+            angles[g, 1] = 2*g0_2
+            angles[g, 2] = np.where(np.logical_or(g0_3, g0_6), 0, np.arctan2(g0_10 + g0_7, g0_8 - g0_9))
 
 
 def _quat_to_euler_yxy(q, angles):
     q0, q1, q2, q3 = q.T
-    x4 = q1*q2
+    x7 = q1*q2
     x0 = q0*q3
     x1 = q0*q1
     x2 = q2*q3
-    x3 = np.arctan(np.sqrt((q1**2 + q3**2)/(q0**2 + q2**2)))
-    np.arctan2(x4 - x0, x1 + x2, out=angles[:, 0])
-    np.multiply(2.0, x3, out=angles[:, 1])
-    np.arctan2(x0 + x4, x1 - x2, out=angles[:, 2])
-    if not x3.max(initial=-np.inf) < 1.5707962767948966:
-        g = np.flatnonzero(np.greater_equal(x3, 1.5707962767948966))
+    x3 = q1**2 + q3**2
+    x4 = q0**2 + q2**2
+    x5 = np.arctan(np.sqrt((x3)/(x4)))
+    x6_clear = (x3.min(initial=np.inf) >= 4.008336720017946e-292 or x4.min(initial=np.inf) >= 4.008336720017946e-292) and x4.max(initial=-np.inf) <= 1.339385758982825e+286
+    del x3, x4
+    np.arctan2(x7 - x0, x1 + x2, out=angles[:, 0])
+    np.multiply(2.0, x5, out=angles[:, 1])
+    np.arctan2(x0 + x7, x1 - x2, out=angles[:, 2])
+    x5_max = x5.max(initial=-np.inf)
+    if not x5_max < 1.5707962767948966:
+        g = np.flatnonzero(np.greater_equal(x5, 1.5707962767948966))
         if g.size:
             q1_, q3_ = q1[g], q3[g]
-            g1_0 = np.arctan2(-q3_, q1_)
+            g2_0 = np.arctan2(-q3_, q1_)
+            g2_1 = 2*g2_0
+            angles[g, 0] = np.select([np.greater(g2_0, 1.5707963267948966),np.less(g2_0, -1.5707963267948966),True], [g2_1 - 6.283185307179586,g2_1 + 6.283185307179586,g2_1], default=np.nan)
+            angles[g, 2] = 0.0
+    if not x5.min(initial=np.inf) > 5e-08:
+        g = np.flatnonzero(np.less_equal(x5, 5e-08))
+        if g.size:
+            q0_, q2_ = q0[g], q2[g]
+            g1_0 = np.arctan2(q2_, q0_)
             g1_1 = 2*g1_0
             angles[g, 0] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
             angles[g, 2] = 0.0
-    if not x3.min(initial=np.inf) > 5e-08:
-        g = np.flatnonzero(np.less_equal(x3, 5e-08))
+    if not (x6_clear and x5_max < 1.5707962767948966):
+        x6 = (q1**2 + q3**2) + (q0**2 + q2**2)
+        g = np.flatnonzero(np.logical_or(np.greater(x6, 1.0715086071862673e+301), np.less(x6, 4.008336720017946e-292)))
         if g.size:
-            q0_, q2_ = q0[g], q2[g]
-            g0_0 = np.arctan2(q2_, q0_)
+            q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
+            s = np.fmax(np.fmax(np.abs(q0_), np.abs(q1_)), np.fmax(np.abs(q2_), np.abs(q3_)))
+            u0 = q0_/s
+            u1 = q1_/s
+            u2 = q2_/s
+            u3 = q3_/s
+            g0_10 = u1*u2
+            g0_0 = np.arctan2(u2, u0)
             g0_1 = 2*g0_0
-            angles[g, 0] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
-            angles[g, 2] = 0.0
+            g0_2 = np.arctan(np.sqrt((u1**2 + u3**2)/(u0**2 + u2**2)))
+            g0_3 = np.less_equal(g0_2, 5e-08)
+            g0_4 = np.arctan2(-u3, u1)
+            g0_5 = 2*g0_4
+            g0_6 = np.greater_equal(g0_2, 1.5707962767948966)
+            g0_7 = u0*u3
+            g0_8 = u0*u1
+            g0_9 = u2*u3
+            angles[g, 0] = np.select([g0_3,g0_6,True], [np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan),np.select([np.greater(g0_4, 1.5707963267948966),np.less(g0_4, -1.5707963267948966),True], [g0_5 - 6.283185307179586,g0_5 + 6.283185307179586,g0_5], default=np.nan),np.arctan2(g0_10 - g0_7, g0_8 + g0_9)], default=np.nan)
+            angles[g, 1] = 2*g0_2
+            angles[g, 2] = np.where(np.logical_or(g0_3, g0_6), 0, np.arctan2(g0_10 + g0_7, g0_8 - g0_9))
 
 
 def _quat_to_euler_yzy(q, angles):
     q0, q1, q2, q3 = q.T
-    x4 = q2*q3
+    x7 = q2*q3
     x0 = q0*q1
     x1 = q0*q3
     x2 = q1*q2
-    x3 = np.arctan(np.sqrt((q1**2 + q3**2)/(q0**2 + q2**2)))
-    np.arctan2(x0 + x4, x1 - x2, out=angles[:, 0])
-    np.multiply(2.0, x3, out=angles[:, 1])
-    np.arctan2(x4 - x0, x1 + x2, out=angles[:, 2])
-    if not x3.max(initial=-np.inf) < 1.5707962767948966:
-        g = np.flatnonzero(np.greater_equal(x3, 1.5707962767948966))
+    x3 = q1**2 + q3**2
+    x4 = q0**2 + q2**2
+    x5 = np.arctan(np.sqrt((x3)/(x4)))
+    x6_clear = (x3.min(initial=np.inf) >= 4.008336720017946e-292 or x4.min(initial=np.inf) >= 4.008336720017946e-292) and x4.max(initial=-np.inf) <= 1.339385758982825e+286
+    del x3, x4
+    np.arctan2(x0 + x7, x1 - x2, out=angles[:, 0])
+    np.multiply(2.0, x5, out=angles[:, 1])
+    np.arctan2(x7 - x0, x1 + x2, out=angles[:, 2])
+    x5_max = x5.max(initial=-np.inf)
+    if not x5_max < 1.5707962767948966:
+        g = np.flatnonzero(np.greater_equal(x5, 1.5707962767948966))
         if g.size:
             q1_, q3_ = q1[g], q3[g]
-            g1_0 = np.arctan2(q1_, q3_)
+            g2_0 = np.arctan2(q1_, q3_)
+            g2_1 = 2*g2_0
+            angles[g, 0] = np.select([np.greater(g2_0, 1.5707963267948966),np.less(g2_0, -1.5707963267948966),True], [g2_1 - 6.283185307179586,g2_1 + 6.283185307179586,g2_1], default=np.nan)
+            angles[g, 2] = 0.0
+    if not x5.min(initial=np.inf) > 5e-08:
+        g = np.flatnonzero(np.less_equal(x5, 5e-08))
+        if g.size:
+            q0_, q2_ = q0[g], q2[g]
+            g1_0 = np.arctan2(q2_, q0_)
             g1_1 = 2*g1_0
             angles[g, 0] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
             angles[g, 2] = 0.0
-    if not x3.min(initial=np.inf) > 5e-08:
-        g = np.flatnonzero(np.less_equal(x3, 5e-08))
+    if not (x6_clear and x5_max < 1.5707962767948966):
+        x6 = (q1**2 + q3**2) + (q0**2 + q2**2)
+        g = np.flatnonzero(np.logical_or(np.greater(x6, 1.0715086071862673e+301), np.less(x6, 4.008336720017946e-292)))
         if g.size:
-            q0_, q2_ = q0[g], q2[g]
-            g0_0 = np.arctan2(q2_, q0_)
+            q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
+            s = np.fmax(np.fmax(np.abs(q0_), np.abs(q1_)), np.fmax(np.abs(q2_), np.abs(q3_)))
+            u0 = q0_/s
+            u1 = q1_/s
+            u2 = q2_/s
+            u3 = q3_/s
+            g0_10 = u2*u3
+            g0_0 = np.arctan2(u2, u0)
             g0_1 = 2*g0_0
-            angles[g, 0] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
-            angles[g, 2] = 0.0
+            g0_2 = np.arctan(np.sqrt((u1**2 + u3**2)/(u0**2 + u2**2)))
+            g0_3 = np.less_equal(g0_2, 5e-08)
+            g0_4 = np.arctan2(u1, u3)
+            g0_5 = 2*g0_4
+            g0_6 = np.greater_equal(g0_2, 1.5707962767948966)
+            g0_7 = u0*u1
+            g0_8 = u0*u3
+            g0_9 = u1*u2
+            angles[g, 0] = np.select([g0_3,g0_6,True], [np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan),np.select([np.greater(g0_4, 1.5707963267948966),np.less(g0_4, -1.5707963267948966),True], [g0_5 - 6.283185307179586,g0_5 + 6.283185307179586,g0_5], default=np.nan),np.arctan2(g0_10 + g0_7, g0_8 - g0_9)], default=np.nan)
+            angles[g, 1] = 2*g0_2
+            angles[g, 2] = np.where(np.logical_or(g0_3, g0_6), 0, np.arctan2(g0_10 - g0_7, g0_8 + g0_9))
 
 
 def _quat_to_euler_zxz(q, angles):
     q0, q1, q2, q3 = q.T
-    x4 = q1*q3
+    x7 = q1*q3
     x0 = q0*q2
     x1 = q0*q1
     x2 = q2*q3
-    x3 = np.arctan(np.sqrt((q1**2 + q2**2)/(q0**2 + q3**2)))
-    np.arctan2(x0 + x4, x1 - x2, out=angles[:, 0])
-    np.multiply(2.0, x3, out=angles[:, 1])
-    np.arctan2(x4 - x0, x1 + x2, out=angles[:, 2])
-    if not x3.max(initial=-np.inf) < 1.5707962767948966:
-        g = np.flatnonzero(np.greater_equal(x3, 1.5707962767948966))
+    x3 = q1**2 + q2**2
+    x4 = q0**2 + q3**2
+    x5 = np.arctan(np.sqrt((x3)/(x4)))
+    x6_clear = (x3.min(initial=np.inf) >= 4.008336720017946e-292 or x4.min(initial=np.inf) >= 4.008336720017946e-292) and x4.max(initial=-np.inf) <= 1.339385758982825e+286
+    del x3, x4
+    np.arctan2(x0 + x7, x1 - x2, out=angles[:, 0])
+    np.multiply(2.0, x5, out=angles[:, 1])
+    np.arctan2(x7 - x0, x1 + x2, out=angles[:, 2])
+    x5_max = x5.max(initial=-np.inf)
+    if not x5_max < 1.5707962767948966:
+        g = np.flatnonzero(np.greater_equal(x5, 1.5707962767948966))
         if g.size:
             q1_, q2_ = q1[g], q2[g]
-            g1_0 = np.arctan2(q2_, q1_)
+            g2_0 = np.arctan2(q2_, q1_)
+            g2_1 = 2*g2_0
+            angles[g, 0] = np.select([np.greater(g2_0, 1.5707963267948966),np.less(g2_0, -1.5707963267948966),True], [g2_1 - 6.283185307179586,g2_1 + 6.283185307179586,g2_1], default=np.nan)
+            angles[g, 2] = 0.0
+    if not x5.min(initial=np.inf) > 5e-08:
+        g = np.flatnonzero(np.less_equal(x5, 5e-08))
+        if g.size:
+            q0_, q3_ = q0[g], q3[g]
+            g1_0 = np.arctan2(q3_, q0_)
             g1_1 = 2*g1_0
             angles[g, 0] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
             angles[g, 2] = 0.0
-    if not x3.min(initial=np.inf) > 5e-08:
-        g = np.flatnonzero(np.less_equal(x3, 5e-08))
+    if not (x6_clear and x5_max < 1.5707962767948966):
+        x6 = (q1**2 + q2**2) + (q0**2 + q3**2)
+        g = np.flatnonzero(np.logical_or(np.greater(x6, 1.0715086071862673e+301), np.less(x6, 4.008336720017946e-292)))
         if g.size:
-            q0_, q3_ = q0[g], q3[g]
-            g0_0 = np.arctan2(q3_, q0_)
+            q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
+            s = np.fmax(np.fmax(np.abs(q0_), np.abs(q1_)), np.fmax(np.abs(q2_), np.abs(q3_)))
+            u0 = q0_/s
+            u1 = q1_/s
+            u2 = q2_/s
+            u3 = q3_/s
+            g0_10 = u1*u3
+            g0_0 = np.arctan2(u3, u0)
             g0_1 = 2*g0_0
-            angles[g, 0] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
-            angles[g, 2] = 0.0
+            g0_2 = np.arctan(np.sqrt((u1**2 + u2**2)/(u0**2 + u3**2)))
+            g0_3 = np.less_equal(g0_2, 5e-08)
+            g0_4 = np.arctan2(u2, u1)
+            g0_5 = 2*g0_4
+            g0_6 = np.greater_equal(g0_2, 1.5707962767948966)
+            g0_7 = u0*u2
+            g0_8 = u0*u1
+            g0_9 = u2*u3
+            angles[g, 0] = np.select([g0_3,g0_6,True], [np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan),np.select([np.greater(g0_4, 1.5707963267948966),np.less(g0_4, -1.5707963267948966),True], [g0_5 - 6.283185307179586,g0_5 + 6.283185307179586,g0_5], default=np.nan),np.arctan2(g0_10 + g0_7, g0_8 - g0_9)], default=np.nan)
+            angles[g, 1] = 2*g0_2
+            angles[g, 2] = np.where(np.logical_or(g0_3, g0_6), 0, np.arctan2(g0_10 - g0_7, g0_8 + g0_9))
 
 
 def _quat_to_euler_zyz(q, angles):
     q0, q1, q2, q3 = q.T
-    x4 = q2*q3
+    x7 = q2*q3
     x0 = q0*q1
     x1 = q0*q2
     x2 = q1*q3
-    x3 = np.arctan(np.sqrt((q1**2 + q2**2)/(q0**2 + q3**2)))
-    np.arctan2(x4 - x0, x1 + x2, out=angles[:, 0])
-    np.multiply(2.0, x3, out=angles[:, 1])
-    np.arctan2(x0 + x4, x1 - x2, out=angles[:, 2])
-    if not x3.max(initial=-np.inf) < 1.5707962767948966:
-        g = np.flatnonzero(np.greater_equal(x3, 1.5707962767948966))
+    x3 = q1**2 + q2**2
+    x4 = q0**2 + q3**2
+    x5 = np.arctan(np.sqrt((x3)/(x4)))
+    x6_clear = (x3.min(initial=np.inf) >= 4.008336720017946e-292 or x4.min(initial=np.inf) >= 4.008336720017946e-292) and x4.max(initial=-np.inf) <= 1.339385758982825e+286
+    del x3, x4
+    np.arctan2(x7 - x0, x1 + x2, out=angles[:, 0])
+    np.multiply(2.0, x5, out=angles[:, 1])
+    np.arctan2(x0 + x7, x1 - x2, out=angles[:, 2])
+    x5_max = x5.max(initial=-np.inf)
+    if not x5_max < 1.5707962767948966:
+        g = np.flatnonzero(np.greater_equal(x5, 1.5707962767948966))
         if g.size:
             q1_, q2_ = q1[g], q2[g]
-            g1_0 = np.arctan2(-q1_, q2_)
+            g2_0 = np.arctan2(-q1_, q2_)
+            g2_1 = 2*g2_0
+            angles[g, 0] = np.select([np.greater(g2_0, 1.5707963267948966),np.less(g2_0, -1.5707963267948966),True], [g2_1 - 6.283185307179586,g2_1 + 6.283185307179586,g2_1], default=np.nan)
+            angles[g, 2] = 0.0
+    if not x5.min(initial=np.inf) > 5e-08:
+        g = np.flatnonzero(np.less_equal(x5, 5e-08))
+        if g.size:
+            q0_, q3_ = q0[g], q3[g]
+            g1_0 = np.arctan2(q3_, q0_)
             g1_1 = 2*g1_0
             angles[g, 0] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
             angles[g, 2] = 0.0
-    if not x3.min(initial=np.inf) > 5e-08:
-        g = np.flatnonzero(np.less_equal(x3, 5e-08))
+    if not (x6_clear and x5_max < 1.5707962767948966):
+        x6 = (q1**2 + q2**2) + (q0**2 + q3**2)
+        g = np.flatnonzero(np.logical_or(np.greater(x6, 1.0715086071862673e+301), np.less(x6, 4.008336720017946e-292)))
         if g.size:
-            q0_, q3_ = q0[g], q3[g]
-            g0_0 = np.arctan2(q3_, q0_)
+            q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
+            s = np.fmax(np.fmax(np.abs(q0_), np.abs(q1_)), np.fmax(np.abs(q2_), np.abs(q3_)))
+            u0 = q0_/s
+            u1 = q1_/s
+            u2 = q2_/s
+            u3 = q3_/s
+            g0_10 = u2*u3
+            g0_0 = np.arctan2(u3, u0)
             g0_1 = 2*g0_0
-            angles[g, 0] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
-            angles[g, 2] = 0.0
+            g0_2 = np.arctan(np.sqrt((u1**2 + u2**2)/(u0**2 + u3**2)))
+            g0_3 = np.less_equal(g0_2, 5e-08)
+            g0_4 = np.arctan2(-u1, u2)
+            g0_5 = 2*g0_4
+            g0_6 = np.greater_equal(g0_2, 1.5707962767948966)
+            g0_7 = u0*u1
+            g0_8 = u0*u2
+            g0_9 = u1*u3
+            angles[g, 0] = np.select([g0_3,g0_6,True], [np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan),np.select([np.greater(g0_4, 1.5707963267948966),np.less(g0_4, -1.5707963267948966),True], [g0_5 - 6.283185307179586,g0_5 + 6.283185307179586,g0_5], default=np.nan),np.arctan2(g0_10 - g0_7, g0_8 + g0_9)], default=np.nan)
+            angles[g, 1] = 2*g0_2
+            angles[g, 2] = np.where(np.logical_or(g0_3, g0_6), 0, np.arctan2(g0_10 + g0_7, g0_8 - g0_9))
 
 
 def _quat_to_euler_xyz_fixed(q, angles):
     q0, q1, q2, q3 = q.T
     x0 = q0 + q2
     x1 = q1 + q3
-    x8 = x0*x1
+    x11 = x0*x1
     x2 = q0 - q2
     x3 = q3 - q1
     x4 = x2*x3
     x5 = x0*x2
     x6 = x1*x3
-    x7 = np.arctan(np.sqrt((x0**2 + x3**2)/(x1**2 + x2**2)))
-    np.arctan2(x8 - x4, x5 + x6, out=angles[:, 0])
-    np.subtract(2*x7, 1.5707963267948966, out=angles[:, 1])
-    np.arctan2(x4 + x8, x5 - x6, out=angles[:, 2])
-    if not x7.max(initial=-np.inf) < 1.5707962767948966:
-        g = np.flatnonzero(np.greater_equal(x7, 1.5707962767948966))
+    x7 = x0**2 + x3**2
+    x8 = x1**2 + x2**2
+    x9 = np.arctan(np.sqrt((x7)/(x8)))
+    x10_clear = (x7.min(initial=np.inf) >= 4.008336720017946e-292 or x8.min(initial=np.inf) >= 4.008336720017946e-292) and x8.max(initial=-np.inf) <= 1.339385758982825e+286
+    del x7, x8
+    np.arctan2(x11 - x4, x5 + x6, out=angles[:, 0])
+    np.subtract(2*x9, 1.5707963267948966, out=angles[:, 1])
+    np.arctan2(x11 + x4, x5 - x6, out=angles[:, 2])
+    x9_max = x9.max(initial=-np.inf)
+    if not x9_max < 1.5707962767948966:
+        g = np.flatnonzero(np.greater_equal(x9, 1.5707962767948966))
         if g.size:
             q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
-            g1_0 = np.arctan2(q1_ - q3_, q0_ + q2_)
+            g2_0 = np.arctan2(q1_ - q3_, q0_ + q2_)
+            g2_1 = 2*g2_0
+            angles[g, 0] = np.select([np.greater(g2_0, 1.5707963267948966),np.less(g2_0, -1.5707963267948966),True], [g2_1 - 6.283185307179586,g2_1 + 6.283185307179586,g2_1], default=np.nan)
+            angles[g, 2] = 0.0
+    if not x9.min(initial=np.inf) > 5e-08:
+        g = np.flatnonzero(np.less_equal(x9, 5e-08))
+        if g.size:
+            q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
+            g1_0 = np.arctan2(q1_ + q3_, q0_ - q2_)
             g1_1 = 2*g1_0
             angles[g, 0] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
             angles[g, 2] = 0.0
-    if not x7.min(initial=np.inf) > 5e-08:
-        g = np.flatnonzero(np.less_equal(x7, 5e-08))
+    if not (x10_clear and x9_max < 1.5707962767948966):
+        x10 = (x0**2 + x3**2) + (x1**2 + x2**2)
+        g = np.flatnonzero(np.logical_or(np.greater(x10, 1.0715086071862673e+301), np.less(x10, 4.008336720017946e-292)))
         if g.size:
             q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
-            g0_0 = np.arctan2(q1_ + q3_, q0_ - q2_)
-            g0_1 = 2*g0_0
-            angles[g, 0] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
-            angles[g, 2] = 0.0
+            s = np.fmax(np.fmax(np.abs(q0_), np.abs(q1_)), np.fmax(np.abs(q2_), np.abs(q3_)))
+            u0 = q0_/s
+            u1 = q1_/s
+            u2 = q2_/s
+            u3 = q3_/s
+            g0_0 = u1 + u3
+            g0_1 = u0 - u2
+            g0_2 = np.arctan2(g0_0, g0_1)
+            g0_3 = 2*g0_2
+            g0_4 = u0 + u2
+            g0_15 = g0_0*g0_4
+            g0_5 = u1 - u3
+            g0_6 = -g0_5
+            g0_7 = np.arctan(np.sqrt((g0_4**2 + g0_6**2)/(g0_0**2 + g0_1**2)))
+            g0_8 = np.less_equal(g0_7, 5e-08)
+            g0_9 = np.arctan2(g0_5, g0_4)
+            g0_10 = 2*g0_9
+            g0_11 = np.greater_equal(g0_7, 1.5707962767948966)
+            g0_12 = g0_1*g0_6
+            g0_13 = g0_1*g0_4
+            g0_14 = g0_0*g0_6
+            angles[g, 0] = np.select([g0_8,g0_11,True], [np.select([np.greater(g0_2, 1.5707963267948966),np.less(g0_2, -1.5707963267948966),True], [g0_3 - 6.283185307179586,g0_3 + 6.283185307179586,g0_3], default=np.nan),np.select([np.greater(g0_9, 1.5707963267948966),np.less(g0_9, -1.5707963267948966),True], [g0_10 - 6.283185307179586,g0_10 + 6.283185307179586,g0_10], default=np.nan),np.arctan2(g0_15 - g0_12, g0_13 + g0_14)], default=np.nan)
+            angles[g, 1] = 2*g0_7 - 1.5707963267948966
+            angles[g, 2] = np.where(np.logical_or(g0_11, g0_8), 0, np.arctan2(g0_12 + g0_15, g0_13 - g0_14))
 
 
 def _quat_to_euler_xzy_fixed(q, angles):
@@ -1482,26 +1889,59 @@ def _quat_to_euler_xzy_fixed(q, angles):
     x5 = x3*x4
     x6 = x1*x3
     x7 = x0*x4
-    x8 = np.arctan(np.sqrt((x0**2 + x3**2)/(x1**2 + x4**2)))
+    x8 = x0**2 + x3**2
+    x9 = x1**2 + x4**2
+    x10 = np.arctan(np.sqrt((x8)/(x9)))
+    x11_clear = (x8.min(initial=np.inf) >= 4.008336720017946e-292 or x9.min(initial=np.inf) >= 4.008336720017946e-292) and x9.max(initial=-np.inf) <= 1.339385758982825e+286
+    del x8, x9
     np.arctan2(x2 + x5, x6 - x7, out=angles[:, 0])
-    np.subtract(2*x8, 1.5707963267948966, out=angles[:, 1])
+    np.subtract(2*x10, 1.5707963267948966, out=angles[:, 1])
     np.arctan2(x2 - x5, x6 + x7, out=angles[:, 2])
-    if not x8.max(initial=-np.inf) < 1.5707962767948966:
-        g = np.flatnonzero(np.greater_equal(x8, 1.5707962767948966))
+    x10_max = x10.max(initial=-np.inf)
+    if not x10_max < 1.5707962767948966:
+        g = np.flatnonzero(np.greater_equal(x10, 1.5707962767948966))
         if g.size:
             q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
-            g1_0 = np.arctan2(q1_ + q2_, q0_ + q3_)
+            g2_0 = np.arctan2(q1_ + q2_, q0_ + q3_)
+            g2_1 = 2*g2_0
+            angles[g, 0] = np.select([np.greater(g2_0, 1.5707963267948966),np.less(g2_0, -1.5707963267948966),True], [g2_1 - 6.283185307179586,g2_1 + 6.283185307179586,g2_1], default=np.nan)
+            angles[g, 2] = 0.0
+    if not x10.min(initial=np.inf) > 5e-08:
+        g = np.flatnonzero(np.less_equal(x10, 5e-08))
+        if g.size:
+            q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
+            g1_0 = np.arctan2(q1_ - q2_, q0_ - q3_)
             g1_1 = 2*g1_0
             angles[g, 0] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
             angles[g, 2] = 0.0
-    if not x8.min(initial=np.inf) > 5e-08:
-        g = np.flatnonzero(np.less_equal(x8, 5e-08))
+    if not (x11_clear and x10_max < 1.5707962767948966):
+        x11 = (x0**2 + x3**2) + (x1**2 + x4**2)
+        g = np.flatnonzero(np.logical_or(np.greater(x11, 1.0715086071862673e+301), np.less(x11, 4.008336720017946e-292)))
         if g.size:
             q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
-            g0_0 = np.arctan2(q1_ - q2_, q0_ - q3_)
-            g0_1 = 2*g0_0
-            angles[g, 0] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
-            angles[g, 2] = 0.0
+            s = np.fmax(np.fmax(np.abs(q0_), np.abs(q1_)), np.fmax(np.abs(q2_), np.abs(q3_)))
+            u0 = q0_/s
+            u1 = q1_/s
+            u2 = q2_/s
+            u3 = q3_/s
+            g0_0 = u1 - u2
+            g0_1 = u0 - u3
+            g0_2 = np.arctan2(g0_0, g0_1)
+            g0_3 = 2*g0_2
+            g0_4 = u0 + u3
+            g0_5 = u1 + u2
+            g0_6 = np.arctan(np.sqrt((g0_4**2 + g0_5**2)/(g0_0**2 + g0_1**2)))
+            g0_7 = np.less_equal(g0_6, 5e-08)
+            g0_8 = np.arctan2(g0_5, g0_4)
+            g0_9 = 2*g0_8
+            g0_10 = np.greater_equal(g0_6, 1.5707962767948966)
+            g0_11 = g0_1*g0_5
+            g0_12 = g0_0*g0_4
+            g0_13 = g0_1*g0_4
+            g0_14 = g0_0*g0_5
+            angles[g, 0] = np.select([g0_7,g0_10,True], [np.select([np.greater(g0_2, 1.5707963267948966),np.less(g0_2, -1.5707963267948966),True], [g0_3 - 6.283185307179586,g0_3 + 6.283185307179586,g0_3], default=np.nan),np.select([np.greater(g0_8, 1.5707963267948966),np.less(g0_8, -1.5707963267948966),True], [g0_9 - 6.283185307179586,g0_9 + 6.283185307179586,g0_9], default=np.nan),np.arctan2(g0_11 + g0_12, g0_13 - g0_14)], default=np.nan)
+            angles[g, 1] = 2*g0_6 - 1.5707963267948966
+            angles[g, 2] = np.where(np.logical_or(g0_10, g0_7), 0, np.arctan2(g0_11 - g0_12, g0_13 + g0_14))
 
 
 def _quat_to_euler_yxz_fixed(q, angles):
@@ -1514,90 +1954,189 @@ def _quat_to_euler_yxz_fixed(q, angles):
     x5 = x3*x4
     x6 = x1*x3
     x7 = x0*x4
-    x8 = np.arctan(np.sqrt((x0**2 + x3**2)/(x1**2 + x4**2)))
+    x8 = x0**2 + x3**2
+    x9 = x1**2 + x4**2
+    x10 = np.arctan(np.sqrt((x8)/(x9)))
+    x11_clear = (x8.min(initial=np.inf) >= 4.008336720017946e-292 or x9.min(initial=np.inf) >= 4.008336720017946e-292) and x9.max(initial=-np.inf) <= 1.339385758982825e+286
+    del x8, x9
     np.arctan2(x2 + x5, x6 - x7, out=angles[:, 0])
-    np.subtract(2*x8, 1.5707963267948966, out=angles[:, 1])
+    np.subtract(2*x10, 1.5707963267948966, out=angles[:, 1])
     np.arctan2(x2 - x5, x6 + x7, out=angles[:, 2])
-    if not x8.max(initial=-np.inf) < 1.5707962767948966:
-        g = np.flatnonzero(np.greater_equal(x8, 1.5707962767948966))
+    x10_max = x10.max(initial=-np.inf)
+    if not x10_max < 1.5707962767948966:
+        g = np.flatnonzero(np.greater_equal(x10, 1.5707962767948966))
         if g.size:
             q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
-            g1_0 = np.arctan2(q2_ + q3_, q0_ + q1_)
+            g2_0 = np.arctan2(q2_ + q3_, q0_ + q1_)
+            g2_1 = 2*g2_0
+            angles[g, 0] = np.select([np.greater(g2_0, 1.5707963267948966),np.less(g2_0, -1.5707963267948966),True], [g2_1 - 6.283185307179586,g2_1 + 6.283185307179586,g2_1], default=np.nan)
+            angles[g, 2] = 0.0
+    if not x10.min(initial=np.inf) > 5e-08:
+        g = np.flatnonzero(np.less_equal(x10, 5e-08))
+        if g.size:
+            q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
+            g1_0 = np.arctan2(q2_ - q3_, q0_ - q1_)
             g1_1 = 2*g1_0
             angles[g, 0] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
             angles[g, 2] = 0.0
-    if not x8.min(initial=np.inf) > 5e-08:
-        g = np.flatnonzero(np.less_equal(x8, 5e-08))
+    if not (x11_clear and x10_max < 1.5707962767948966):
+        x11 = (x0**2 + x3**2) + (x1**2 + x4**2)
+        g = np.flatnonzero(np.logical_or(np.greater(x11, 1.0715086071862673e+301), np.less(x11, 4.008336720017946e-292)))
         if g.size:
             q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
-            g0_0 = np.arctan2(q2_ - q3_, q0_ - q1_)
-            g0_1 = 2*g0_0
-            angles[g, 0] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
-            angles[g, 2] = 0.0
+            s = np.fmax(np.fmax(np.abs(q0_), np.abs(q1_)), np.fmax(np.abs(q2_), np.abs(q3_)))
+            u0 = q0_/s
+            u1 = q1_/s
+            u2 = q2_/s
+            u3 = q3_/s
+            g0_0 = u2 - u3
+            g0_1 = u0 - u1
+            g0_2 = np.arctan2(g0_0, g0_1)
+            g0_3 = 2*g0_2
+            g0_4 = u0 + u1
+            g0_5 = u2 + u3
+            g0_6 = np.arctan(np.sqrt((g0_4**2 + g0_5**2)/(g0_0**2 + g0_1**2)))
+            g0_7 = np.less_equal(g0_6, 5e-08)
+            g0_8 = np.arctan2(g0_5, g0_4)
+            g0_9 = 2*g0_8
+            g0_10 = np.greater_equal(g0_6, 1.5707962767948966)
+            g0_11 = g0_1*g0_5
+            g0_12 = g0_0*g0_4
+            g0_13 = g0_1*g0_4
+            g0_14 = g0_0*g0_5
+            angles[g, 0] = np.select([g0_7,g0_10,True], [np.select([np.greater(g0_2, 1.5707963267948966),np.less(g0_2, -1.5707963267948966),True], [g0_3 - 6.283185307179586,g0_3 + 6.283185307179586,g0_3], default=np.nan),np.select([np.greater(g0_8, 1.5707963267948966),np.less(g0_8, -1.5707963267948966),True], [g0_9 - 6.283185307179586,g0_9 + 6.283185307179586,g0_9], default=np.nan),np.arctan2(g0_11 + g0_12, g0_13 - g0_14)], default=np.nan)
+            angles[g, 1] = 2*g0_6 - 1.5707963267948966
+            angles[g, 2] = np.where(np.logical_or(g0_10, g0_7), 0, np.arctan2(g0_11 - g0_12, g0_13 + g0_14))
 
 
 def _quat_to_euler_yzx_fixed(q, angles):
     q0, q1, q2, q3 = q.T
     x0 = q0 + q3
     x1 = q1 + q2
-    x8 = x0*x1
+    x11 = x0*x1
     x2 = q0 - q3
     x3 = q1 - q2
     x4 = x2*x3
     x5 = x0*x2
     x6 = x1*x3
-    x7 = np.arctan(np.sqrt((x0**2 + x3**2)/(x1**2 + x2**2)))
-    np.arctan2(x8 - x4, x5 + x6, out=angles[:, 0])
-    np.subtract(2*x7, 1.5707963267948966, out=angles[:, 1])
-    np.arctan2(x4 + x8, x5 - x6, out=angles[:, 2])
-    if not x7.max(initial=-np.inf) < 1.5707962767948966:
-        g = np.flatnonzero(np.greater_equal(x7, 1.5707962767948966))
+    x7 = x0**2 + x3**2
+    x8 = x1**2 + x2**2
+    x9 = np.arctan(np.sqrt((x7)/(x8)))
+    x10_clear = (x7.min(initial=np.inf) >= 4.008336720017946e-292 or x8.min(initial=np.inf) >= 4.008336720017946e-292) and x8.max(initial=-np.inf) <= 1.339385758982825e+286
+    del x7, x8
+    np.arctan2(x11 - x4, x5 + x6, out=angles[:, 0])
+    np.subtract(2*x9, 1.5707963267948966, out=angles[:, 1])
+    np.arctan2(x11 + x4, x5 - x6, out=angles[:, 2])
+    x9_max = x9.max(initial=-np.inf)
+    if not x9_max < 1.5707962767948966:
+        g = np.flatnonzero(np.greater_equal(x9, 1.5707962767948966))
         if g.size:
             q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
-            g1_0 = np.arctan2(q2_ - q1_, q0_ + q3_)
+            g2_0 = np.arctan2(q2_ - q1_, q0_ + q3_)
+            g2_1 = 2*g2_0
+            angles[g, 0] = np.select([np.greater(g2_0, 1.5707963267948966),np.less(g2_0, -1.5707963267948966),True], [g2_1 - 6.283185307179586,g2_1 + 6.283185307179586,g2_1], default=np.nan)
+            angles[g, 2] = 0.0
+    if not x9.min(initial=np.inf) > 5e-08:
+        g = np.flatnonzero(np.less_equal(x9, 5e-08))
+        if g.size:
+            q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
+            g1_0 = np.arctan2(q1_ + q2_, q0_ - q3_)
             g1_1 = 2*g1_0
             angles[g, 0] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
             angles[g, 2] = 0.0
-    if not x7.min(initial=np.inf) > 5e-08:
-        g = np.flatnonzero(np.less_equal(x7, 5e-08))
+    if not (x10_clear and x9_max < 1.5707962767948966):
+        x10 = (x0**2 + x3**2) + (x1**2 + x2**2)
+        g = np.flatnonzero(np.logical_or(np.greater(x10, 1.0715086071862673e+301), np.less(x10, 4.008336720017946e-292)))
         if g.size:
             q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
-            g0_0 = np.arctan2(q1_ + q2_, q0_ - q3_)
-            g0_1 = 2*g0_0
-            angles[g, 0] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
-            angles[g, 2] = 0.0
+            s = np.fmax(np.fmax(np.abs(q0_), np.abs(q1_)), np.fmax(np.abs(q2_), np.abs(q3_)))
+            u0 = q0_/s
+            u1 = q1_/s
+            u2 = q2_/s
+            u3 = q3_/s
+            g0_0 = u1 + u2
+            g0_1 = u0 - u3
+            g0_2 = np.arctan2(g0_0, g0_1)
+            g0_3 = 2*g0_2
+            g0_4 = u0 + u3
+            g0_14 = g0_0*g0_4
+            g0_5 = u1 - u2
+            g0_6 = np.arctan(np.sqrt((g0_4**2 + g0_5**2)/(g0_0**2 + g0_1**2)))
+            g0_7 = np.less_equal(g0_6, 5e-08)
+            g0_8 = np.arctan2(-g0_5, g0_4)
+            g0_9 = 2*g0_8
+            g0_10 = np.greater_equal(g0_6, 1.5707962767948966)
+            g0_11 = g0_1*g0_5
+            g0_12 = g0_1*g0_4
+            g0_13 = g0_0*g0_5
+            angles[g, 0] = np.select([g0_7,g0_10,True], [np.select([np.greater(g0_2, 1.5707963267948966),np.less(g0_2, -1.5707963267948966),True], [g0_3 - 6.283185307179586,g0_3 + 6.283185307179586,g0_3], default=np.nan),np.select([np.greater(g0_8, 1.5707963267948966),np.less(g0_8, -1.5707963267948966),True], [g0_9 - 6.283185307179586,g0_9 + 6.283185307179586,g0_9], default=np.nan),np.arctan2(g0_14 - g0_11, g0_12 + g0_13)], default=np.nan)
+            angles[g, 1] = 2*g0_6 - 1.5707963267948966
+            angles[g, 2] = np.where(np.logical_or(g0_10, g0_7), 0, np.arctan2(g0_11 + g0_14, g0_12 - g0_13))
 
 
 def _quat_to_euler_zxy_fixed(q, angles):
     q0, q1, q2, q3 = q.T
     x0 = q0 + q1
     x1 = q2 + q3
-    x8 = x0*x1
+    x11 = x0*x1
     x2 = q0 - q1
     x3 = q2 - q3
     x4 = x2*x3
     x5 = x0*x2
     x6 = x1*x3
-    x7 = np.arctan(np.sqrt((x0**2 + x3**2)/(x1**2 + x2**2)))
-    np.arctan2(x8 - x4, x5 + x6, out=angles[:, 0])
-    np.subtract(2*x7, 1.5707963267948966, out=angles[:, 1])
-    np.arctan2(x4 + x8, x5 - x6, out=angles[:, 2])
-    if not x7.max(initial=-np.inf) < 1.5707962767948966:
-        g = np.flatnonzero(np.greater_equal(x7, 1.5707962767948966))
+    x7 = x0**2 + x3**2
+    x8 = x1**2 + x2**2
+    x9 = np.arctan(np.sqrt((x7)/(x8)))
+    x10_clear = (x7.min(initial=np.inf) >= 4.008336720017946e-292 or x8.min(initial=np.inf) >= 4.008336720017946e-292) and x8.max(initial=-np.inf) <= 1.339385758982825e+286
+    del x7, x8
+    np.arctan2(x11 - x4, x5 + x6, out=angles[:, 0])
+    np.subtract(2*x9, 1.5707963267948966, out=angles[:, 1])
+    np.arctan2(x11 + x4, x5 - x6, out=angles[:, 2])
+    x9_max = x9.max(initial=-np.inf)
+    if not x9_max < 1.5707962767948966:
+        g = np.flatnonzero(np.greater_equal(x9, 1.5707962767948966))
         if g.size:
             q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
-            g1_0 = np.arctan2(q3_ - q2_, q0_ + q1_)
+            g2_0 = np.arctan2(q3_ - q2_, q0_ + q1_)
+            g2_1 = 2*g2_0
+            angles[g, 0] = np.select([np.greater(g2_0, 1.5707963267948966),np.less(g2_0, -1.5707963267948966),True], [g2_1 - 6.283185307179586,g2_1 + 6.283185307179586,g2_1], default=np.nan)
+            angles[g, 2] = 0.0
+    if not x9.min(initial=np.inf) > 5e-08:
+        g = np.flatnonzero(np.less_equal(x9, 5e-08))
+        if g.size:
+            q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
+            g1_0 = np.arctan2(q2_ + q3_, q0_ - q1_)
             g1_1 = 2*g1_0
             angles[g, 0] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
             angles[g, 2] = 0.0
-    if not x7.min(initial=np.inf) > 5e-08:
-        g = np.flatnonzero(np.less_equal(x7, 5e-08))
+    if not (x10_clear and x9_max < 1.5707962767948966):
+        x10 = (x0**2 + x3**2) + (x1**2 + x2**2)
+        g = np.flatnonzero(np.logical_or(np.greater(x10, 1.0715086071862673e+301), np.less(x10, 4.008336720017946e-292)))
         if g.size:
             q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
-            g0_0 = np.arctan2(q2_ + q3_, q0_ - q1_)
-            g0_1 = 2*g0_0
-            angles[g, 0] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
-            angles[g, 2] = 0.0
+            s = np.fmax(np.fmax(np.abs(q0_), np.abs(q1_)), np.fmax(np.abs(q2_), np.abs(q3_)))
+            u0 = q0_/s
+            u1 = q1_/s
+            u2 = q2_/s
+            u3 = q3_/s
+            g0_0 = u2 + u3
+            g0_1 = u0 - u1
+            g0_2 = np.arctan2(g0_0, g0_1)
+            g0_3 = 2*g0_2
+            g0_4 = u0 + u1
+            g0_14 = g0_0*g0_4
+            g0_5 = u2 - u3
+            g0_6 = np.arctan(np.sqrt((g0_4**2 + g0_5**2)/(g0_0**2 + g0_1**2)))
+            g0_7 = np.less_equal(g0_6, 5e-08)
+            g0_8 = np.arctan2(-g0_5, g0_4)
+            g0_9 = 2*g0_8
+            g0_10 = np.greater_equal(g0_6, 1.5707962767948966)
+            g0_11 = g0_1*g0_5
+            g0_12 = g0_1*g0_4
+            g0_13 = g0_0*g0_5
+            angles[g, 0] = np.select([g0_7,g0_10,True], [np.select([np.greater(g0_2, 1.5707963267948966),np.less(g0_2, -1.5707963267948966),True], [g0_3 - 6.283185307179586,g0_3 + 6.283185307179586,g0_3], default=np.nan),np.select([np.greater(g0_8, 1.5707963267948966),np.less(g0_8, -1.5707963267948966),True], [g0_9 - 6.283185307179586,g0_9 + 6.283185307179586,g0_9], default=np.nan),np.arctan2(g0_14 - g0_11, g0_12 + g0_13)], default=np.nan)
+            angles[g, 1] = 2*g0_6 - 1.5707963267948966
+            angles[g, 2] = np.where(np.logical_or(g0_10, g0_7), 0, np.arctan2(g0_11 + g0_14, g0_12 - g0_13))
 
 
 def _quat_to_euler_zyx_fixed(q, angles):
@@ -1610,194 +2149,401 @@ def _quat_to_euler_zyx_fixed(q, angles):
     x5 = x3*x4
     x6 = x1*x3
     x7 = x0*x4
-    x8 = np.arctan(np.sqrt((x0**2 + x3**2)/(x1**2 + x4**2)))
+    x8 = x0**2 + x3**2
+    x9 = x1**2 + x4**2
+    x10 = np.arctan(np.sqrt((x8)/(x9)))
+    x11_clear = (x8.min(initial=np.inf) >= 4.008336720017946e-292 or x9.min(initial=np.inf) >= 4.008336720017946e-292) and x9.max(initial=-np.inf) <= 1.339385758982825e+286
+    del x8, x9
     np.arctan2(x2 + x5, x6 - x7, out=angles[:, 0])
-    np.subtract(2*x8, 1.5707963267948966, out=angles[:, 1])
+    np.subtract(2*x10, 1.5707963267948966, out=angles[:, 1])
     np.arctan2(x2 - x5, x6 + x7, out=angles[:, 2])
-    if not x8.max(initial=-np.inf) < 1.5707962767948966:
-        g = np.flatnonzero(np.greater_equal(x8, 1.5707962767948966))
+    x10_max = x10.max(initial=-np.inf)
+    if not x10_max < 1.5707962767948966:
+        g = np.flatnonzero(np.greater_equal(x10, 1.5707962767948966))
         if g.size:
             q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
-            g1_0 = np.arctan2(q1_ + q3_, q0_ + q2_)
+            g2_0 = np.arctan2(q1_ + q3_, q0_ + q2_)
+            g2_1 = 2*g2_0
+            angles[g, 0] = np.select([np.greater(g2_0, 1.5707963267948966),np.less(g2_0, -1.5707963267948966),True], [g2_1 - 6.283185307179586,g2_1 + 6.283185307179586,g2_1], default=np.nan)
+            angles[g, 2] = 0.0
+    if not x10.min(initial=np.inf) > 5e-08:
+        g = np.flatnonzero(np.less_equal(x10, 5e-08))
+        if g.size:
+            q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
+            g1_0 = np.arctan2(q3_ - q1_, q0_ - q2_)
             g1_1 = 2*g1_0
             angles[g, 0] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
             angles[g, 2] = 0.0
-    if not x8.min(initial=np.inf) > 5e-08:
-        g = np.flatnonzero(np.less_equal(x8, 5e-08))
+    if not (x11_clear and x10_max < 1.5707962767948966):
+        x11 = (x0**2 + x3**2) + (x1**2 + x4**2)
+        g = np.flatnonzero(np.logical_or(np.greater(x11, 1.0715086071862673e+301), np.less(x11, 4.008336720017946e-292)))
         if g.size:
             q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
-            g0_0 = np.arctan2(q3_ - q1_, q0_ - q2_)
-            g0_1 = 2*g0_0
-            angles[g, 0] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
-            angles[g, 2] = 0.0
+            s = np.fmax(np.fmax(np.abs(q0_), np.abs(q1_)), np.fmax(np.abs(q2_), np.abs(q3_)))
+            u0 = q0_/s
+            u1 = q1_/s
+            u2 = q2_/s
+            u3 = q3_/s
+            g0_0 = u3 - u1
+            g0_1 = u0 - u2
+            g0_2 = np.arctan2(g0_0, g0_1)
+            g0_3 = 2*g0_2
+            g0_4 = u0 + u2
+            g0_5 = u1 + u3
+            g0_6 = np.arctan(np.sqrt((g0_4**2 + g0_5**2)/(g0_0**2 + g0_1**2)))
+            g0_7 = np.less_equal(g0_6, 5e-08)
+            g0_8 = np.arctan2(g0_5, g0_4)
+            g0_9 = 2*g0_8
+            g0_10 = np.greater_equal(g0_6, 1.5707962767948966)
+            g0_11 = g0_1*g0_5
+            g0_12 = g0_0*g0_4
+            g0_13 = g0_1*g0_4
+            g0_14 = g0_0*g0_5
+            angles[g, 0] = np.select([g0_7,g0_10,True], [np.select([np.greater(g0_2, 1.5707963267948966),np.less(g0_2, -1.5707963267948966),True], [g0_3 - 6.283185307179586,g0_3 + 6.283185307179586,g0_3], default=np.nan),np.select([np.greater(g0_8, 1.5707963267948966),np.less(g0_8, -1.5707963267948966),True], [g0_9 - 6.283185307179586,g0_9 + 6.283185307179586,g0_9], default=np.nan),np.arctan2(g0_11 + g0_12, g0_13 - g0_14)], default=np.nan)
+            angles[g, 1] = 2*g0_6 - 1.5707963267948966
+            angles[g, 2] = np.where(np.logical_or(g0_10, g0_7), 0, np.arctan2(g0_11 - g0_12, g0_13 + g0_14))
 
 
 def _quat_to_euler_xyx_fixed(q, angles):
     q0, q1, q2, q3 = q.T
-    x4 = q1*q2
+    x7 = q1*q2
     x0 = q0*q3
     x1 = q0*q2
     x2 = q1*q3
-    x3 = np.arctan(np.sqrt((q2**2 + q3**2)/(q0**2 + q1**2)))
-    np.arctan2(x4 - x0, x1 + x2, out=angles[:, 0])
-    np.multiply(2.0, x3, out=angles[:, 1])
-    np.arctan2(x0 + x4, x1 - x2, out=angles[:, 2])
-    if not x3.max(initial=-np.inf) < 1.5707962767948966:
-        g = np.flatnonzero(np.greater_equal(x3, 1.5707962767948966))
+    x3 = q2**2 + q3**2
+    x4 = q0**2 + q1**2
+    x5 = np.arctan(np.sqrt((x3)/(x4)))
+    x6_clear = (x3.min(initial=np.inf) >= 4.008336720017946e-292 or x4.min(initial=np.inf) >= 4.008336720017946e-292) and x4.max(initial=-np.inf) <= 1.339385758982825e+286
+    del x3, x4
+    np.arctan2(x7 - x0, x1 + x2, out=angles[:, 0])
+    np.multiply(2.0, x5, out=angles[:, 1])
+    np.arctan2(x0 + x7, x1 - x2, out=angles[:, 2])
+    x5_max = x5.max(initial=-np.inf)
+    if not x5_max < 1.5707962767948966:
+        g = np.flatnonzero(np.greater_equal(x5, 1.5707962767948966))
         if g.size:
             q2_, q3_ = q2[g], q3[g]
-            g1_0 = np.arctan2(-q3_, q2_)
+            g2_0 = np.arctan2(-q3_, q2_)
+            g2_1 = 2*g2_0
+            angles[g, 0] = np.select([np.greater(g2_0, 1.5707963267948966),np.less(g2_0, -1.5707963267948966),True], [g2_1 - 6.283185307179586,g2_1 + 6.283185307179586,g2_1], default=np.nan)
+            angles[g, 2] = 0.0
+    if not x5.min(initial=np.inf) > 5e-08:
+        g = np.flatnonzero(np.less_equal(x5, 5e-08))
+        if g.size:
+            q0_, q1_ = q0[g], q1[g]
+            g1_0 = np.arctan2(q1_, q0_)
             g1_1 = 2*g1_0
             angles[g, 0] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
             angles[g, 2] = 0.0
-    if not x3.min(initial=np.inf) > 5e-08:
-        g = np.flatnonzero(np.less_equal(x3, 5e-08))
+    if not (x6_clear and x5_max < 1.5707962767948966):
+        x6 = (q2**2 + q3**2) + (q0**2 + q1**2)
+        g = np.flatnonzero(np.logical_or(np.greater(x6, 1.0715086071862673e+301), np.less(x6, 4.008336720017946e-292)))
         if g.size:
-            q0_, q1_ = q0[g], q1[g]
-            g0_0 = np.arctan2(q1_, q0_)
+            q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
+            s = np.fmax(np.fmax(np.abs(q0_), np.abs(q1_)), np.fmax(np.abs(q2_), np.abs(q3_)))
+            u0 = q0_/s
+            u1 = q1_/s
+            u2 = q2_/s
+            u3 = q3_/s
+            g0_10 = u1*u2
+            g0_0 = np.arctan2(u1, u0)
             g0_1 = 2*g0_0
-            angles[g, 0] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
-            angles[g, 2] = 0.0
+            g0_2 = np.arctan(np.sqrt((u2**2 + u3**2)/(u0**2 + u1**2)))
+            g0_3 = np.less_equal(g0_2, 5e-08)
+            g0_4 = np.arctan2(-u3, u2)
+            g0_5 = 2*g0_4
+            g0_6 = np.greater_equal(g0_2, 1.5707962767948966)
+            g0_7 = u0*u3
+            g0_8 = u0*u2
+            g0_9 = u1*u3
+            angles[g, 0] = np.select([g0_3,g0_6,True], [np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan),np.select([np.greater(g0_4, 1.5707963267948966),np.less(g0_4, -1.5707963267948966),True], [g0_5 - 6.283185307179586,g0_5 + 6.283185307179586,g0_5], default=np.nan),np.arctan2(g0_10 - g0_7, g0_8 + g0_9)], default=np.nan)
+            angles[g, 1] = 2*g0_2
+            angles[g, 2] = np.where(np.logical_or(g0_3, g0_6), 0, np.arctan2(g0_10 + g0_7, g0_8 - g0_9))
 
 
 def _quat_to_euler_xzx_fixed(q, angles):
     q0, q1, q2, q3 = q.T
-    x4 = q1*q3
+    x7 = q1*q3
     x0 = q0*q2
     x1 = q0*q3
     x2 = q1*q2
-    x3 = np.arctan(np.sqrt((q2**2 + q3**2)/(q0**2 + q1**2)))
-    np.arctan2(x0 + x4, x1 - x2, out=angles[:, 0])
-    np.multiply(2.0, x3, out=angles[:, 1])
-    np.arctan2(x4 - x0, x1 + x2, out=angles[:, 2])
-    if not x3.max(initial=-np.inf) < 1.5707962767948966:
-        g = np.flatnonzero(np.greater_equal(x3, 1.5707962767948966))
+    x3 = q2**2 + q3**2
+    x4 = q0**2 + q1**2
+    x5 = np.arctan(np.sqrt((x3)/(x4)))
+    x6_clear = (x3.min(initial=np.inf) >= 4.008336720017946e-292 or x4.min(initial=np.inf) >= 4.008336720017946e-292) and x4.max(initial=-np.inf) <= 1.339385758982825e+286
+    del x3, x4
+    np.arctan2(x0 + x7, x1 - x2, out=angles[:, 0])
+    np.multiply(2.0, x5, out=angles[:, 1])
+    np.arctan2(x7 - x0, x1 + x2, out=angles[:, 2])
+    x5_max = x5.max(initial=-np.inf)
+    if not x5_max < 1.5707962767948966:
+        g = np.flatnonzero(np.greater_equal(x5, 1.5707962767948966))
         if g.size:
             q2_, q3_ = q2[g], q3[g]
-            g1_0 = np.arctan2(q2_, q3_)
+            g2_0 = np.arctan2(q2_, q3_)
+            g2_1 = 2*g2_0
+            angles[g, 0] = np.select([np.greater(g2_0, 1.5707963267948966),np.less(g2_0, -1.5707963267948966),True], [g2_1 - 6.283185307179586,g2_1 + 6.283185307179586,g2_1], default=np.nan)
+            angles[g, 2] = 0.0
+    if not x5.min(initial=np.inf) > 5e-08:
+        g = np.flatnonzero(np.less_equal(x5, 5e-08))
+        if g.size:
+            q0_, q1_ = q0[g], q1[g]
+            g1_0 = np.arctan2(q1_, q0_)
             g1_1 = 2*g1_0
             angles[g, 0] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
             angles[g, 2] = 0.0
-    if not x3.min(initial=np.inf) > 5e-08:
-        g = np.flatnonzero(np.less_equal(x3, 5e-08))
+    if not (x6_clear and x5_max < 1.5707962767948966):
+        x6 = (q2**2 + q3**2) + (q0**2 + q1**2)
+        g = np.flatnonzero(np.logical_or(np.greater(x6, 1.0715086071862673e+301), np.less(x6, 4.008336720017946e-292)))
         if g.size:
-            q0_, q1_ = q0[g], q1[g]
-            g0_0 = np.arctan2(q1_, q0_)
+            q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
+            s = np.fmax(np.fmax(np.abs(q0_), np.abs(q1_)), np.fmax(np.abs(q2_), np.abs(q3_)))
+            u0 = q0_/s
+            u1 = q1_/s
+            u2 = q2_/s
+            u3 = q3_/s
+            g0_10 = u1*u3
+            g0_0 = np.arctan2(u1, u0)
             g0_1 = 2*g0_0
-            angles[g, 0] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
-            angles[g, 2] = 0.0
+            g0_2 = np.arctan(np.sqrt((u2**2 + u3**2)/(u0**2 + u1**2)))
+            g0_3 = np.less_equal(g0_2, 5e-08)
+            g0_4 = np.arctan2(u2, u3)
+            g0_5 = 2*g0_4
+            g0_6 = np.greater_equal(g0_2, 1.5707962767948966)
+            g0_7 = u0*u2
+            g0_8 = u0*u3
+            g0_9 = u1*u2
+            angles[g, 0] = np.select([g0_3,g0_6,True], [np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan),np.select([np.greater(g0_4, 1.5707963267948966),np.less(g0_4, -1.5707963267948966),True], [g0_5 - 6.283185307179586,g0_5 + 6.283185307179586,g0_5], default=np.nan),np.arctan2(g0_10 + g0_7, g0_8 - g0_9)], default=np.nan)
+            angles[g, 1] = 2*g0_2
+            angles[g, 2] = np.where(np.logical_or(g0_3, g0_6), 0, np.arctan2(g0_10 - g0_7, g0_8 + g0_9))
 
 
 def _quat_to_euler_yxy_fixed(q, angles):
     q0, q1, q2, q3 = q.T
-    x4 = q1*q2
+    x7 = q1*q2
     x0 = q0*q3
     x1 = q0*q1
     x2 = q2*q3
-    x3 = np.arctan(np.sqrt((q1**2 + q3**2)/(q0**2 + q2**2)))
-    np.arctan2(x0 + x4, x1 - x2, out=angles[:, 0])
-    np.multiply(2.0, x3, out=angles[:, 1])
-    np.arctan2(x4 - x0, x1 + x2, out=angles[:, 2])
-    if not x3.max(initial=-np.inf) < 1.5707962767948966:
-        g = np.flatnonzero(np.greater_equal(x3, 1.5707962767948966))
+    x3 = q1**2 + q3**2
+    x4 = q0**2 + q2**2
+    x5 = np.arctan(np.sqrt((x3)/(x4)))
+    x6_clear = (x3.min(initial=np.inf) >= 4.008336720017946e-292 or x4.min(initial=np.inf) >= 4.008336720017946e-292) and x4.max(initial=-np.inf) <= 1.339385758982825e+286
+    del x3, x4
+    np.arctan2(x0 + x7, x1 - x2, out=angles[:, 0])
+    np.multiply(2.0, x5, out=angles[:, 1])
+    np.arctan2(x7 - x0, x1 + x2, out=angles[:, 2])
+    x5_max = x5.max(initial=-np.inf)
+    if not x5_max < 1.5707962767948966:
+        g = np.flatnonzero(np.greater_equal(x5, 1.5707962767948966))
         if g.size:
             q1_, q3_ = q1[g], q3[g]
-            g1_0 = np.arctan2(q3_, q1_)
+            g2_0 = np.arctan2(q3_, q1_)
+            g2_1 = 2*g2_0
+            angles[g, 0] = np.select([np.greater(g2_0, 1.5707963267948966),np.less(g2_0, -1.5707963267948966),True], [g2_1 - 6.283185307179586,g2_1 + 6.283185307179586,g2_1], default=np.nan)
+            angles[g, 2] = 0.0
+    if not x5.min(initial=np.inf) > 5e-08:
+        g = np.flatnonzero(np.less_equal(x5, 5e-08))
+        if g.size:
+            q0_, q2_ = q0[g], q2[g]
+            g1_0 = np.arctan2(q2_, q0_)
             g1_1 = 2*g1_0
             angles[g, 0] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
             angles[g, 2] = 0.0
-    if not x3.min(initial=np.inf) > 5e-08:
-        g = np.flatnonzero(np.less_equal(x3, 5e-08))
+    if not (x6_clear and x5_max < 1.5707962767948966):
+        x6 = (q1**2 + q3**2) + (q0**2 + q2**2)
+        g = np.flatnonzero(np.logical_or(np.greater(x6, 1.0715086071862673e+301), np.less(x6, 4.008336720017946e-292)))
         if g.size:
-            q0_, q2_ = q0[g], q2[g]
-            g0_0 = np.arctan2(q2_, q0_)
+            q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
+            s = np.fmax(np.fmax(np.abs(q0_), np.abs(q1_)), np.fmax(np.abs(q2_), np.abs(q3_)))
+            u0 = q0_/s
+            u1 = q1_/s
+            u2 = q2_/s
+            u3 = q3_/s
+            g0_10 = u1*u2
+            g0_0 = np.arctan2(u2, u0)
             g0_1 = 2*g0_0
-            angles[g, 0] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
-            angles[g, 2] = 0.0
+            g0_2 = np.arctan(np.sqrt((u1**2 + u3**2)/(u0**2 + u2**2)))
+            g0_3 = np.less_equal(g0_2, 5e-08)
+            g0_4 = np.arctan2(u3, u1)
+            g0_5 = 2*g0_4
+            g0_6 = np.greater_equal(g0_2, 1.5707962767948966)
+            g0_7 = u0*u3
+            g0_8 = u0*u1
+            g0_9 = u2*u3
+            angles[g, 0] = np.select([g0_3,g0_6,True], [np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan),np.select([np.greater(g0_4, 1.5707963267948966),np.less(g0_4, -1.5707963267948966),True], [g0_5 - 6.283185307179586,g0_5 + 6.283185307179586,g0_5], default=np.nan),np.arctan2(g0_10 + g0_7, g0_8 - g0_9)], default=np.nan)
+            angles[g, 1] = 2*g0_2
+            angles[g, 2] = np.where(np.logical_or(g0_3, g0_6), 0, np.arctan2(g0_10 - g0_7, g0_8 + g0_9))
 
 
 def _quat_to_euler_yzy_fixed(q, angles):
     q0, q1, q2, q3 = q.T
-    x4 = q2*q3
+    x7 = q2*q3
     x0 = q0*q1
     x1 = q0*q3
     x2 = q1*q2
-    x3 = np.arctan(np.sqrt((q1**2 + q3**2)/(q0**2 + q2**2)))
-    np.arctan2(x4 - x0, x1 + x2, out=angles[:, 0])
-    np.multiply(2.0, x3, out=angles[:, 1])
-    np.arctan2(x0 + x4, x1 - x2, out=angles[:, 2])
-    if not x3.max(initial=-np.inf) < 1.5707962767948966:
-        g = np.flatnonzero(np.greater_equal(x3, 1.5707962767948966))
+    x3 = q1**2 + q3**2
+    x4 = q0**2 + q2**2
+    x5 = np.arctan(np.sqrt((x3)/(x4)))
+    x6_clear = (x3.min(initial=np.inf) >= 4.008336720017946e-292 or x4.min(initial=np.inf) >= 4.008336720017946e-292) and x4.max(initial=-np.inf) <= 1.339385758982825e+286
+    del x3, x4
+    np.arctan2(x7 - x0, x1 + x2, out=angles[:, 0])
+    np.multiply(2.0, x5, out=angles[:, 1])
+    np.arctan2(x0 + x7, x1 - x2, out=angles[:, 2])
+    x5_max = x5.max(initial=-np.inf)
+    if not x5_max < 1.5707962767948966:
+        g = np.flatnonzero(np.greater_equal(x5, 1.5707962767948966))
         if g.size:
             q1_, q3_ = q1[g], q3[g]
-            g1_0 = np.arctan2(-q1_, q3_)
+            g2_0 = np.arctan2(-q1_, q3_)
+            g2_1 = 2*g2_0
+            angles[g, 0] = np.select([np.greater(g2_0, 1.5707963267948966),np.less(g2_0, -1.5707963267948966),True], [g2_1 - 6.283185307179586,g2_1 + 6.283185307179586,g2_1], default=np.nan)
+            angles[g, 2] = 0.0
+    if not x5.min(initial=np.inf) > 5e-08:
+        g = np.flatnonzero(np.less_equal(x5, 5e-08))
+        if g.size:
+            q0_, q2_ = q0[g], q2[g]
+            g1_0 = np.arctan2(q2_, q0_)
             g1_1 = 2*g1_0
             angles[g, 0] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
             angles[g, 2] = 0.0
-    if not x3.min(initial=np.inf) > 5e-08:
-        g = np.flatnonzero(np.less_equal(x3, 5e-08))
+    if not (x6_clear and x5_max < 1.5707962767948966):
+        x6 = (q1**2 + q3**2) + (q0**2 + q2**2)
+        g = np.flatnonzero(np.logical_or(np.greater(x6, 1.0715086071862673e+301), np.less(x6, 4.008336720017946e-292)))
         if g.size:
-            q0_, q2_ = q0[g], q2[g]
-            g0_0 = np.arctan2(q2_, q0_)
+            q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
+            s = np.fmax(np.fmax(np.abs(q0_), np.abs(q1_)), np.fmax(np.abs(q2_), np.abs(q3_)))
+            u0 = q0_/s
+            u1 = q1_/s
+            u2 = q2_/s
+            u3 = q3_/s
+            g0_10 = u2*u3
+            g0_0 = np.arctan2(u2, u0)
             g0_1 = 2*g0_0
-            angles[g, 0] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
-            angles[g, 2] = 0.0
+            g0_2 = np.arctan(np.sqrt((u1**2 + u3**2)/(u0**2 + u2**2)))
+            g0_3 = np.less_equal(g0_2, 5e-08)
+            g0_4 = np.arctan2(-u1, u3)
+            g0_5 = 2*g0_4
+            g0_6 = np.greater_equal(g0_2, 1.5707962767948966)
+            g0_7 = u0*u1
+            g0_8 = u0*u3
+            g0_9 = u1*u2
+            angles[g, 0] = np.select([g0_3,g0_6,True], [np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan),np.select([np.greater(g0_4, 1.5707963267948966),np.less(g0_4, -1.5707963267948966),True], [g0_5 - 6.283185307179586,g0_5 + 6.283185307179586,g0_5], default=np.nan),np.arctan2(g0_10 - g0_7, g0_8 + g0_9)], default=np.nan)
+            angles[g, 1] = 2*g0_2
+            angles[g, 2] = np.where(np.logical_or(g0_3, g0_6), 0, np.arctan2(g0_10 + g0_7, g0_8 - g0_9))
 
 
 def _quat_to_euler_zxz_fixed(q, angles):
     q0, q1, q2, q3 = q.T
-    x4 = q1*q3
+    x7 = q1*q3
     x0 = q0*q2
     x1 = q0*q1
     x2 = q2*q3
-    x3 = np.arctan(np.sqrt((q1**2 + q2**2)/(q0**2 + q3**2)))
-    np.arctan2(x4 - x0, x1 + x2, out=angles[:, 0])
-    np.multiply(2.0, x3, out=angles[:, 1])
-    np.arctan2(x0 + x4, x1 - x2, out=angles[:, 2])
-    if not x3.max(initial=-np.inf) < 1.5707962767948966:
-        g = np.flatnonzero(np.greater_equal(x3, 1.5707962767948966))
+    x3 = q1**2 + q2**2
+    x4 = q0**2 + q3**2
+    x5 = np.arctan(np.sqrt((x3)/(x4)))
+    x6_clear = (x3.min(initial=np.inf) >= 4.008336720017946e-292 or x4.min(initial=np.inf) >= 4.008336720017946e-292) and x4.max(initial=-np.inf) <= 1.339385758982825e+286
+    del x3, x4
+    np.arctan2(x7 - x0, x1 + x2, out=angles[:, 0])
+    np.multiply(2.0, x5, out=angles[:, 1])
+    np.arctan2(x0 + x7, x1 - x2, out=angles[:, 2])
+    x5_max = x5.max(initial=-np.inf)
+    if not x5_max < 1.5707962767948966:
+        g = np.flatnonzero(np.greater_equal(x5, 1.5707962767948966))
         if g.size:
             q1_, q2_ = q1[g], q2[g]
-            g1_0 = np.arctan2(-q2_, q1_)
+            g2_0 = np.arctan2(-q2_, q1_)
+            g2_1 = 2*g2_0
+            angles[g, 0] = np.select([np.greater(g2_0, 1.5707963267948966),np.less(g2_0, -1.5707963267948966),True], [g2_1 - 6.283185307179586,g2_1 + 6.283185307179586,g2_1], default=np.nan)
+            angles[g, 2] = 0.0
+    if not x5.min(initial=np.inf) > 5e-08:
+        g = np.flatnonzero(np.less_equal(x5, 5e-08))
+        if g.size:
+            q0_, q3_ = q0[g], q3[g]
+            g1_0 = np.arctan2(q3_, q0_)
             g1_1 = 2*g1_0
             angles[g, 0] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
             angles[g, 2] = 0.0
-    if not x3.min(initial=np.inf) > 5e-08:
-        g = np.flatnonzero(np.less_equal(x3, 5e-08))
+    if not (x6_clear and x5_max < 1.5707962767948966):
+        x6 = (q1**2 + q2**2) + (q0**2 + q3**2)
+        g = np.flatnonzero(np.logical_or(np.greater(x6, 1.0715086071862673e+301), np.less(x6, 4.008336720017946e-292)))
         if g.size:
-            q0_, q3_ = q0[g], q3[g]
-            g0_0 = np.arctan2(q3_, q0_)
+            q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
+            s = np.fmax(np.fmax(np.abs(q0_), np.abs(q1_)), np.fmax(np.abs(q2_), np.abs(q3_)))
+            u0 = q0_/s
+            u1 = q1_/s
+            u2 = q2_/s
+            u3 = q3_/s
+            g0_10 = u1*u3
+            g0_0 = np.arctan2(u3, u0)
             g0_1 = 2*g0_0
-            angles[g, 0] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
-            angles[g, 2] = 0.0
+            g0_2 = np.arctan(np.sqrt((u1**2 + u2**2)/(u0**2 + u3**2)))
+            g0_3 = np.less_equal(g0_2, 5e-08)
+            g0_4 = np.arctan2(-u2, u1)
+            g0_5 = 2*g0_4
+            g0_6 = np.greater_equal(g0_2, 1.5707962767948966)
+            g0_7 = u0*u2
+            g0_8 = u0*u1
+            g0_9 = u2*u3
+            angles[g, 0] = np.select([g0_3,g0_6,True], [np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan),np.select([np.greater(g0_4, 1.5707963267948966),np.less(g0_4, -1.5707963267948966),True], [g0_5 - 6.283185307179586,g0_5 + 6.283185307179586,g0_5], default=np.nan),np.arctan2(g0_10 - g0_7, g0_8 + g0_9)], default=np.nan)
+            angles[g, 1] = 2*g0_2
+            angles[g, 2] = np.where(np.logical_or(g0_3, g0_6), 0, np.arctan2(g0_10 + g0_7, g0_8 - g0_9))
 
 
 def _quat_to_euler_zyz_fixed(q, angles):
     q0, q1, q2, q3 = q.T
-    x4 = q2*q3
+    x7 = q2*q3
     x0 = q0*q1
     x1 = q0*q2
     x2 = q1*q3
-    x3 = np.arctan(np.sqrt((q1**2 + q2**2)/(q0**2 + q3**2)))
-    np.arctan2(x0 + x4, x1 - x2, out=angles[:, 0])
-    np.multiply(2.0, x3, out=angles[:, 1])
-    np.arctan2(x4 - x0, x1 + x2, out=angles[:, 2])
-    if not x3.max(initial=-np.inf) < 1.5707962767948966:
-        g = np.flatnonzero(np.greater_equal(x3, 1.5707962767948966))
+    x3 = q1**2 + q2**2
+    x4 = q0**2 + q3**2
+    x5 = np.arctan(np.sqrt((x3)/(x4)))
+    x6_clear = (x3.min(initial=np.inf) >= 4.008336720017946e-292 or x4.min(initial=np.inf) >= 4.008336720017946e-292) and x4.max(initial=-np.inf) <= 1.339385758982825e+286
+    del x3, x4
+    np.arctan2(x0 + x7, x1 - x2, out=angles[:, 0])
+    np.multiply(2.0, x5, out=angles[:, 1])
+    np.arctan2(x7 - x0, x1 + x2, out=angles[:, 2])
+    x5_max = x5.max(initial=-np.inf)
+    if not x5_max < 1.5707962767948966:
+        g = np.flatnonzero(np.greater_equal(x5, 1.5707962767948966))
         if g.size:
             q1_, q2_ = q1[g], q2[g]
-            g1_0 = np.arctan2(q1_, q2_)
+            g2_0 = np.arctan2(q1_, q2_)
+            g2_1 = 2*g2_0
+            angles[g, 0] = np.select([np.greater(g2_0, 1.5707963267948966),np.less(g2_0, -1.5707963267948966),True], [g2_1 - 6.283185307179586,g2_1 + 6.283185307179586,g2_1], default=np.nan)
+            angles[g, 2] = 0.0
+    if not x5.min(initial=np.inf) > 5e-08:
+        g = np.flatnonzero(np.less_equal(x5, 5e-08))
+        if g.size:
+            q0_, q3_ = q0[g], q3[g]
+            g1_0 = np.arctan2(q3_, q0_)
             g1_1 = 2*g1_0
             angles[g, 0] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
             angles[g, 2] = 0.0
-    if not x3.min(initial=np.inf) > 5e-08:
-        g = np.flatnonzero(np.less_equal(x3, 5e-08))
+    if not (x6_clear and x5_max < 1.5707962767948966):
+        x6 = (q1**2 + q2**2) + (q0**2 + q3**2)
+        g = np.flatnonzero(np.logical_or(np.greater(x6, 1.0715086071862673e+301), np.less(x6, 4.008336720017946e-292)))
         if g.size:
-            q0_, q3_ = q0[g], q3[g]
-            g0_0 = np.arctan2(q3_, q0_)
+            q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
+            s = np.fmax(np.fmax(np.abs(q0_), np.abs(q1_)), np.fmax(np.abs(q2_), np.abs(q3_)))
+            u0 = q0_/s
+            u1 = q1_/s
+            u2 = q2_/s
+            u3 = q3_/s
+            g0_10 = u2*u3
+            g0_0 = np.arctan2(u3, u0)
             g0_1 = 2*g0_0
-            angles[g, 0] = np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan)
-            angles[g, 2] = 0.0
+            g0_2 = np.arctan(np.sqrt((u1**2 + u2**2)/(u0**2 + u3**2)))
+            g0_3 = np.less_equal(g0_2, 5e-08)
+            g0_4 = np.arctan2(u1, u2)
+            g0_5 = 2*g0_4
+            g0_6 = np.greater_equal(g0_2, 1.5707962767948966)
+            g0_7 = u0*u1
+            g0_8 = u0*u2
+            g0_9 = u1*u3
+            angles[g, 0] = np.select([g0_3,g0_6,True], [np.select([np.greater(g0_0, 1.5707963267948966),np.less(g0_0, -1.5707963267948966),True], [g0_1 - 6.283185307179586,g0_1 + 6.283185307179586,g0_1], default=np.nan),np.select([np.greater(g0_4, 1.5707963267948966),np.less(g0_4, -1.5707963267948966),True], [g0_5 - 6.283185307179586,g0_5 + 6.283185307179586,g0_5], default=np.nan),np.arctan2(g0_10 + g0_7, g0_8 - g0_9)], default=np.nan)
+            angles[g, 1] = 2*g0_2
+            angles[g, 2] = np.where(np.logical_or(g0_3, g0_6), 0, np.arctan2(g0_10 - g0_7, g0_8 + g0_9))
 
 
 def _quat_to_complex_matrix(q, out, out_buf):
@@ -1986,30 +2732,30 @@ def quat_to_euler(q, seq, out=None):
     source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler; the middle angle as 2 atan(√(B/A)) of the same sums of squares.
     Total ops per sequence:
 
-    - ``XYZ``: 37
-    - ``XZY``: 37
-    - ``YXZ``: 37
-    - ``YZX``: 37
-    - ``ZXY``: 37
-    - ``ZYX``: 37
-    - ``XYX``: 30
-    - ``XZX``: 31
-    - ``YXY``: 31
-    - ``YZY``: 30
-    - ``ZXZ``: 30
-    - ``ZYZ``: 31
-    - ``xyz``: 37
-    - ``xzy``: 37
-    - ``yxz``: 37
-    - ``yzx``: 37
-    - ``zxy``: 37
-    - ``zyx``: 37
-    - ``xyx``: 31
-    - ``xzx``: 30
-    - ``yxy``: 30
-    - ``yzy``: 31
-    - ``zxz``: 31
-    - ``zyz``: 30
+    - ``XYZ``: 90
+    - ``XZY``: 89
+    - ``YXZ``: 89
+    - ``YZX``: 90
+    - ``ZXY``: 90
+    - ``ZYX``: 89
+    - ``XYX``: 79
+    - ``XZX``: 80
+    - ``YXY``: 80
+    - ``YZY``: 79
+    - ``ZXZ``: 79
+    - ``ZYZ``: 80
+    - ``xyz``: 90
+    - ``xzy``: 89
+    - ``yxz``: 89
+    - ``yzx``: 90
+    - ``zxy``: 90
+    - ``zyx``: 89
+    - ``xyx``: 80
+    - ``xzx``: 79
+    - ``yxy``: 79
+    - ``yzy``: 80
+    - ``zxz``: 80
+    - ``zyz``: 79
 
     Examples
     --------

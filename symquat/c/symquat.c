@@ -1304,9 +1304,9 @@ void symquat_euler_zyz_fixed_to_quat_n(size_t n, const double *restrict angles, 
 
 /* quat_to_euler_xyz: The angles of the X-Y-Z turns about the turned axes (intrinsic) that give the rotation of q.
  * Catalog: eq34, xyz-explicit (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 37 (27 in the common case + 10 where a rare branch runs; 47 with every rare branch).
+ * Total ops: 90 (31 in the common case + 59 where a rare branch runs; 110 with every rare branch).
  * Arrays: q[4] -> angles[3] per element.
- * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
+ * q and −q alike, any finite q ≠ 0 (only the direction matters: where the squares of the components would underflow or overflow, the same angles are computed from q/max|q_k| in a rare branch; q = 0 gives NaN); ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
 static void quat_to_euler_xyz_kernel(const double *q, double *angles)
 {
@@ -1322,21 +1322,50 @@ static void quat_to_euler_xyz_kernel(const double *q, double *angles)
     const double x5 = x3*x4;
     const double x6 = x1*x3;
     const double x7 = x0*x4;
-    const double x8 = 2.0*atan2(sqrt((x0*x0) + (x3*x3)), sqrt((x1*x1) + (x4*x4))) - 1.5707963267948966;
-    const int c0 = x8 <= -1.5707962267948967;
-    const int c1 = x8 >= 1.5707962267948967;
+    const double x8 = (x0*x0) + (x3*x3);
+    const double x9 = (x1*x1) + (x4*x4);
+    const double x10 = 2.0*atan2(sqrt(x8), sqrt(x9)) - 1.5707963267948966;
+    const double x11 = x8 + x9;
+    const int c0 = x11 > 1.0715086071862673e+301 || x11 < 4.008336720017946e-292;
+    const int c1 = x10 <= -1.5707962267948967;
+    const int c2 = x10 >= 1.5707962267948967;
     angles[0] = atan2(x2 - x5, x6 + x7);
-    angles[1] = x8;
+    angles[1] = x10;
     angles[2] = atan2(x2 + x5, x6 - x7);
     if (c0) {
-        const double g0_0 = atan2(q1 - q3, q0 - q2);
-        const double g0_1 = 2.0*g0_0;
-        angles[0] = ((g0_0 > 1.5707963267948966) ? (g0_1 - 6.283185307179586) : (((g0_0 < -1.5707963267948966) ? (g0_1 + 6.283185307179586) : (g0_1))));
-        angles[2] = 0.0;
+        const double s = fmax(fmax(fabs(q0), fabs(q1)), fmax(fabs(q2), fabs(q3)));
+        const double u0 = q0/s;
+        const double u1 = q1/s;
+        const double u2 = q2/s;
+        const double u3 = q3/s;
+        const double g0_0 = u1 - u3;
+        const double g0_1 = u0 - u2;
+        const double g0_2 = atan2(g0_0, g0_1);
+        const double g0_3 = 2.0*g0_2;
+        const double g0_4 = u0 + u2;
+        const double g0_5 = u1 + u3;
+        const double g0_6 = -g0_0;
+        const double g0_7 = 2.0*atan2(sqrt((g0_4*g0_4) + (g0_5*g0_5)), sqrt((g0_1*g0_1) + (g0_6*g0_6))) - 1.5707963267948966;
+        const int g0_8 = g0_7 <= -1.5707962267948967;
+        const double g0_9 = atan2(g0_5, g0_4);
+        const double g0_10 = 2.0*g0_9;
+        const int g0_11 = g0_7 >= 1.5707962267948967;
+        const double g0_12 = g0_1*g0_5;
+        const double g0_13 = g0_4*g0_6;
+        const double g0_14 = g0_1*g0_4;
+        const double g0_15 = g0_5*g0_6;
+        angles[0] = ((g0_8) ? (((g0_2 > 1.5707963267948966) ? (g0_3 - 6.283185307179586) : (((g0_2 < -1.5707963267948966) ? (g0_3 + 6.283185307179586) : (g0_3))))) : (((g0_11) ? (((g0_9 > 1.5707963267948966) ? (g0_10 - 6.283185307179586) : (((g0_9 < -1.5707963267948966) ? (g0_10 + 6.283185307179586) : (g0_10))))) : (atan2(g0_12 - g0_13, g0_14 + g0_15)))));
+        angles[1] = g0_7;
+        angles[2] = ((g0_11 || g0_8) ? (0.0) : (atan2(g0_12 + g0_13, g0_14 - g0_15)));
     } else if (c1) {
-        const double g1_0 = atan2(q1 + q3, q0 + q2);
+        const double g1_0 = atan2(q1 - q3, q0 - q2);
         const double g1_1 = 2.0*g1_0;
         angles[0] = ((g1_0 > 1.5707963267948966) ? (g1_1 - 6.283185307179586) : (((g1_0 < -1.5707963267948966) ? (g1_1 + 6.283185307179586) : (g1_1))));
+        angles[2] = 0.0;
+    } else if (c2) {
+        const double g2_0 = atan2(q1 + q3, q0 + q2);
+        const double g2_1 = 2.0*g2_0;
+        angles[0] = ((g2_0 > 1.5707963267948966) ? (g2_1 - 6.283185307179586) : (((g2_0 < -1.5707963267948966) ? (g2_1 + 6.283185307179586) : (g2_1))));
         angles[2] = 0.0;
     }
 }
@@ -1355,9 +1384,9 @@ void symquat_quat_to_euler_xyz_n(size_t n, const double *restrict q, double *res
 
 /* quat_to_euler_xzy: The angles of the X-Z-Y turns about the turned axes (intrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 37 (27 in the common case + 10 where a rare branch runs; 47 with every rare branch).
+ * Total ops: 89 (31 in the common case + 58 where a rare branch runs; 109 with every rare branch).
  * Arrays: q[4] -> angles[3] per element.
- * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
+ * q and −q alike, any finite q ≠ 0 (only the direction matters: where the squares of the components would underflow or overflow, the same angles are computed from q/max|q_k| in a rare branch; q = 0 gives NaN); ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
 static void quat_to_euler_xzy_kernel(const double *q, double *angles)
 {
@@ -1367,27 +1396,55 @@ static void quat_to_euler_xzy_kernel(const double *q, double *angles)
     const double q3 = q[3];
     const double x0 = q0 + q3;
     const double x1 = q1 + q2;
-    const double x8 = x0*x1;
+    const double x11 = x0*x1;
     const double x2 = q0 - q3;
     const double x3 = q1 - q2;
     const double x4 = x2*x3;
     const double x5 = x0*x2;
     const double x6 = x1*x3;
-    const double x7 = 2.0*atan2(sqrt((x0*x0) + (x3*x3)), sqrt((x1*x1) + (x2*x2))) - 1.5707963267948966;
-    const int c0 = x7 <= -1.5707962267948967;
-    const int c1 = x7 >= 1.5707962267948967;
-    angles[0] = atan2(x4 + x8, x5 - x6);
-    angles[1] = x7;
-    angles[2] = atan2(x8 - x4, x5 + x6);
+    const double x7 = (x0*x0) + (x3*x3);
+    const double x8 = (x1*x1) + (x2*x2);
+    const double x9 = 2.0*atan2(sqrt(x7), sqrt(x8)) - 1.5707963267948966;
+    const double x10 = x7 + x8;
+    const int c0 = x10 > 1.0715086071862673e+301 || x10 < 4.008336720017946e-292;
+    const int c1 = x9 <= -1.5707962267948967;
+    const int c2 = x9 >= 1.5707962267948967;
+    angles[0] = atan2(x11 + x4, x5 - x6);
+    angles[1] = x9;
+    angles[2] = atan2(x11 - x4, x5 + x6);
     if (c0) {
-        const double g0_0 = atan2(q1 + q2, q0 - q3);
-        const double g0_1 = 2.0*g0_0;
-        angles[0] = ((g0_0 > 1.5707963267948966) ? (g0_1 - 6.283185307179586) : (((g0_0 < -1.5707963267948966) ? (g0_1 + 6.283185307179586) : (g0_1))));
-        angles[2] = 0.0;
+        const double s = fmax(fmax(fabs(q0), fabs(q1)), fmax(fabs(q2), fabs(q3)));
+        const double u0 = q0/s;
+        const double u1 = q1/s;
+        const double u2 = q2/s;
+        const double u3 = q3/s;
+        const double g0_0 = u1 + u2;
+        const double g0_1 = u0 - u3;
+        const double g0_2 = atan2(g0_0, g0_1);
+        const double g0_3 = 2.0*g0_2;
+        const double g0_4 = u0 + u3;
+        const double g0_14 = g0_0*g0_4;
+        const double g0_5 = u1 - u2;
+        const double g0_6 = 2.0*atan2(sqrt((g0_4*g0_4) + (g0_5*g0_5)), sqrt((g0_0*g0_0) + (g0_1*g0_1))) - 1.5707963267948966;
+        const int g0_7 = g0_6 <= -1.5707962267948967;
+        const double g0_8 = atan2(g0_5, g0_4);
+        const double g0_9 = 2.0*g0_8;
+        const int g0_10 = g0_6 >= 1.5707962267948967;
+        const double g0_11 = g0_1*g0_5;
+        const double g0_12 = g0_1*g0_4;
+        const double g0_13 = g0_0*g0_5;
+        angles[0] = ((g0_7) ? (((g0_2 > 1.5707963267948966) ? (g0_3 - 6.283185307179586) : (((g0_2 < -1.5707963267948966) ? (g0_3 + 6.283185307179586) : (g0_3))))) : (((g0_10) ? (((g0_8 > 1.5707963267948966) ? (g0_9 - 6.283185307179586) : (((g0_8 < -1.5707963267948966) ? (g0_9 + 6.283185307179586) : (g0_9))))) : (atan2(g0_11 + g0_14, g0_12 - g0_13)))));
+        angles[1] = g0_6;
+        angles[2] = ((g0_10 || g0_7) ? (0.0) : (atan2(g0_14 - g0_11, g0_12 + g0_13)));
     } else if (c1) {
-        const double g1_0 = atan2(q1 - q2, q0 + q3);
+        const double g1_0 = atan2(q1 + q2, q0 - q3);
         const double g1_1 = 2.0*g1_0;
         angles[0] = ((g1_0 > 1.5707963267948966) ? (g1_1 - 6.283185307179586) : (((g1_0 < -1.5707963267948966) ? (g1_1 + 6.283185307179586) : (g1_1))));
+        angles[2] = 0.0;
+    } else if (c2) {
+        const double g2_0 = atan2(q1 - q2, q0 + q3);
+        const double g2_1 = 2.0*g2_0;
+        angles[0] = ((g2_0 > 1.5707963267948966) ? (g2_1 - 6.283185307179586) : (((g2_0 < -1.5707963267948966) ? (g2_1 + 6.283185307179586) : (g2_1))));
         angles[2] = 0.0;
     }
 }
@@ -1406,9 +1463,9 @@ void symquat_quat_to_euler_xzy_n(size_t n, const double *restrict q, double *res
 
 /* quat_to_euler_yxz: The angles of the Y-X-Z turns about the turned axes (intrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 37 (27 in the common case + 10 where a rare branch runs; 47 with every rare branch).
+ * Total ops: 89 (31 in the common case + 58 where a rare branch runs; 109 with every rare branch).
  * Arrays: q[4] -> angles[3] per element.
- * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
+ * q and −q alike, any finite q ≠ 0 (only the direction matters: where the squares of the components would underflow or overflow, the same angles are computed from q/max|q_k| in a rare branch; q = 0 gives NaN); ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
 static void quat_to_euler_yxz_kernel(const double *q, double *angles)
 {
@@ -1418,27 +1475,55 @@ static void quat_to_euler_yxz_kernel(const double *q, double *angles)
     const double q3 = q[3];
     const double x0 = q0 + q1;
     const double x1 = q2 + q3;
-    const double x8 = x0*x1;
+    const double x11 = x0*x1;
     const double x2 = q0 - q1;
     const double x3 = q2 - q3;
     const double x4 = x2*x3;
     const double x5 = x0*x2;
     const double x6 = x1*x3;
-    const double x7 = 2.0*atan2(sqrt((x0*x0) + (x3*x3)), sqrt((x1*x1) + (x2*x2))) - 1.5707963267948966;
-    const int c0 = x7 <= -1.5707962267948967;
-    const int c1 = x7 >= 1.5707962267948967;
-    angles[0] = atan2(x4 + x8, x5 - x6);
-    angles[1] = x7;
-    angles[2] = atan2(x8 - x4, x5 + x6);
+    const double x7 = (x0*x0) + (x3*x3);
+    const double x8 = (x1*x1) + (x2*x2);
+    const double x9 = 2.0*atan2(sqrt(x7), sqrt(x8)) - 1.5707963267948966;
+    const double x10 = x7 + x8;
+    const int c0 = x10 > 1.0715086071862673e+301 || x10 < 4.008336720017946e-292;
+    const int c1 = x9 <= -1.5707962267948967;
+    const int c2 = x9 >= 1.5707962267948967;
+    angles[0] = atan2(x11 + x4, x5 - x6);
+    angles[1] = x9;
+    angles[2] = atan2(x11 - x4, x5 + x6);
     if (c0) {
-        const double g0_0 = atan2(q2 + q3, q0 - q1);
-        const double g0_1 = 2.0*g0_0;
-        angles[0] = ((g0_0 > 1.5707963267948966) ? (g0_1 - 6.283185307179586) : (((g0_0 < -1.5707963267948966) ? (g0_1 + 6.283185307179586) : (g0_1))));
-        angles[2] = 0.0;
+        const double s = fmax(fmax(fabs(q0), fabs(q1)), fmax(fabs(q2), fabs(q3)));
+        const double u0 = q0/s;
+        const double u1 = q1/s;
+        const double u2 = q2/s;
+        const double u3 = q3/s;
+        const double g0_0 = u2 + u3;
+        const double g0_1 = u0 - u1;
+        const double g0_2 = atan2(g0_0, g0_1);
+        const double g0_3 = 2.0*g0_2;
+        const double g0_4 = u0 + u1;
+        const double g0_14 = g0_0*g0_4;
+        const double g0_5 = u2 - u3;
+        const double g0_6 = 2.0*atan2(sqrt((g0_4*g0_4) + (g0_5*g0_5)), sqrt((g0_0*g0_0) + (g0_1*g0_1))) - 1.5707963267948966;
+        const int g0_7 = g0_6 <= -1.5707962267948967;
+        const double g0_8 = atan2(g0_5, g0_4);
+        const double g0_9 = 2.0*g0_8;
+        const int g0_10 = g0_6 >= 1.5707962267948967;
+        const double g0_11 = g0_1*g0_5;
+        const double g0_12 = g0_1*g0_4;
+        const double g0_13 = g0_0*g0_5;
+        angles[0] = ((g0_7) ? (((g0_2 > 1.5707963267948966) ? (g0_3 - 6.283185307179586) : (((g0_2 < -1.5707963267948966) ? (g0_3 + 6.283185307179586) : (g0_3))))) : (((g0_10) ? (((g0_8 > 1.5707963267948966) ? (g0_9 - 6.283185307179586) : (((g0_8 < -1.5707963267948966) ? (g0_9 + 6.283185307179586) : (g0_9))))) : (atan2(g0_11 + g0_14, g0_12 - g0_13)))));
+        angles[1] = g0_6;
+        angles[2] = ((g0_10 || g0_7) ? (0.0) : (atan2(g0_14 - g0_11, g0_12 + g0_13)));
     } else if (c1) {
-        const double g1_0 = atan2(q2 - q3, q0 + q1);
+        const double g1_0 = atan2(q2 + q3, q0 - q1);
         const double g1_1 = 2.0*g1_0;
         angles[0] = ((g1_0 > 1.5707963267948966) ? (g1_1 - 6.283185307179586) : (((g1_0 < -1.5707963267948966) ? (g1_1 + 6.283185307179586) : (g1_1))));
+        angles[2] = 0.0;
+    } else if (c2) {
+        const double g2_0 = atan2(q2 - q3, q0 + q1);
+        const double g2_1 = 2.0*g2_0;
+        angles[0] = ((g2_0 > 1.5707963267948966) ? (g2_1 - 6.283185307179586) : (((g2_0 < -1.5707963267948966) ? (g2_1 + 6.283185307179586) : (g2_1))));
         angles[2] = 0.0;
     }
 }
@@ -1457,9 +1542,9 @@ void symquat_quat_to_euler_yxz_n(size_t n, const double *restrict q, double *res
 
 /* quat_to_euler_yzx: The angles of the Y-Z-X turns about the turned axes (intrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 37 (27 in the common case + 10 where a rare branch runs; 47 with every rare branch).
+ * Total ops: 90 (31 in the common case + 59 where a rare branch runs; 110 with every rare branch).
  * Arrays: q[4] -> angles[3] per element.
- * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
+ * q and −q alike, any finite q ≠ 0 (only the direction matters: where the squares of the components would underflow or overflow, the same angles are computed from q/max|q_k| in a rare branch; q = 0 gives NaN); ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
 static void quat_to_euler_yzx_kernel(const double *q, double *angles)
 {
@@ -1475,21 +1560,49 @@ static void quat_to_euler_yzx_kernel(const double *q, double *angles)
     const double x5 = x3*x4;
     const double x6 = x1*x3;
     const double x7 = x0*x4;
-    const double x8 = 2.0*atan2(sqrt((x0*x0) + (x3*x3)), sqrt((x1*x1) + (x4*x4))) - 1.5707963267948966;
-    const int c0 = x8 <= -1.5707962267948967;
-    const int c1 = x8 >= 1.5707962267948967;
+    const double x8 = (x0*x0) + (x3*x3);
+    const double x9 = (x1*x1) + (x4*x4);
+    const double x10 = 2.0*atan2(sqrt(x8), sqrt(x9)) - 1.5707963267948966;
+    const double x11 = x8 + x9;
+    const int c0 = x11 > 1.0715086071862673e+301 || x11 < 4.008336720017946e-292;
+    const int c1 = x10 <= -1.5707962267948967;
+    const int c2 = x10 >= 1.5707962267948967;
     angles[0] = atan2(x2 - x5, x6 + x7);
-    angles[1] = x8;
+    angles[1] = x10;
     angles[2] = atan2(x2 + x5, x6 - x7);
     if (c0) {
-        const double g0_0 = atan2(q2 - q1, q0 - q3);
-        const double g0_1 = 2.0*g0_0;
-        angles[0] = ((g0_0 > 1.5707963267948966) ? (g0_1 - 6.283185307179586) : (((g0_0 < -1.5707963267948966) ? (g0_1 + 6.283185307179586) : (g0_1))));
-        angles[2] = 0.0;
+        const double s = fmax(fmax(fabs(q0), fabs(q1)), fmax(fabs(q2), fabs(q3)));
+        const double u0 = q0/s;
+        const double u1 = q1/s;
+        const double u2 = q2/s;
+        const double u3 = q3/s;
+        const double g0_0 = u1 - u2;
+        const double g0_1 = u0 - u3;
+        const double g0_2 = atan2(-g0_0, g0_1);
+        const double g0_3 = 2.0*g0_2;
+        const double g0_4 = u0 + u3;
+        const double g0_5 = u1 + u2;
+        const double g0_6 = 2.0*atan2(sqrt((g0_4*g0_4) + (g0_5*g0_5)), sqrt((g0_0*g0_0) + (g0_1*g0_1))) - 1.5707963267948966;
+        const int g0_7 = g0_6 <= -1.5707962267948967;
+        const double g0_8 = atan2(g0_5, g0_4);
+        const double g0_9 = 2.0*g0_8;
+        const int g0_10 = g0_6 >= 1.5707962267948967;
+        const double g0_11 = g0_1*g0_5;
+        const double g0_12 = g0_0*g0_4;
+        const double g0_13 = g0_1*g0_4;
+        const double g0_14 = g0_0*g0_5;
+        angles[0] = ((g0_7) ? (((g0_2 > 1.5707963267948966) ? (g0_3 - 6.283185307179586) : (((g0_2 < -1.5707963267948966) ? (g0_3 + 6.283185307179586) : (g0_3))))) : (((g0_10) ? (((g0_8 > 1.5707963267948966) ? (g0_9 - 6.283185307179586) : (((g0_8 < -1.5707963267948966) ? (g0_9 + 6.283185307179586) : (g0_9))))) : (atan2(g0_11 - g0_12, g0_13 + g0_14)))));
+        angles[1] = g0_6;
+        angles[2] = ((g0_10 || g0_7) ? (0.0) : (atan2(g0_11 + g0_12, g0_13 - g0_14)));
     } else if (c1) {
-        const double g1_0 = atan2(q1 + q2, q0 + q3);
+        const double g1_0 = atan2(q2 - q1, q0 - q3);
         const double g1_1 = 2.0*g1_0;
         angles[0] = ((g1_0 > 1.5707963267948966) ? (g1_1 - 6.283185307179586) : (((g1_0 < -1.5707963267948966) ? (g1_1 + 6.283185307179586) : (g1_1))));
+        angles[2] = 0.0;
+    } else if (c2) {
+        const double g2_0 = atan2(q1 + q2, q0 + q3);
+        const double g2_1 = 2.0*g2_0;
+        angles[0] = ((g2_0 > 1.5707963267948966) ? (g2_1 - 6.283185307179586) : (((g2_0 < -1.5707963267948966) ? (g2_1 + 6.283185307179586) : (g2_1))));
         angles[2] = 0.0;
     }
 }
@@ -1508,9 +1621,9 @@ void symquat_quat_to_euler_yzx_n(size_t n, const double *restrict q, double *res
 
 /* quat_to_euler_zxy: The angles of the Z-X-Y turns about the turned axes (intrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 37 (27 in the common case + 10 where a rare branch runs; 47 with every rare branch).
+ * Total ops: 90 (31 in the common case + 59 where a rare branch runs; 110 with every rare branch).
  * Arrays: q[4] -> angles[3] per element.
- * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
+ * q and −q alike, any finite q ≠ 0 (only the direction matters: where the squares of the components would underflow or overflow, the same angles are computed from q/max|q_k| in a rare branch; q = 0 gives NaN); ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
 static void quat_to_euler_zxy_kernel(const double *q, double *angles)
 {
@@ -1526,21 +1639,49 @@ static void quat_to_euler_zxy_kernel(const double *q, double *angles)
     const double x5 = x3*x4;
     const double x6 = x1*x3;
     const double x7 = x0*x4;
-    const double x8 = 2.0*atan2(sqrt((x0*x0) + (x3*x3)), sqrt((x1*x1) + (x4*x4))) - 1.5707963267948966;
-    const int c0 = x8 <= -1.5707962267948967;
-    const int c1 = x8 >= 1.5707962267948967;
+    const double x8 = (x0*x0) + (x3*x3);
+    const double x9 = (x1*x1) + (x4*x4);
+    const double x10 = 2.0*atan2(sqrt(x8), sqrt(x9)) - 1.5707963267948966;
+    const double x11 = x8 + x9;
+    const int c0 = x11 > 1.0715086071862673e+301 || x11 < 4.008336720017946e-292;
+    const int c1 = x10 <= -1.5707962267948967;
+    const int c2 = x10 >= 1.5707962267948967;
     angles[0] = atan2(x2 - x5, x6 + x7);
-    angles[1] = x8;
+    angles[1] = x10;
     angles[2] = atan2(x2 + x5, x6 - x7);
     if (c0) {
-        const double g0_0 = atan2(q3 - q2, q0 - q1);
-        const double g0_1 = 2.0*g0_0;
-        angles[0] = ((g0_0 > 1.5707963267948966) ? (g0_1 - 6.283185307179586) : (((g0_0 < -1.5707963267948966) ? (g0_1 + 6.283185307179586) : (g0_1))));
-        angles[2] = 0.0;
+        const double s = fmax(fmax(fabs(q0), fabs(q1)), fmax(fabs(q2), fabs(q3)));
+        const double u0 = q0/s;
+        const double u1 = q1/s;
+        const double u2 = q2/s;
+        const double u3 = q3/s;
+        const double g0_0 = u2 - u3;
+        const double g0_1 = u0 - u1;
+        const double g0_2 = atan2(-g0_0, g0_1);
+        const double g0_3 = 2.0*g0_2;
+        const double g0_4 = u0 + u1;
+        const double g0_5 = u2 + u3;
+        const double g0_6 = 2.0*atan2(sqrt((g0_4*g0_4) + (g0_5*g0_5)), sqrt((g0_0*g0_0) + (g0_1*g0_1))) - 1.5707963267948966;
+        const int g0_7 = g0_6 <= -1.5707962267948967;
+        const double g0_8 = atan2(g0_5, g0_4);
+        const double g0_9 = 2.0*g0_8;
+        const int g0_10 = g0_6 >= 1.5707962267948967;
+        const double g0_11 = g0_1*g0_5;
+        const double g0_12 = g0_0*g0_4;
+        const double g0_13 = g0_1*g0_4;
+        const double g0_14 = g0_0*g0_5;
+        angles[0] = ((g0_7) ? (((g0_2 > 1.5707963267948966) ? (g0_3 - 6.283185307179586) : (((g0_2 < -1.5707963267948966) ? (g0_3 + 6.283185307179586) : (g0_3))))) : (((g0_10) ? (((g0_8 > 1.5707963267948966) ? (g0_9 - 6.283185307179586) : (((g0_8 < -1.5707963267948966) ? (g0_9 + 6.283185307179586) : (g0_9))))) : (atan2(g0_11 - g0_12, g0_13 + g0_14)))));
+        angles[1] = g0_6;
+        angles[2] = ((g0_10 || g0_7) ? (0.0) : (atan2(g0_11 + g0_12, g0_13 - g0_14)));
     } else if (c1) {
-        const double g1_0 = atan2(q2 + q3, q0 + q1);
+        const double g1_0 = atan2(q3 - q2, q0 - q1);
         const double g1_1 = 2.0*g1_0;
         angles[0] = ((g1_0 > 1.5707963267948966) ? (g1_1 - 6.283185307179586) : (((g1_0 < -1.5707963267948966) ? (g1_1 + 6.283185307179586) : (g1_1))));
+        angles[2] = 0.0;
+    } else if (c2) {
+        const double g2_0 = atan2(q2 + q3, q0 + q1);
+        const double g2_1 = 2.0*g2_0;
+        angles[0] = ((g2_0 > 1.5707963267948966) ? (g2_1 - 6.283185307179586) : (((g2_0 < -1.5707963267948966) ? (g2_1 + 6.283185307179586) : (g2_1))));
         angles[2] = 0.0;
     }
 }
@@ -1559,9 +1700,9 @@ void symquat_quat_to_euler_zxy_n(size_t n, const double *restrict q, double *res
 
 /* quat_to_euler_zyx: The angles of the Z-Y-X turns about the turned axes (intrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 37 (27 in the common case + 10 where a rare branch runs; 47 with every rare branch).
+ * Total ops: 89 (31 in the common case + 58 where a rare branch runs; 109 with every rare branch).
  * Arrays: q[4] -> angles[3] per element.
- * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
+ * q and −q alike, any finite q ≠ 0 (only the direction matters: where the squares of the components would underflow or overflow, the same angles are computed from q/max|q_k| in a rare branch; q = 0 gives NaN); ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
 static void quat_to_euler_zyx_kernel(const double *q, double *angles)
 {
@@ -1571,27 +1712,55 @@ static void quat_to_euler_zyx_kernel(const double *q, double *angles)
     const double q3 = q[3];
     const double x0 = q0 + q2;
     const double x1 = q1 + q3;
-    const double x8 = x0*x1;
+    const double x11 = x0*x1;
     const double x2 = q0 - q2;
     const double x3 = q3 - q1;
     const double x4 = x2*x3;
     const double x5 = x0*x2;
     const double x6 = x1*x3;
-    const double x7 = 2.0*atan2(sqrt((x0*x0) + (x3*x3)), sqrt((x1*x1) + (x2*x2))) - 1.5707963267948966;
-    const int c0 = x7 <= -1.5707962267948967;
-    const int c1 = x7 >= 1.5707962267948967;
-    angles[0] = atan2(x4 + x8, x5 - x6);
-    angles[1] = x7;
-    angles[2] = atan2(x8 - x4, x5 + x6);
+    const double x7 = (x0*x0) + (x3*x3);
+    const double x8 = (x1*x1) + (x2*x2);
+    const double x9 = 2.0*atan2(sqrt(x7), sqrt(x8)) - 1.5707963267948966;
+    const double x10 = x7 + x8;
+    const int c0 = x10 > 1.0715086071862673e+301 || x10 < 4.008336720017946e-292;
+    const int c1 = x9 <= -1.5707962267948967;
+    const int c2 = x9 >= 1.5707962267948967;
+    angles[0] = atan2(x11 + x4, x5 - x6);
+    angles[1] = x9;
+    angles[2] = atan2(x11 - x4, x5 + x6);
     if (c0) {
-        const double g0_0 = atan2(q1 + q3, q0 - q2);
-        const double g0_1 = 2.0*g0_0;
-        angles[0] = ((g0_0 > 1.5707963267948966) ? (g0_1 - 6.283185307179586) : (((g0_0 < -1.5707963267948966) ? (g0_1 + 6.283185307179586) : (g0_1))));
-        angles[2] = 0.0;
+        const double s = fmax(fmax(fabs(q0), fabs(q1)), fmax(fabs(q2), fabs(q3)));
+        const double u0 = q0/s;
+        const double u1 = q1/s;
+        const double u2 = q2/s;
+        const double u3 = q3/s;
+        const double g0_0 = u1 + u3;
+        const double g0_1 = u0 - u2;
+        const double g0_2 = atan2(g0_0, g0_1);
+        const double g0_3 = 2.0*g0_2;
+        const double g0_4 = u0 + u2;
+        const double g0_14 = g0_0*g0_4;
+        const double g0_5 = u3 - u1;
+        const double g0_6 = 2.0*atan2(sqrt((g0_4*g0_4) + (g0_5*g0_5)), sqrt((g0_0*g0_0) + (g0_1*g0_1))) - 1.5707963267948966;
+        const int g0_7 = g0_6 <= -1.5707962267948967;
+        const double g0_8 = atan2(g0_5, g0_4);
+        const double g0_9 = 2.0*g0_8;
+        const int g0_10 = g0_6 >= 1.5707962267948967;
+        const double g0_11 = g0_1*g0_5;
+        const double g0_12 = g0_1*g0_4;
+        const double g0_13 = g0_0*g0_5;
+        angles[0] = ((g0_7) ? (((g0_2 > 1.5707963267948966) ? (g0_3 - 6.283185307179586) : (((g0_2 < -1.5707963267948966) ? (g0_3 + 6.283185307179586) : (g0_3))))) : (((g0_10) ? (((g0_8 > 1.5707963267948966) ? (g0_9 - 6.283185307179586) : (((g0_8 < -1.5707963267948966) ? (g0_9 + 6.283185307179586) : (g0_9))))) : (atan2(g0_11 + g0_14, g0_12 - g0_13)))));
+        angles[1] = g0_6;
+        angles[2] = ((g0_10 || g0_7) ? (0.0) : (atan2(g0_14 - g0_11, g0_12 + g0_13)));
     } else if (c1) {
-        const double g1_0 = atan2(q3 - q1, q0 + q2);
+        const double g1_0 = atan2(q1 + q3, q0 - q2);
         const double g1_1 = 2.0*g1_0;
         angles[0] = ((g1_0 > 1.5707963267948966) ? (g1_1 - 6.283185307179586) : (((g1_0 < -1.5707963267948966) ? (g1_1 + 6.283185307179586) : (g1_1))));
+        angles[2] = 0.0;
+    } else if (c2) {
+        const double g2_0 = atan2(q3 - q1, q0 + q2);
+        const double g2_1 = 2.0*g2_0;
+        angles[0] = ((g2_0 > 1.5707963267948966) ? (g2_1 - 6.283185307179586) : (((g2_0 < -1.5707963267948966) ? (g2_1 + 6.283185307179586) : (g2_1))));
         angles[2] = 0.0;
     }
 }
@@ -1610,9 +1779,9 @@ void symquat_quat_to_euler_zyx_n(size_t n, const double *restrict q, double *res
 
 /* quat_to_euler_xyx: The angles of the X-Y-X turns about the turned axes (intrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 30 (22 in the common case + 8 where a rare branch runs; 38 with every rare branch).
+ * Total ops: 79 (26 in the common case + 53 where a rare branch runs; 95 with every rare branch).
  * Arrays: q[4] -> angles[3] per element.
- * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
+ * q and −q alike, any finite q ≠ 0 (only the direction matters: where the squares of the components would underflow or overflow, the same angles are computed from q/max|q_k| in a rare branch; q = 0 gives NaN); ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
 static void quat_to_euler_xyx_kernel(const double *q, double *angles)
 {
@@ -1620,25 +1789,49 @@ static void quat_to_euler_xyx_kernel(const double *q, double *angles)
     const double q1 = q[1];
     const double q2 = q[2];
     const double q3 = q[3];
-    const double x4 = q1*q2;
+    const double x7 = q1*q2;
     const double x0 = q0*q3;
     const double x1 = q0*q2;
     const double x2 = q1*q3;
-    const double x3 = atan2(sqrt((q2*q2) + (q3*q3)), sqrt((q0*q0) + (q1*q1)));
-    const int c0 = x3 <= 5e-08;
-    const int c1 = x3 >= 1.5707962767948966;
-    angles[0] = atan2(x0 + x4, x1 - x2);
-    angles[1] = 2.0*x3;
-    angles[2] = atan2(x4 - x0, x1 + x2);
+    const double x3 = (q2*q2) + (q3*q3);
+    const double x4 = (q0*q0) + (q1*q1);
+    const double x5 = atan2(sqrt(x3), sqrt(x4));
+    const double x6 = x3 + x4;
+    const int c0 = x6 > 1.0715086071862673e+301 || x6 < 4.008336720017946e-292;
+    const int c1 = x5 <= 5e-08;
+    const int c2 = x5 >= 1.5707962767948966;
+    angles[0] = atan2(x0 + x7, x1 - x2);
+    angles[1] = 2.0*x5;
+    angles[2] = atan2(x7 - x0, x1 + x2);
     if (c0) {
-        const double g0_0 = atan2(q1, q0);
+        const double s = fmax(fmax(fabs(q0), fabs(q1)), fmax(fabs(q2), fabs(q3)));
+        const double u0 = q0/s;
+        const double u1 = q1/s;
+        const double u2 = q2/s;
+        const double u3 = q3/s;
+        const double g0_10 = u1*u2;
+        const double g0_0 = atan2(u1, u0);
         const double g0_1 = 2.0*g0_0;
-        angles[0] = ((g0_0 > 1.5707963267948966) ? (g0_1 - 6.283185307179586) : (((g0_0 < -1.5707963267948966) ? (g0_1 + 6.283185307179586) : (g0_1))));
-        angles[2] = 0.0;
+        const double g0_2 = atan2(sqrt((u2*u2) + (u3*u3)), sqrt((u0*u0) + (u1*u1)));
+        const int g0_3 = g0_2 <= 5e-08;
+        const double g0_4 = atan2(u3, u2);
+        const double g0_5 = 2.0*g0_4;
+        const int g0_6 = g0_2 >= 1.5707962767948966;
+        const double g0_7 = u0*u3;
+        const double g0_8 = u0*u2;
+        const double g0_9 = u1*u3;
+        angles[0] = ((g0_3) ? (((g0_0 > 1.5707963267948966) ? (g0_1 - 6.283185307179586) : (((g0_0 < -1.5707963267948966) ? (g0_1 + 6.283185307179586) : (g0_1))))) : (((g0_6) ? (((g0_4 > 1.5707963267948966) ? (g0_5 - 6.283185307179586) : (((g0_4 < -1.5707963267948966) ? (g0_5 + 6.283185307179586) : (g0_5))))) : (atan2(g0_10 + g0_7, g0_8 - g0_9)))));
+        angles[1] = 2.0*g0_2;
+        angles[2] = ((g0_3 || g0_6) ? (0.0) : (atan2(g0_10 - g0_7, g0_8 + g0_9)));
     } else if (c1) {
-        const double g1_0 = atan2(q3, q2);
+        const double g1_0 = atan2(q1, q0);
         const double g1_1 = 2.0*g1_0;
         angles[0] = ((g1_0 > 1.5707963267948966) ? (g1_1 - 6.283185307179586) : (((g1_0 < -1.5707963267948966) ? (g1_1 + 6.283185307179586) : (g1_1))));
+        angles[2] = 0.0;
+    } else if (c2) {
+        const double g2_0 = atan2(q3, q2);
+        const double g2_1 = 2.0*g2_0;
+        angles[0] = ((g2_0 > 1.5707963267948966) ? (g2_1 - 6.283185307179586) : (((g2_0 < -1.5707963267948966) ? (g2_1 + 6.283185307179586) : (g2_1))));
         angles[2] = 0.0;
     }
 }
@@ -1657,9 +1850,9 @@ void symquat_quat_to_euler_xyx_n(size_t n, const double *restrict q, double *res
 
 /* quat_to_euler_xzx: The angles of the X-Z-X turns about the turned axes (intrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 31 (22 in the common case + 9 where a rare branch runs; 39 with every rare branch).
+ * Total ops: 80 (26 in the common case + 54 where a rare branch runs; 97 with every rare branch).
  * Arrays: q[4] -> angles[3] per element.
- * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
+ * q and −q alike, any finite q ≠ 0 (only the direction matters: where the squares of the components would underflow or overflow, the same angles are computed from q/max|q_k| in a rare branch; q = 0 gives NaN); ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
 static void quat_to_euler_xzx_kernel(const double *q, double *angles)
 {
@@ -1667,25 +1860,49 @@ static void quat_to_euler_xzx_kernel(const double *q, double *angles)
     const double q1 = q[1];
     const double q2 = q[2];
     const double q3 = q[3];
-    const double x4 = q1*q3;
+    const double x7 = q1*q3;
     const double x0 = q0*q2;
     const double x1 = q0*q3;
     const double x2 = q1*q2;
-    const double x3 = atan2(sqrt((q2*q2) + (q3*q3)), sqrt((q0*q0) + (q1*q1)));
-    const int c0 = x3 <= 5e-08;
-    const int c1 = x3 >= 1.5707962767948966;
-    angles[0] = atan2(x4 - x0, x1 + x2);
-    angles[1] = 2.0*x3;
-    angles[2] = atan2(x0 + x4, x1 - x2);
+    const double x3 = (q2*q2) + (q3*q3);
+    const double x4 = (q0*q0) + (q1*q1);
+    const double x5 = atan2(sqrt(x3), sqrt(x4));
+    const double x6 = x3 + x4;
+    const int c0 = x6 > 1.0715086071862673e+301 || x6 < 4.008336720017946e-292;
+    const int c1 = x5 <= 5e-08;
+    const int c2 = x5 >= 1.5707962767948966;
+    angles[0] = atan2(x7 - x0, x1 + x2);
+    angles[1] = 2.0*x5;
+    angles[2] = atan2(x0 + x7, x1 - x2);
     if (c0) {
-        const double g0_0 = atan2(q1, q0);
+        const double s = fmax(fmax(fabs(q0), fabs(q1)), fmax(fabs(q2), fabs(q3)));
+        const double u0 = q0/s;
+        const double u1 = q1/s;
+        const double u2 = q2/s;
+        const double u3 = q3/s;
+        const double g0_10 = u1*u3;
+        const double g0_0 = atan2(u1, u0);
         const double g0_1 = 2.0*g0_0;
-        angles[0] = ((g0_0 > 1.5707963267948966) ? (g0_1 - 6.283185307179586) : (((g0_0 < -1.5707963267948966) ? (g0_1 + 6.283185307179586) : (g0_1))));
-        angles[2] = 0.0;
+        const double g0_2 = atan2(sqrt((u2*u2) + (u3*u3)), sqrt((u0*u0) + (u1*u1)));
+        const int g0_3 = g0_2 <= 5e-08;
+        const double g0_4 = atan2(-u2, u3);
+        const double g0_5 = 2.0*g0_4;
+        const int g0_6 = g0_2 >= 1.5707962767948966;
+        const double g0_7 = u0*u2;
+        const double g0_8 = u0*u3;
+        const double g0_9 = u1*u2;
+        angles[0] = ((g0_3) ? (((g0_0 > 1.5707963267948966) ? (g0_1 - 6.283185307179586) : (((g0_0 < -1.5707963267948966) ? (g0_1 + 6.283185307179586) : (g0_1))))) : (((g0_6) ? (((g0_4 > 1.5707963267948966) ? (g0_5 - 6.283185307179586) : (((g0_4 < -1.5707963267948966) ? (g0_5 + 6.283185307179586) : (g0_5))))) : (atan2(g0_10 - g0_7, g0_8 + g0_9)))));
+        angles[1] = 2.0*g0_2;
+        angles[2] = ((g0_3 || g0_6) ? (0.0) : (atan2(g0_10 + g0_7, g0_8 - g0_9)));
     } else if (c1) {
-        const double g1_0 = atan2(-q2, q3);
+        const double g1_0 = atan2(q1, q0);
         const double g1_1 = 2.0*g1_0;
         angles[0] = ((g1_0 > 1.5707963267948966) ? (g1_1 - 6.283185307179586) : (((g1_0 < -1.5707963267948966) ? (g1_1 + 6.283185307179586) : (g1_1))));
+        angles[2] = 0.0;
+    } else if (c2) {
+        const double g2_0 = atan2(-q2, q3);
+        const double g2_1 = 2.0*g2_0;
+        angles[0] = ((g2_0 > 1.5707963267948966) ? (g2_1 - 6.283185307179586) : (((g2_0 < -1.5707963267948966) ? (g2_1 + 6.283185307179586) : (g2_1))));
         angles[2] = 0.0;
     }
 }
@@ -1704,9 +1921,9 @@ void symquat_quat_to_euler_xzx_n(size_t n, const double *restrict q, double *res
 
 /* quat_to_euler_yxy: The angles of the Y-X-Y turns about the turned axes (intrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 31 (22 in the common case + 9 where a rare branch runs; 39 with every rare branch).
+ * Total ops: 80 (26 in the common case + 54 where a rare branch runs; 97 with every rare branch).
  * Arrays: q[4] -> angles[3] per element.
- * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
+ * q and −q alike, any finite q ≠ 0 (only the direction matters: where the squares of the components would underflow or overflow, the same angles are computed from q/max|q_k| in a rare branch; q = 0 gives NaN); ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
 static void quat_to_euler_yxy_kernel(const double *q, double *angles)
 {
@@ -1714,25 +1931,49 @@ static void quat_to_euler_yxy_kernel(const double *q, double *angles)
     const double q1 = q[1];
     const double q2 = q[2];
     const double q3 = q[3];
-    const double x4 = q1*q2;
+    const double x7 = q1*q2;
     const double x0 = q0*q3;
     const double x1 = q0*q1;
     const double x2 = q2*q3;
-    const double x3 = atan2(sqrt((q1*q1) + (q3*q3)), sqrt((q0*q0) + (q2*q2)));
-    const int c0 = x3 <= 5e-08;
-    const int c1 = x3 >= 1.5707962767948966;
-    angles[0] = atan2(x4 - x0, x1 + x2);
-    angles[1] = 2.0*x3;
-    angles[2] = atan2(x0 + x4, x1 - x2);
+    const double x3 = (q1*q1) + (q3*q3);
+    const double x4 = (q0*q0) + (q2*q2);
+    const double x5 = atan2(sqrt(x3), sqrt(x4));
+    const double x6 = x3 + x4;
+    const int c0 = x6 > 1.0715086071862673e+301 || x6 < 4.008336720017946e-292;
+    const int c1 = x5 <= 5e-08;
+    const int c2 = x5 >= 1.5707962767948966;
+    angles[0] = atan2(x7 - x0, x1 + x2);
+    angles[1] = 2.0*x5;
+    angles[2] = atan2(x0 + x7, x1 - x2);
     if (c0) {
-        const double g0_0 = atan2(q2, q0);
+        const double s = fmax(fmax(fabs(q0), fabs(q1)), fmax(fabs(q2), fabs(q3)));
+        const double u0 = q0/s;
+        const double u1 = q1/s;
+        const double u2 = q2/s;
+        const double u3 = q3/s;
+        const double g0_10 = u1*u2;
+        const double g0_0 = atan2(u2, u0);
         const double g0_1 = 2.0*g0_0;
-        angles[0] = ((g0_0 > 1.5707963267948966) ? (g0_1 - 6.283185307179586) : (((g0_0 < -1.5707963267948966) ? (g0_1 + 6.283185307179586) : (g0_1))));
-        angles[2] = 0.0;
+        const double g0_2 = atan2(sqrt((u1*u1) + (u3*u3)), sqrt((u0*u0) + (u2*u2)));
+        const int g0_3 = g0_2 <= 5e-08;
+        const double g0_4 = atan2(-u3, u1);
+        const double g0_5 = 2.0*g0_4;
+        const int g0_6 = g0_2 >= 1.5707962767948966;
+        const double g0_7 = u0*u3;
+        const double g0_8 = u0*u1;
+        const double g0_9 = u2*u3;
+        angles[0] = ((g0_3) ? (((g0_0 > 1.5707963267948966) ? (g0_1 - 6.283185307179586) : (((g0_0 < -1.5707963267948966) ? (g0_1 + 6.283185307179586) : (g0_1))))) : (((g0_6) ? (((g0_4 > 1.5707963267948966) ? (g0_5 - 6.283185307179586) : (((g0_4 < -1.5707963267948966) ? (g0_5 + 6.283185307179586) : (g0_5))))) : (atan2(g0_10 - g0_7, g0_8 + g0_9)))));
+        angles[1] = 2.0*g0_2;
+        angles[2] = ((g0_3 || g0_6) ? (0.0) : (atan2(g0_10 + g0_7, g0_8 - g0_9)));
     } else if (c1) {
-        const double g1_0 = atan2(-q3, q1);
+        const double g1_0 = atan2(q2, q0);
         const double g1_1 = 2.0*g1_0;
         angles[0] = ((g1_0 > 1.5707963267948966) ? (g1_1 - 6.283185307179586) : (((g1_0 < -1.5707963267948966) ? (g1_1 + 6.283185307179586) : (g1_1))));
+        angles[2] = 0.0;
+    } else if (c2) {
+        const double g2_0 = atan2(-q3, q1);
+        const double g2_1 = 2.0*g2_0;
+        angles[0] = ((g2_0 > 1.5707963267948966) ? (g2_1 - 6.283185307179586) : (((g2_0 < -1.5707963267948966) ? (g2_1 + 6.283185307179586) : (g2_1))));
         angles[2] = 0.0;
     }
 }
@@ -1751,9 +1992,9 @@ void symquat_quat_to_euler_yxy_n(size_t n, const double *restrict q, double *res
 
 /* quat_to_euler_yzy: The angles of the Y-Z-Y turns about the turned axes (intrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 30 (22 in the common case + 8 where a rare branch runs; 38 with every rare branch).
+ * Total ops: 79 (26 in the common case + 53 where a rare branch runs; 95 with every rare branch).
  * Arrays: q[4] -> angles[3] per element.
- * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
+ * q and −q alike, any finite q ≠ 0 (only the direction matters: where the squares of the components would underflow or overflow, the same angles are computed from q/max|q_k| in a rare branch; q = 0 gives NaN); ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
 static void quat_to_euler_yzy_kernel(const double *q, double *angles)
 {
@@ -1761,25 +2002,49 @@ static void quat_to_euler_yzy_kernel(const double *q, double *angles)
     const double q1 = q[1];
     const double q2 = q[2];
     const double q3 = q[3];
-    const double x4 = q2*q3;
+    const double x7 = q2*q3;
     const double x0 = q0*q1;
     const double x1 = q0*q3;
     const double x2 = q1*q2;
-    const double x3 = atan2(sqrt((q1*q1) + (q3*q3)), sqrt((q0*q0) + (q2*q2)));
-    const int c0 = x3 <= 5e-08;
-    const int c1 = x3 >= 1.5707962767948966;
-    angles[0] = atan2(x0 + x4, x1 - x2);
-    angles[1] = 2.0*x3;
-    angles[2] = atan2(x4 - x0, x1 + x2);
+    const double x3 = (q1*q1) + (q3*q3);
+    const double x4 = (q0*q0) + (q2*q2);
+    const double x5 = atan2(sqrt(x3), sqrt(x4));
+    const double x6 = x3 + x4;
+    const int c0 = x6 > 1.0715086071862673e+301 || x6 < 4.008336720017946e-292;
+    const int c1 = x5 <= 5e-08;
+    const int c2 = x5 >= 1.5707962767948966;
+    angles[0] = atan2(x0 + x7, x1 - x2);
+    angles[1] = 2.0*x5;
+    angles[2] = atan2(x7 - x0, x1 + x2);
     if (c0) {
-        const double g0_0 = atan2(q2, q0);
+        const double s = fmax(fmax(fabs(q0), fabs(q1)), fmax(fabs(q2), fabs(q3)));
+        const double u0 = q0/s;
+        const double u1 = q1/s;
+        const double u2 = q2/s;
+        const double u3 = q3/s;
+        const double g0_10 = u2*u3;
+        const double g0_0 = atan2(u2, u0);
         const double g0_1 = 2.0*g0_0;
-        angles[0] = ((g0_0 > 1.5707963267948966) ? (g0_1 - 6.283185307179586) : (((g0_0 < -1.5707963267948966) ? (g0_1 + 6.283185307179586) : (g0_1))));
-        angles[2] = 0.0;
+        const double g0_2 = atan2(sqrt((u1*u1) + (u3*u3)), sqrt((u0*u0) + (u2*u2)));
+        const int g0_3 = g0_2 <= 5e-08;
+        const double g0_4 = atan2(u1, u3);
+        const double g0_5 = 2.0*g0_4;
+        const int g0_6 = g0_2 >= 1.5707962767948966;
+        const double g0_7 = u0*u1;
+        const double g0_8 = u0*u3;
+        const double g0_9 = u1*u2;
+        angles[0] = ((g0_3) ? (((g0_0 > 1.5707963267948966) ? (g0_1 - 6.283185307179586) : (((g0_0 < -1.5707963267948966) ? (g0_1 + 6.283185307179586) : (g0_1))))) : (((g0_6) ? (((g0_4 > 1.5707963267948966) ? (g0_5 - 6.283185307179586) : (((g0_4 < -1.5707963267948966) ? (g0_5 + 6.283185307179586) : (g0_5))))) : (atan2(g0_10 + g0_7, g0_8 - g0_9)))));
+        angles[1] = 2.0*g0_2;
+        angles[2] = ((g0_3 || g0_6) ? (0.0) : (atan2(g0_10 - g0_7, g0_8 + g0_9)));
     } else if (c1) {
-        const double g1_0 = atan2(q1, q3);
+        const double g1_0 = atan2(q2, q0);
         const double g1_1 = 2.0*g1_0;
         angles[0] = ((g1_0 > 1.5707963267948966) ? (g1_1 - 6.283185307179586) : (((g1_0 < -1.5707963267948966) ? (g1_1 + 6.283185307179586) : (g1_1))));
+        angles[2] = 0.0;
+    } else if (c2) {
+        const double g2_0 = atan2(q1, q3);
+        const double g2_1 = 2.0*g2_0;
+        angles[0] = ((g2_0 > 1.5707963267948966) ? (g2_1 - 6.283185307179586) : (((g2_0 < -1.5707963267948966) ? (g2_1 + 6.283185307179586) : (g2_1))));
         angles[2] = 0.0;
     }
 }
@@ -1798,9 +2063,9 @@ void symquat_quat_to_euler_yzy_n(size_t n, const double *restrict q, double *res
 
 /* quat_to_euler_zxz: The angles of the Z-X-Z turns about the turned axes (intrinsic) that give the rotation of q.
  * Catalog: eq34, zxz-explicit (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 30 (22 in the common case + 8 where a rare branch runs; 38 with every rare branch).
+ * Total ops: 79 (26 in the common case + 53 where a rare branch runs; 95 with every rare branch).
  * Arrays: q[4] -> angles[3] per element.
- * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
+ * q and −q alike, any finite q ≠ 0 (only the direction matters: where the squares of the components would underflow or overflow, the same angles are computed from q/max|q_k| in a rare branch; q = 0 gives NaN); ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
 static void quat_to_euler_zxz_kernel(const double *q, double *angles)
 {
@@ -1808,25 +2073,49 @@ static void quat_to_euler_zxz_kernel(const double *q, double *angles)
     const double q1 = q[1];
     const double q2 = q[2];
     const double q3 = q[3];
-    const double x4 = q1*q3;
+    const double x7 = q1*q3;
     const double x0 = q0*q2;
     const double x1 = q0*q1;
     const double x2 = q2*q3;
-    const double x3 = atan2(sqrt((q1*q1) + (q2*q2)), sqrt((q0*q0) + (q3*q3)));
-    const int c0 = x3 <= 5e-08;
-    const int c1 = x3 >= 1.5707962767948966;
-    angles[0] = atan2(x0 + x4, x1 - x2);
-    angles[1] = 2.0*x3;
-    angles[2] = atan2(x4 - x0, x1 + x2);
+    const double x3 = (q1*q1) + (q2*q2);
+    const double x4 = (q0*q0) + (q3*q3);
+    const double x5 = atan2(sqrt(x3), sqrt(x4));
+    const double x6 = x3 + x4;
+    const int c0 = x6 > 1.0715086071862673e+301 || x6 < 4.008336720017946e-292;
+    const int c1 = x5 <= 5e-08;
+    const int c2 = x5 >= 1.5707962767948966;
+    angles[0] = atan2(x0 + x7, x1 - x2);
+    angles[1] = 2.0*x5;
+    angles[2] = atan2(x7 - x0, x1 + x2);
     if (c0) {
-        const double g0_0 = atan2(q3, q0);
+        const double s = fmax(fmax(fabs(q0), fabs(q1)), fmax(fabs(q2), fabs(q3)));
+        const double u0 = q0/s;
+        const double u1 = q1/s;
+        const double u2 = q2/s;
+        const double u3 = q3/s;
+        const double g0_10 = u1*u3;
+        const double g0_0 = atan2(u3, u0);
         const double g0_1 = 2.0*g0_0;
-        angles[0] = ((g0_0 > 1.5707963267948966) ? (g0_1 - 6.283185307179586) : (((g0_0 < -1.5707963267948966) ? (g0_1 + 6.283185307179586) : (g0_1))));
-        angles[2] = 0.0;
+        const double g0_2 = atan2(sqrt((u1*u1) + (u2*u2)), sqrt((u0*u0) + (u3*u3)));
+        const int g0_3 = g0_2 <= 5e-08;
+        const double g0_4 = atan2(u2, u1);
+        const double g0_5 = 2.0*g0_4;
+        const int g0_6 = g0_2 >= 1.5707962767948966;
+        const double g0_7 = u0*u2;
+        const double g0_8 = u0*u1;
+        const double g0_9 = u2*u3;
+        angles[0] = ((g0_3) ? (((g0_0 > 1.5707963267948966) ? (g0_1 - 6.283185307179586) : (((g0_0 < -1.5707963267948966) ? (g0_1 + 6.283185307179586) : (g0_1))))) : (((g0_6) ? (((g0_4 > 1.5707963267948966) ? (g0_5 - 6.283185307179586) : (((g0_4 < -1.5707963267948966) ? (g0_5 + 6.283185307179586) : (g0_5))))) : (atan2(g0_10 + g0_7, g0_8 - g0_9)))));
+        angles[1] = 2.0*g0_2;
+        angles[2] = ((g0_3 || g0_6) ? (0.0) : (atan2(g0_10 - g0_7, g0_8 + g0_9)));
     } else if (c1) {
-        const double g1_0 = atan2(q2, q1);
+        const double g1_0 = atan2(q3, q0);
         const double g1_1 = 2.0*g1_0;
         angles[0] = ((g1_0 > 1.5707963267948966) ? (g1_1 - 6.283185307179586) : (((g1_0 < -1.5707963267948966) ? (g1_1 + 6.283185307179586) : (g1_1))));
+        angles[2] = 0.0;
+    } else if (c2) {
+        const double g2_0 = atan2(q2, q1);
+        const double g2_1 = 2.0*g2_0;
+        angles[0] = ((g2_0 > 1.5707963267948966) ? (g2_1 - 6.283185307179586) : (((g2_0 < -1.5707963267948966) ? (g2_1 + 6.283185307179586) : (g2_1))));
         angles[2] = 0.0;
     }
 }
@@ -1845,9 +2134,9 @@ void symquat_quat_to_euler_zxz_n(size_t n, const double *restrict q, double *res
 
 /* quat_to_euler_zyz: The angles of the Z-Y-Z turns about the turned axes (intrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 31 (22 in the common case + 9 where a rare branch runs; 39 with every rare branch).
+ * Total ops: 80 (26 in the common case + 54 where a rare branch runs; 97 with every rare branch).
  * Arrays: q[4] -> angles[3] per element.
- * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
+ * q and −q alike, any finite q ≠ 0 (only the direction matters: where the squares of the components would underflow or overflow, the same angles are computed from q/max|q_k| in a rare branch; q = 0 gives NaN); ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
 static void quat_to_euler_zyz_kernel(const double *q, double *angles)
 {
@@ -1855,25 +2144,49 @@ static void quat_to_euler_zyz_kernel(const double *q, double *angles)
     const double q1 = q[1];
     const double q2 = q[2];
     const double q3 = q[3];
-    const double x4 = q2*q3;
+    const double x7 = q2*q3;
     const double x0 = q0*q1;
     const double x1 = q0*q2;
     const double x2 = q1*q3;
-    const double x3 = atan2(sqrt((q1*q1) + (q2*q2)), sqrt((q0*q0) + (q3*q3)));
-    const int c0 = x3 <= 5e-08;
-    const int c1 = x3 >= 1.5707962767948966;
-    angles[0] = atan2(x4 - x0, x1 + x2);
-    angles[1] = 2.0*x3;
-    angles[2] = atan2(x0 + x4, x1 - x2);
+    const double x3 = (q1*q1) + (q2*q2);
+    const double x4 = (q0*q0) + (q3*q3);
+    const double x5 = atan2(sqrt(x3), sqrt(x4));
+    const double x6 = x3 + x4;
+    const int c0 = x6 > 1.0715086071862673e+301 || x6 < 4.008336720017946e-292;
+    const int c1 = x5 <= 5e-08;
+    const int c2 = x5 >= 1.5707962767948966;
+    angles[0] = atan2(x7 - x0, x1 + x2);
+    angles[1] = 2.0*x5;
+    angles[2] = atan2(x0 + x7, x1 - x2);
     if (c0) {
-        const double g0_0 = atan2(q3, q0);
+        const double s = fmax(fmax(fabs(q0), fabs(q1)), fmax(fabs(q2), fabs(q3)));
+        const double u0 = q0/s;
+        const double u1 = q1/s;
+        const double u2 = q2/s;
+        const double u3 = q3/s;
+        const double g0_10 = u2*u3;
+        const double g0_0 = atan2(u3, u0);
         const double g0_1 = 2.0*g0_0;
-        angles[0] = ((g0_0 > 1.5707963267948966) ? (g0_1 - 6.283185307179586) : (((g0_0 < -1.5707963267948966) ? (g0_1 + 6.283185307179586) : (g0_1))));
-        angles[2] = 0.0;
+        const double g0_2 = atan2(sqrt((u1*u1) + (u2*u2)), sqrt((u0*u0) + (u3*u3)));
+        const int g0_3 = g0_2 <= 5e-08;
+        const double g0_4 = atan2(-u1, u2);
+        const double g0_5 = 2.0*g0_4;
+        const int g0_6 = g0_2 >= 1.5707962767948966;
+        const double g0_7 = u0*u1;
+        const double g0_8 = u0*u2;
+        const double g0_9 = u1*u3;
+        angles[0] = ((g0_3) ? (((g0_0 > 1.5707963267948966) ? (g0_1 - 6.283185307179586) : (((g0_0 < -1.5707963267948966) ? (g0_1 + 6.283185307179586) : (g0_1))))) : (((g0_6) ? (((g0_4 > 1.5707963267948966) ? (g0_5 - 6.283185307179586) : (((g0_4 < -1.5707963267948966) ? (g0_5 + 6.283185307179586) : (g0_5))))) : (atan2(g0_10 - g0_7, g0_8 + g0_9)))));
+        angles[1] = 2.0*g0_2;
+        angles[2] = ((g0_3 || g0_6) ? (0.0) : (atan2(g0_10 + g0_7, g0_8 - g0_9)));
     } else if (c1) {
-        const double g1_0 = atan2(-q1, q2);
+        const double g1_0 = atan2(q3, q0);
         const double g1_1 = 2.0*g1_0;
         angles[0] = ((g1_0 > 1.5707963267948966) ? (g1_1 - 6.283185307179586) : (((g1_0 < -1.5707963267948966) ? (g1_1 + 6.283185307179586) : (g1_1))));
+        angles[2] = 0.0;
+    } else if (c2) {
+        const double g2_0 = atan2(-q1, q2);
+        const double g2_1 = 2.0*g2_0;
+        angles[0] = ((g2_0 > 1.5707963267948966) ? (g2_1 - 6.283185307179586) : (((g2_0 < -1.5707963267948966) ? (g2_1 + 6.283185307179586) : (g2_1))));
         angles[2] = 0.0;
     }
 }
@@ -1892,9 +2205,9 @@ void symquat_quat_to_euler_zyz_n(size_t n, const double *restrict q, double *res
 
 /* quat_to_euler_xyz_fixed: The angles of the X-Y-Z turns about the fixed axes (extrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 37 (27 in the common case + 10 where a rare branch runs; 47 with every rare branch).
+ * Total ops: 90 (31 in the common case + 59 where a rare branch runs; 110 with every rare branch).
  * Arrays: q[4] -> angles[3] per element.
- * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
+ * q and −q alike, any finite q ≠ 0 (only the direction matters: where the squares of the components would underflow or overflow, the same angles are computed from q/max|q_k| in a rare branch; q = 0 gives NaN); ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
 static void quat_to_euler_xyz_fixed_kernel(const double *q, double *angles)
 {
@@ -1904,27 +2217,56 @@ static void quat_to_euler_xyz_fixed_kernel(const double *q, double *angles)
     const double q3 = q[3];
     const double x0 = q0 + q2;
     const double x1 = q1 + q3;
-    const double x8 = x0*x1;
+    const double x11 = x0*x1;
     const double x2 = q0 - q2;
     const double x3 = q3 - q1;
     const double x4 = x2*x3;
     const double x5 = x0*x2;
     const double x6 = x1*x3;
-    const double x7 = 2.0*atan2(sqrt((x0*x0) + (x3*x3)), sqrt((x1*x1) + (x2*x2))) - 1.5707963267948966;
-    const int c0 = x7 <= -1.5707962267948967;
-    const int c1 = x7 >= 1.5707962267948967;
-    angles[0] = atan2(x8 - x4, x5 + x6);
-    angles[1] = x7;
-    angles[2] = atan2(x4 + x8, x5 - x6);
+    const double x7 = (x0*x0) + (x3*x3);
+    const double x8 = (x1*x1) + (x2*x2);
+    const double x9 = 2.0*atan2(sqrt(x7), sqrt(x8)) - 1.5707963267948966;
+    const double x10 = x7 + x8;
+    const int c0 = x10 > 1.0715086071862673e+301 || x10 < 4.008336720017946e-292;
+    const int c1 = x9 <= -1.5707962267948967;
+    const int c2 = x9 >= 1.5707962267948967;
+    angles[0] = atan2(x11 - x4, x5 + x6);
+    angles[1] = x9;
+    angles[2] = atan2(x11 + x4, x5 - x6);
     if (c0) {
-        const double g0_0 = atan2(q1 + q3, q0 - q2);
-        const double g0_1 = 2.0*g0_0;
-        angles[0] = ((g0_0 > 1.5707963267948966) ? (g0_1 - 6.283185307179586) : (((g0_0 < -1.5707963267948966) ? (g0_1 + 6.283185307179586) : (g0_1))));
-        angles[2] = 0.0;
+        const double s = fmax(fmax(fabs(q0), fabs(q1)), fmax(fabs(q2), fabs(q3)));
+        const double u0 = q0/s;
+        const double u1 = q1/s;
+        const double u2 = q2/s;
+        const double u3 = q3/s;
+        const double g0_0 = u1 + u3;
+        const double g0_1 = u0 - u2;
+        const double g0_2 = atan2(g0_0, g0_1);
+        const double g0_3 = 2.0*g0_2;
+        const double g0_4 = u0 + u2;
+        const double g0_15 = g0_0*g0_4;
+        const double g0_5 = u1 - u3;
+        const double g0_6 = -g0_5;
+        const double g0_7 = 2.0*atan2(sqrt((g0_4*g0_4) + (g0_6*g0_6)), sqrt((g0_0*g0_0) + (g0_1*g0_1))) - 1.5707963267948966;
+        const int g0_8 = g0_7 <= -1.5707962267948967;
+        const double g0_9 = atan2(g0_5, g0_4);
+        const double g0_10 = 2.0*g0_9;
+        const int g0_11 = g0_7 >= 1.5707962267948967;
+        const double g0_12 = g0_1*g0_6;
+        const double g0_13 = g0_1*g0_4;
+        const double g0_14 = g0_0*g0_6;
+        angles[0] = ((g0_8) ? (((g0_2 > 1.5707963267948966) ? (g0_3 - 6.283185307179586) : (((g0_2 < -1.5707963267948966) ? (g0_3 + 6.283185307179586) : (g0_3))))) : (((g0_11) ? (((g0_9 > 1.5707963267948966) ? (g0_10 - 6.283185307179586) : (((g0_9 < -1.5707963267948966) ? (g0_10 + 6.283185307179586) : (g0_10))))) : (atan2(g0_15 - g0_12, g0_13 + g0_14)))));
+        angles[1] = g0_7;
+        angles[2] = ((g0_11 || g0_8) ? (0.0) : (atan2(g0_12 + g0_15, g0_13 - g0_14)));
     } else if (c1) {
-        const double g1_0 = atan2(q1 - q3, q0 + q2);
+        const double g1_0 = atan2(q1 + q3, q0 - q2);
         const double g1_1 = 2.0*g1_0;
         angles[0] = ((g1_0 > 1.5707963267948966) ? (g1_1 - 6.283185307179586) : (((g1_0 < -1.5707963267948966) ? (g1_1 + 6.283185307179586) : (g1_1))));
+        angles[2] = 0.0;
+    } else if (c2) {
+        const double g2_0 = atan2(q1 - q3, q0 + q2);
+        const double g2_1 = 2.0*g2_0;
+        angles[0] = ((g2_0 > 1.5707963267948966) ? (g2_1 - 6.283185307179586) : (((g2_0 < -1.5707963267948966) ? (g2_1 + 6.283185307179586) : (g2_1))));
         angles[2] = 0.0;
     }
 }
@@ -1943,9 +2285,9 @@ void symquat_quat_to_euler_xyz_fixed_n(size_t n, const double *restrict q, doubl
 
 /* quat_to_euler_xzy_fixed: The angles of the X-Z-Y turns about the fixed axes (extrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 37 (27 in the common case + 10 where a rare branch runs; 47 with every rare branch).
+ * Total ops: 89 (31 in the common case + 58 where a rare branch runs; 109 with every rare branch).
  * Arrays: q[4] -> angles[3] per element.
- * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
+ * q and −q alike, any finite q ≠ 0 (only the direction matters: where the squares of the components would underflow or overflow, the same angles are computed from q/max|q_k| in a rare branch; q = 0 gives NaN); ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
 static void quat_to_euler_xzy_fixed_kernel(const double *q, double *angles)
 {
@@ -1961,21 +2303,49 @@ static void quat_to_euler_xzy_fixed_kernel(const double *q, double *angles)
     const double x5 = x3*x4;
     const double x6 = x1*x3;
     const double x7 = x0*x4;
-    const double x8 = 2.0*atan2(sqrt((x0*x0) + (x3*x3)), sqrt((x1*x1) + (x4*x4))) - 1.5707963267948966;
-    const int c0 = x8 <= -1.5707962267948967;
-    const int c1 = x8 >= 1.5707962267948967;
+    const double x8 = (x0*x0) + (x3*x3);
+    const double x9 = (x1*x1) + (x4*x4);
+    const double x10 = 2.0*atan2(sqrt(x8), sqrt(x9)) - 1.5707963267948966;
+    const double x11 = x8 + x9;
+    const int c0 = x11 > 1.0715086071862673e+301 || x11 < 4.008336720017946e-292;
+    const int c1 = x10 <= -1.5707962267948967;
+    const int c2 = x10 >= 1.5707962267948967;
     angles[0] = atan2(x2 + x5, x6 - x7);
-    angles[1] = x8;
+    angles[1] = x10;
     angles[2] = atan2(x2 - x5, x6 + x7);
     if (c0) {
-        const double g0_0 = atan2(q1 - q2, q0 - q3);
-        const double g0_1 = 2.0*g0_0;
-        angles[0] = ((g0_0 > 1.5707963267948966) ? (g0_1 - 6.283185307179586) : (((g0_0 < -1.5707963267948966) ? (g0_1 + 6.283185307179586) : (g0_1))));
-        angles[2] = 0.0;
+        const double s = fmax(fmax(fabs(q0), fabs(q1)), fmax(fabs(q2), fabs(q3)));
+        const double u0 = q0/s;
+        const double u1 = q1/s;
+        const double u2 = q2/s;
+        const double u3 = q3/s;
+        const double g0_0 = u1 - u2;
+        const double g0_1 = u0 - u3;
+        const double g0_2 = atan2(g0_0, g0_1);
+        const double g0_3 = 2.0*g0_2;
+        const double g0_4 = u0 + u3;
+        const double g0_5 = u1 + u2;
+        const double g0_6 = 2.0*atan2(sqrt((g0_4*g0_4) + (g0_5*g0_5)), sqrt((g0_0*g0_0) + (g0_1*g0_1))) - 1.5707963267948966;
+        const int g0_7 = g0_6 <= -1.5707962267948967;
+        const double g0_8 = atan2(g0_5, g0_4);
+        const double g0_9 = 2.0*g0_8;
+        const int g0_10 = g0_6 >= 1.5707962267948967;
+        const double g0_11 = g0_1*g0_5;
+        const double g0_12 = g0_0*g0_4;
+        const double g0_13 = g0_1*g0_4;
+        const double g0_14 = g0_0*g0_5;
+        angles[0] = ((g0_7) ? (((g0_2 > 1.5707963267948966) ? (g0_3 - 6.283185307179586) : (((g0_2 < -1.5707963267948966) ? (g0_3 + 6.283185307179586) : (g0_3))))) : (((g0_10) ? (((g0_8 > 1.5707963267948966) ? (g0_9 - 6.283185307179586) : (((g0_8 < -1.5707963267948966) ? (g0_9 + 6.283185307179586) : (g0_9))))) : (atan2(g0_11 + g0_12, g0_13 - g0_14)))));
+        angles[1] = g0_6;
+        angles[2] = ((g0_10 || g0_7) ? (0.0) : (atan2(g0_11 - g0_12, g0_13 + g0_14)));
     } else if (c1) {
-        const double g1_0 = atan2(q1 + q2, q0 + q3);
+        const double g1_0 = atan2(q1 - q2, q0 - q3);
         const double g1_1 = 2.0*g1_0;
         angles[0] = ((g1_0 > 1.5707963267948966) ? (g1_1 - 6.283185307179586) : (((g1_0 < -1.5707963267948966) ? (g1_1 + 6.283185307179586) : (g1_1))));
+        angles[2] = 0.0;
+    } else if (c2) {
+        const double g2_0 = atan2(q1 + q2, q0 + q3);
+        const double g2_1 = 2.0*g2_0;
+        angles[0] = ((g2_0 > 1.5707963267948966) ? (g2_1 - 6.283185307179586) : (((g2_0 < -1.5707963267948966) ? (g2_1 + 6.283185307179586) : (g2_1))));
         angles[2] = 0.0;
     }
 }
@@ -1994,9 +2364,9 @@ void symquat_quat_to_euler_xzy_fixed_n(size_t n, const double *restrict q, doubl
 
 /* quat_to_euler_yxz_fixed: The angles of the Y-X-Z turns about the fixed axes (extrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 37 (27 in the common case + 10 where a rare branch runs; 47 with every rare branch).
+ * Total ops: 89 (31 in the common case + 58 where a rare branch runs; 109 with every rare branch).
  * Arrays: q[4] -> angles[3] per element.
- * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
+ * q and −q alike, any finite q ≠ 0 (only the direction matters: where the squares of the components would underflow or overflow, the same angles are computed from q/max|q_k| in a rare branch; q = 0 gives NaN); ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
 static void quat_to_euler_yxz_fixed_kernel(const double *q, double *angles)
 {
@@ -2012,21 +2382,49 @@ static void quat_to_euler_yxz_fixed_kernel(const double *q, double *angles)
     const double x5 = x3*x4;
     const double x6 = x1*x3;
     const double x7 = x0*x4;
-    const double x8 = 2.0*atan2(sqrt((x0*x0) + (x3*x3)), sqrt((x1*x1) + (x4*x4))) - 1.5707963267948966;
-    const int c0 = x8 <= -1.5707962267948967;
-    const int c1 = x8 >= 1.5707962267948967;
+    const double x8 = (x0*x0) + (x3*x3);
+    const double x9 = (x1*x1) + (x4*x4);
+    const double x10 = 2.0*atan2(sqrt(x8), sqrt(x9)) - 1.5707963267948966;
+    const double x11 = x8 + x9;
+    const int c0 = x11 > 1.0715086071862673e+301 || x11 < 4.008336720017946e-292;
+    const int c1 = x10 <= -1.5707962267948967;
+    const int c2 = x10 >= 1.5707962267948967;
     angles[0] = atan2(x2 + x5, x6 - x7);
-    angles[1] = x8;
+    angles[1] = x10;
     angles[2] = atan2(x2 - x5, x6 + x7);
     if (c0) {
-        const double g0_0 = atan2(q2 - q3, q0 - q1);
-        const double g0_1 = 2.0*g0_0;
-        angles[0] = ((g0_0 > 1.5707963267948966) ? (g0_1 - 6.283185307179586) : (((g0_0 < -1.5707963267948966) ? (g0_1 + 6.283185307179586) : (g0_1))));
-        angles[2] = 0.0;
+        const double s = fmax(fmax(fabs(q0), fabs(q1)), fmax(fabs(q2), fabs(q3)));
+        const double u0 = q0/s;
+        const double u1 = q1/s;
+        const double u2 = q2/s;
+        const double u3 = q3/s;
+        const double g0_0 = u2 - u3;
+        const double g0_1 = u0 - u1;
+        const double g0_2 = atan2(g0_0, g0_1);
+        const double g0_3 = 2.0*g0_2;
+        const double g0_4 = u0 + u1;
+        const double g0_5 = u2 + u3;
+        const double g0_6 = 2.0*atan2(sqrt((g0_4*g0_4) + (g0_5*g0_5)), sqrt((g0_0*g0_0) + (g0_1*g0_1))) - 1.5707963267948966;
+        const int g0_7 = g0_6 <= -1.5707962267948967;
+        const double g0_8 = atan2(g0_5, g0_4);
+        const double g0_9 = 2.0*g0_8;
+        const int g0_10 = g0_6 >= 1.5707962267948967;
+        const double g0_11 = g0_1*g0_5;
+        const double g0_12 = g0_0*g0_4;
+        const double g0_13 = g0_1*g0_4;
+        const double g0_14 = g0_0*g0_5;
+        angles[0] = ((g0_7) ? (((g0_2 > 1.5707963267948966) ? (g0_3 - 6.283185307179586) : (((g0_2 < -1.5707963267948966) ? (g0_3 + 6.283185307179586) : (g0_3))))) : (((g0_10) ? (((g0_8 > 1.5707963267948966) ? (g0_9 - 6.283185307179586) : (((g0_8 < -1.5707963267948966) ? (g0_9 + 6.283185307179586) : (g0_9))))) : (atan2(g0_11 + g0_12, g0_13 - g0_14)))));
+        angles[1] = g0_6;
+        angles[2] = ((g0_10 || g0_7) ? (0.0) : (atan2(g0_11 - g0_12, g0_13 + g0_14)));
     } else if (c1) {
-        const double g1_0 = atan2(q2 + q3, q0 + q1);
+        const double g1_0 = atan2(q2 - q3, q0 - q1);
         const double g1_1 = 2.0*g1_0;
         angles[0] = ((g1_0 > 1.5707963267948966) ? (g1_1 - 6.283185307179586) : (((g1_0 < -1.5707963267948966) ? (g1_1 + 6.283185307179586) : (g1_1))));
+        angles[2] = 0.0;
+    } else if (c2) {
+        const double g2_0 = atan2(q2 + q3, q0 + q1);
+        const double g2_1 = 2.0*g2_0;
+        angles[0] = ((g2_0 > 1.5707963267948966) ? (g2_1 - 6.283185307179586) : (((g2_0 < -1.5707963267948966) ? (g2_1 + 6.283185307179586) : (g2_1))));
         angles[2] = 0.0;
     }
 }
@@ -2045,9 +2443,9 @@ void symquat_quat_to_euler_yxz_fixed_n(size_t n, const double *restrict q, doubl
 
 /* quat_to_euler_yzx_fixed: The angles of the Y-Z-X turns about the fixed axes (extrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 37 (27 in the common case + 10 where a rare branch runs; 47 with every rare branch).
+ * Total ops: 90 (31 in the common case + 59 where a rare branch runs; 110 with every rare branch).
  * Arrays: q[4] -> angles[3] per element.
- * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
+ * q and −q alike, any finite q ≠ 0 (only the direction matters: where the squares of the components would underflow or overflow, the same angles are computed from q/max|q_k| in a rare branch; q = 0 gives NaN); ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
 static void quat_to_euler_yzx_fixed_kernel(const double *q, double *angles)
 {
@@ -2057,27 +2455,55 @@ static void quat_to_euler_yzx_fixed_kernel(const double *q, double *angles)
     const double q3 = q[3];
     const double x0 = q0 + q3;
     const double x1 = q1 + q2;
-    const double x8 = x0*x1;
+    const double x11 = x0*x1;
     const double x2 = q0 - q3;
     const double x3 = q1 - q2;
     const double x4 = x2*x3;
     const double x5 = x0*x2;
     const double x6 = x1*x3;
-    const double x7 = 2.0*atan2(sqrt((x0*x0) + (x3*x3)), sqrt((x1*x1) + (x2*x2))) - 1.5707963267948966;
-    const int c0 = x7 <= -1.5707962267948967;
-    const int c1 = x7 >= 1.5707962267948967;
-    angles[0] = atan2(x8 - x4, x5 + x6);
-    angles[1] = x7;
-    angles[2] = atan2(x4 + x8, x5 - x6);
+    const double x7 = (x0*x0) + (x3*x3);
+    const double x8 = (x1*x1) + (x2*x2);
+    const double x9 = 2.0*atan2(sqrt(x7), sqrt(x8)) - 1.5707963267948966;
+    const double x10 = x7 + x8;
+    const int c0 = x10 > 1.0715086071862673e+301 || x10 < 4.008336720017946e-292;
+    const int c1 = x9 <= -1.5707962267948967;
+    const int c2 = x9 >= 1.5707962267948967;
+    angles[0] = atan2(x11 - x4, x5 + x6);
+    angles[1] = x9;
+    angles[2] = atan2(x11 + x4, x5 - x6);
     if (c0) {
-        const double g0_0 = atan2(q1 + q2, q0 - q3);
-        const double g0_1 = 2.0*g0_0;
-        angles[0] = ((g0_0 > 1.5707963267948966) ? (g0_1 - 6.283185307179586) : (((g0_0 < -1.5707963267948966) ? (g0_1 + 6.283185307179586) : (g0_1))));
-        angles[2] = 0.0;
+        const double s = fmax(fmax(fabs(q0), fabs(q1)), fmax(fabs(q2), fabs(q3)));
+        const double u0 = q0/s;
+        const double u1 = q1/s;
+        const double u2 = q2/s;
+        const double u3 = q3/s;
+        const double g0_0 = u1 + u2;
+        const double g0_1 = u0 - u3;
+        const double g0_2 = atan2(g0_0, g0_1);
+        const double g0_3 = 2.0*g0_2;
+        const double g0_4 = u0 + u3;
+        const double g0_14 = g0_0*g0_4;
+        const double g0_5 = u1 - u2;
+        const double g0_6 = 2.0*atan2(sqrt((g0_4*g0_4) + (g0_5*g0_5)), sqrt((g0_0*g0_0) + (g0_1*g0_1))) - 1.5707963267948966;
+        const int g0_7 = g0_6 <= -1.5707962267948967;
+        const double g0_8 = atan2(-g0_5, g0_4);
+        const double g0_9 = 2.0*g0_8;
+        const int g0_10 = g0_6 >= 1.5707962267948967;
+        const double g0_11 = g0_1*g0_5;
+        const double g0_12 = g0_1*g0_4;
+        const double g0_13 = g0_0*g0_5;
+        angles[0] = ((g0_7) ? (((g0_2 > 1.5707963267948966) ? (g0_3 - 6.283185307179586) : (((g0_2 < -1.5707963267948966) ? (g0_3 + 6.283185307179586) : (g0_3))))) : (((g0_10) ? (((g0_8 > 1.5707963267948966) ? (g0_9 - 6.283185307179586) : (((g0_8 < -1.5707963267948966) ? (g0_9 + 6.283185307179586) : (g0_9))))) : (atan2(g0_14 - g0_11, g0_12 + g0_13)))));
+        angles[1] = g0_6;
+        angles[2] = ((g0_10 || g0_7) ? (0.0) : (atan2(g0_11 + g0_14, g0_12 - g0_13)));
     } else if (c1) {
-        const double g1_0 = atan2(q2 - q1, q0 + q3);
+        const double g1_0 = atan2(q1 + q2, q0 - q3);
         const double g1_1 = 2.0*g1_0;
         angles[0] = ((g1_0 > 1.5707963267948966) ? (g1_1 - 6.283185307179586) : (((g1_0 < -1.5707963267948966) ? (g1_1 + 6.283185307179586) : (g1_1))));
+        angles[2] = 0.0;
+    } else if (c2) {
+        const double g2_0 = atan2(q2 - q1, q0 + q3);
+        const double g2_1 = 2.0*g2_0;
+        angles[0] = ((g2_0 > 1.5707963267948966) ? (g2_1 - 6.283185307179586) : (((g2_0 < -1.5707963267948966) ? (g2_1 + 6.283185307179586) : (g2_1))));
         angles[2] = 0.0;
     }
 }
@@ -2096,9 +2522,9 @@ void symquat_quat_to_euler_yzx_fixed_n(size_t n, const double *restrict q, doubl
 
 /* quat_to_euler_zxy_fixed: The angles of the Z-X-Y turns about the fixed axes (extrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 37 (27 in the common case + 10 where a rare branch runs; 47 with every rare branch).
+ * Total ops: 90 (31 in the common case + 59 where a rare branch runs; 110 with every rare branch).
  * Arrays: q[4] -> angles[3] per element.
- * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
+ * q and −q alike, any finite q ≠ 0 (only the direction matters: where the squares of the components would underflow or overflow, the same angles are computed from q/max|q_k| in a rare branch; q = 0 gives NaN); ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
 static void quat_to_euler_zxy_fixed_kernel(const double *q, double *angles)
 {
@@ -2108,27 +2534,55 @@ static void quat_to_euler_zxy_fixed_kernel(const double *q, double *angles)
     const double q3 = q[3];
     const double x0 = q0 + q1;
     const double x1 = q2 + q3;
-    const double x8 = x0*x1;
+    const double x11 = x0*x1;
     const double x2 = q0 - q1;
     const double x3 = q2 - q3;
     const double x4 = x2*x3;
     const double x5 = x0*x2;
     const double x6 = x1*x3;
-    const double x7 = 2.0*atan2(sqrt((x0*x0) + (x3*x3)), sqrt((x1*x1) + (x2*x2))) - 1.5707963267948966;
-    const int c0 = x7 <= -1.5707962267948967;
-    const int c1 = x7 >= 1.5707962267948967;
-    angles[0] = atan2(x8 - x4, x5 + x6);
-    angles[1] = x7;
-    angles[2] = atan2(x4 + x8, x5 - x6);
+    const double x7 = (x0*x0) + (x3*x3);
+    const double x8 = (x1*x1) + (x2*x2);
+    const double x9 = 2.0*atan2(sqrt(x7), sqrt(x8)) - 1.5707963267948966;
+    const double x10 = x7 + x8;
+    const int c0 = x10 > 1.0715086071862673e+301 || x10 < 4.008336720017946e-292;
+    const int c1 = x9 <= -1.5707962267948967;
+    const int c2 = x9 >= 1.5707962267948967;
+    angles[0] = atan2(x11 - x4, x5 + x6);
+    angles[1] = x9;
+    angles[2] = atan2(x11 + x4, x5 - x6);
     if (c0) {
-        const double g0_0 = atan2(q2 + q3, q0 - q1);
-        const double g0_1 = 2.0*g0_0;
-        angles[0] = ((g0_0 > 1.5707963267948966) ? (g0_1 - 6.283185307179586) : (((g0_0 < -1.5707963267948966) ? (g0_1 + 6.283185307179586) : (g0_1))));
-        angles[2] = 0.0;
+        const double s = fmax(fmax(fabs(q0), fabs(q1)), fmax(fabs(q2), fabs(q3)));
+        const double u0 = q0/s;
+        const double u1 = q1/s;
+        const double u2 = q2/s;
+        const double u3 = q3/s;
+        const double g0_0 = u2 + u3;
+        const double g0_1 = u0 - u1;
+        const double g0_2 = atan2(g0_0, g0_1);
+        const double g0_3 = 2.0*g0_2;
+        const double g0_4 = u0 + u1;
+        const double g0_14 = g0_0*g0_4;
+        const double g0_5 = u2 - u3;
+        const double g0_6 = 2.0*atan2(sqrt((g0_4*g0_4) + (g0_5*g0_5)), sqrt((g0_0*g0_0) + (g0_1*g0_1))) - 1.5707963267948966;
+        const int g0_7 = g0_6 <= -1.5707962267948967;
+        const double g0_8 = atan2(-g0_5, g0_4);
+        const double g0_9 = 2.0*g0_8;
+        const int g0_10 = g0_6 >= 1.5707962267948967;
+        const double g0_11 = g0_1*g0_5;
+        const double g0_12 = g0_1*g0_4;
+        const double g0_13 = g0_0*g0_5;
+        angles[0] = ((g0_7) ? (((g0_2 > 1.5707963267948966) ? (g0_3 - 6.283185307179586) : (((g0_2 < -1.5707963267948966) ? (g0_3 + 6.283185307179586) : (g0_3))))) : (((g0_10) ? (((g0_8 > 1.5707963267948966) ? (g0_9 - 6.283185307179586) : (((g0_8 < -1.5707963267948966) ? (g0_9 + 6.283185307179586) : (g0_9))))) : (atan2(g0_14 - g0_11, g0_12 + g0_13)))));
+        angles[1] = g0_6;
+        angles[2] = ((g0_10 || g0_7) ? (0.0) : (atan2(g0_11 + g0_14, g0_12 - g0_13)));
     } else if (c1) {
-        const double g1_0 = atan2(q3 - q2, q0 + q1);
+        const double g1_0 = atan2(q2 + q3, q0 - q1);
         const double g1_1 = 2.0*g1_0;
         angles[0] = ((g1_0 > 1.5707963267948966) ? (g1_1 - 6.283185307179586) : (((g1_0 < -1.5707963267948966) ? (g1_1 + 6.283185307179586) : (g1_1))));
+        angles[2] = 0.0;
+    } else if (c2) {
+        const double g2_0 = atan2(q3 - q2, q0 + q1);
+        const double g2_1 = 2.0*g2_0;
+        angles[0] = ((g2_0 > 1.5707963267948966) ? (g2_1 - 6.283185307179586) : (((g2_0 < -1.5707963267948966) ? (g2_1 + 6.283185307179586) : (g2_1))));
         angles[2] = 0.0;
     }
 }
@@ -2147,9 +2601,9 @@ void symquat_quat_to_euler_zxy_fixed_n(size_t n, const double *restrict q, doubl
 
 /* quat_to_euler_zyx_fixed: The angles of the Z-Y-X turns about the fixed axes (extrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 37 (27 in the common case + 10 where a rare branch runs; 47 with every rare branch).
+ * Total ops: 89 (31 in the common case + 58 where a rare branch runs; 109 with every rare branch).
  * Arrays: q[4] -> angles[3] per element.
- * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
+ * q and −q alike, any finite q ≠ 0 (only the direction matters: where the squares of the components would underflow or overflow, the same angles are computed from q/max|q_k| in a rare branch; q = 0 gives NaN); ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
 static void quat_to_euler_zyx_fixed_kernel(const double *q, double *angles)
 {
@@ -2165,21 +2619,49 @@ static void quat_to_euler_zyx_fixed_kernel(const double *q, double *angles)
     const double x5 = x3*x4;
     const double x6 = x1*x3;
     const double x7 = x0*x4;
-    const double x8 = 2.0*atan2(sqrt((x0*x0) + (x3*x3)), sqrt((x1*x1) + (x4*x4))) - 1.5707963267948966;
-    const int c0 = x8 <= -1.5707962267948967;
-    const int c1 = x8 >= 1.5707962267948967;
+    const double x8 = (x0*x0) + (x3*x3);
+    const double x9 = (x1*x1) + (x4*x4);
+    const double x10 = 2.0*atan2(sqrt(x8), sqrt(x9)) - 1.5707963267948966;
+    const double x11 = x8 + x9;
+    const int c0 = x11 > 1.0715086071862673e+301 || x11 < 4.008336720017946e-292;
+    const int c1 = x10 <= -1.5707962267948967;
+    const int c2 = x10 >= 1.5707962267948967;
     angles[0] = atan2(x2 + x5, x6 - x7);
-    angles[1] = x8;
+    angles[1] = x10;
     angles[2] = atan2(x2 - x5, x6 + x7);
     if (c0) {
-        const double g0_0 = atan2(q3 - q1, q0 - q2);
-        const double g0_1 = 2.0*g0_0;
-        angles[0] = ((g0_0 > 1.5707963267948966) ? (g0_1 - 6.283185307179586) : (((g0_0 < -1.5707963267948966) ? (g0_1 + 6.283185307179586) : (g0_1))));
-        angles[2] = 0.0;
+        const double s = fmax(fmax(fabs(q0), fabs(q1)), fmax(fabs(q2), fabs(q3)));
+        const double u0 = q0/s;
+        const double u1 = q1/s;
+        const double u2 = q2/s;
+        const double u3 = q3/s;
+        const double g0_0 = u3 - u1;
+        const double g0_1 = u0 - u2;
+        const double g0_2 = atan2(g0_0, g0_1);
+        const double g0_3 = 2.0*g0_2;
+        const double g0_4 = u0 + u2;
+        const double g0_5 = u1 + u3;
+        const double g0_6 = 2.0*atan2(sqrt((g0_4*g0_4) + (g0_5*g0_5)), sqrt((g0_0*g0_0) + (g0_1*g0_1))) - 1.5707963267948966;
+        const int g0_7 = g0_6 <= -1.5707962267948967;
+        const double g0_8 = atan2(g0_5, g0_4);
+        const double g0_9 = 2.0*g0_8;
+        const int g0_10 = g0_6 >= 1.5707962267948967;
+        const double g0_11 = g0_1*g0_5;
+        const double g0_12 = g0_0*g0_4;
+        const double g0_13 = g0_1*g0_4;
+        const double g0_14 = g0_0*g0_5;
+        angles[0] = ((g0_7) ? (((g0_2 > 1.5707963267948966) ? (g0_3 - 6.283185307179586) : (((g0_2 < -1.5707963267948966) ? (g0_3 + 6.283185307179586) : (g0_3))))) : (((g0_10) ? (((g0_8 > 1.5707963267948966) ? (g0_9 - 6.283185307179586) : (((g0_8 < -1.5707963267948966) ? (g0_9 + 6.283185307179586) : (g0_9))))) : (atan2(g0_11 + g0_12, g0_13 - g0_14)))));
+        angles[1] = g0_6;
+        angles[2] = ((g0_10 || g0_7) ? (0.0) : (atan2(g0_11 - g0_12, g0_13 + g0_14)));
     } else if (c1) {
-        const double g1_0 = atan2(q1 + q3, q0 + q2);
+        const double g1_0 = atan2(q3 - q1, q0 - q2);
         const double g1_1 = 2.0*g1_0;
         angles[0] = ((g1_0 > 1.5707963267948966) ? (g1_1 - 6.283185307179586) : (((g1_0 < -1.5707963267948966) ? (g1_1 + 6.283185307179586) : (g1_1))));
+        angles[2] = 0.0;
+    } else if (c2) {
+        const double g2_0 = atan2(q1 + q3, q0 + q2);
+        const double g2_1 = 2.0*g2_0;
+        angles[0] = ((g2_0 > 1.5707963267948966) ? (g2_1 - 6.283185307179586) : (((g2_0 < -1.5707963267948966) ? (g2_1 + 6.283185307179586) : (g2_1))));
         angles[2] = 0.0;
     }
 }
@@ -2198,9 +2680,9 @@ void symquat_quat_to_euler_zyx_fixed_n(size_t n, const double *restrict q, doubl
 
 /* quat_to_euler_xyx_fixed: The angles of the X-Y-X turns about the fixed axes (extrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 31 (22 in the common case + 9 where a rare branch runs; 39 with every rare branch).
+ * Total ops: 80 (26 in the common case + 54 where a rare branch runs; 97 with every rare branch).
  * Arrays: q[4] -> angles[3] per element.
- * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
+ * q and −q alike, any finite q ≠ 0 (only the direction matters: where the squares of the components would underflow or overflow, the same angles are computed from q/max|q_k| in a rare branch; q = 0 gives NaN); ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
 static void quat_to_euler_xyx_fixed_kernel(const double *q, double *angles)
 {
@@ -2208,25 +2690,49 @@ static void quat_to_euler_xyx_fixed_kernel(const double *q, double *angles)
     const double q1 = q[1];
     const double q2 = q[2];
     const double q3 = q[3];
-    const double x4 = q1*q2;
+    const double x7 = q1*q2;
     const double x0 = q0*q3;
     const double x1 = q0*q2;
     const double x2 = q1*q3;
-    const double x3 = atan2(sqrt((q2*q2) + (q3*q3)), sqrt((q0*q0) + (q1*q1)));
-    const int c0 = x3 <= 5e-08;
-    const int c1 = x3 >= 1.5707962767948966;
-    angles[0] = atan2(x4 - x0, x1 + x2);
-    angles[1] = 2.0*x3;
-    angles[2] = atan2(x0 + x4, x1 - x2);
+    const double x3 = (q2*q2) + (q3*q3);
+    const double x4 = (q0*q0) + (q1*q1);
+    const double x5 = atan2(sqrt(x3), sqrt(x4));
+    const double x6 = x3 + x4;
+    const int c0 = x6 > 1.0715086071862673e+301 || x6 < 4.008336720017946e-292;
+    const int c1 = x5 <= 5e-08;
+    const int c2 = x5 >= 1.5707962767948966;
+    angles[0] = atan2(x7 - x0, x1 + x2);
+    angles[1] = 2.0*x5;
+    angles[2] = atan2(x0 + x7, x1 - x2);
     if (c0) {
-        const double g0_0 = atan2(q1, q0);
+        const double s = fmax(fmax(fabs(q0), fabs(q1)), fmax(fabs(q2), fabs(q3)));
+        const double u0 = q0/s;
+        const double u1 = q1/s;
+        const double u2 = q2/s;
+        const double u3 = q3/s;
+        const double g0_10 = u1*u2;
+        const double g0_0 = atan2(u1, u0);
         const double g0_1 = 2.0*g0_0;
-        angles[0] = ((g0_0 > 1.5707963267948966) ? (g0_1 - 6.283185307179586) : (((g0_0 < -1.5707963267948966) ? (g0_1 + 6.283185307179586) : (g0_1))));
-        angles[2] = 0.0;
+        const double g0_2 = atan2(sqrt((u2*u2) + (u3*u3)), sqrt((u0*u0) + (u1*u1)));
+        const int g0_3 = g0_2 <= 5e-08;
+        const double g0_4 = atan2(-u3, u2);
+        const double g0_5 = 2.0*g0_4;
+        const int g0_6 = g0_2 >= 1.5707962767948966;
+        const double g0_7 = u0*u3;
+        const double g0_8 = u0*u2;
+        const double g0_9 = u1*u3;
+        angles[0] = ((g0_3) ? (((g0_0 > 1.5707963267948966) ? (g0_1 - 6.283185307179586) : (((g0_0 < -1.5707963267948966) ? (g0_1 + 6.283185307179586) : (g0_1))))) : (((g0_6) ? (((g0_4 > 1.5707963267948966) ? (g0_5 - 6.283185307179586) : (((g0_4 < -1.5707963267948966) ? (g0_5 + 6.283185307179586) : (g0_5))))) : (atan2(g0_10 - g0_7, g0_8 + g0_9)))));
+        angles[1] = 2.0*g0_2;
+        angles[2] = ((g0_3 || g0_6) ? (0.0) : (atan2(g0_10 + g0_7, g0_8 - g0_9)));
     } else if (c1) {
-        const double g1_0 = atan2(-q3, q2);
+        const double g1_0 = atan2(q1, q0);
         const double g1_1 = 2.0*g1_0;
         angles[0] = ((g1_0 > 1.5707963267948966) ? (g1_1 - 6.283185307179586) : (((g1_0 < -1.5707963267948966) ? (g1_1 + 6.283185307179586) : (g1_1))));
+        angles[2] = 0.0;
+    } else if (c2) {
+        const double g2_0 = atan2(-q3, q2);
+        const double g2_1 = 2.0*g2_0;
+        angles[0] = ((g2_0 > 1.5707963267948966) ? (g2_1 - 6.283185307179586) : (((g2_0 < -1.5707963267948966) ? (g2_1 + 6.283185307179586) : (g2_1))));
         angles[2] = 0.0;
     }
 }
@@ -2245,9 +2751,9 @@ void symquat_quat_to_euler_xyx_fixed_n(size_t n, const double *restrict q, doubl
 
 /* quat_to_euler_xzx_fixed: The angles of the X-Z-X turns about the fixed axes (extrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 30 (22 in the common case + 8 where a rare branch runs; 38 with every rare branch).
+ * Total ops: 79 (26 in the common case + 53 where a rare branch runs; 95 with every rare branch).
  * Arrays: q[4] -> angles[3] per element.
- * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
+ * q and −q alike, any finite q ≠ 0 (only the direction matters: where the squares of the components would underflow or overflow, the same angles are computed from q/max|q_k| in a rare branch; q = 0 gives NaN); ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
 static void quat_to_euler_xzx_fixed_kernel(const double *q, double *angles)
 {
@@ -2255,25 +2761,49 @@ static void quat_to_euler_xzx_fixed_kernel(const double *q, double *angles)
     const double q1 = q[1];
     const double q2 = q[2];
     const double q3 = q[3];
-    const double x4 = q1*q3;
+    const double x7 = q1*q3;
     const double x0 = q0*q2;
     const double x1 = q0*q3;
     const double x2 = q1*q2;
-    const double x3 = atan2(sqrt((q2*q2) + (q3*q3)), sqrt((q0*q0) + (q1*q1)));
-    const int c0 = x3 <= 5e-08;
-    const int c1 = x3 >= 1.5707962767948966;
-    angles[0] = atan2(x0 + x4, x1 - x2);
-    angles[1] = 2.0*x3;
-    angles[2] = atan2(x4 - x0, x1 + x2);
+    const double x3 = (q2*q2) + (q3*q3);
+    const double x4 = (q0*q0) + (q1*q1);
+    const double x5 = atan2(sqrt(x3), sqrt(x4));
+    const double x6 = x3 + x4;
+    const int c0 = x6 > 1.0715086071862673e+301 || x6 < 4.008336720017946e-292;
+    const int c1 = x5 <= 5e-08;
+    const int c2 = x5 >= 1.5707962767948966;
+    angles[0] = atan2(x0 + x7, x1 - x2);
+    angles[1] = 2.0*x5;
+    angles[2] = atan2(x7 - x0, x1 + x2);
     if (c0) {
-        const double g0_0 = atan2(q1, q0);
+        const double s = fmax(fmax(fabs(q0), fabs(q1)), fmax(fabs(q2), fabs(q3)));
+        const double u0 = q0/s;
+        const double u1 = q1/s;
+        const double u2 = q2/s;
+        const double u3 = q3/s;
+        const double g0_10 = u1*u3;
+        const double g0_0 = atan2(u1, u0);
         const double g0_1 = 2.0*g0_0;
-        angles[0] = ((g0_0 > 1.5707963267948966) ? (g0_1 - 6.283185307179586) : (((g0_0 < -1.5707963267948966) ? (g0_1 + 6.283185307179586) : (g0_1))));
-        angles[2] = 0.0;
+        const double g0_2 = atan2(sqrt((u2*u2) + (u3*u3)), sqrt((u0*u0) + (u1*u1)));
+        const int g0_3 = g0_2 <= 5e-08;
+        const double g0_4 = atan2(u2, u3);
+        const double g0_5 = 2.0*g0_4;
+        const int g0_6 = g0_2 >= 1.5707962767948966;
+        const double g0_7 = u0*u2;
+        const double g0_8 = u0*u3;
+        const double g0_9 = u1*u2;
+        angles[0] = ((g0_3) ? (((g0_0 > 1.5707963267948966) ? (g0_1 - 6.283185307179586) : (((g0_0 < -1.5707963267948966) ? (g0_1 + 6.283185307179586) : (g0_1))))) : (((g0_6) ? (((g0_4 > 1.5707963267948966) ? (g0_5 - 6.283185307179586) : (((g0_4 < -1.5707963267948966) ? (g0_5 + 6.283185307179586) : (g0_5))))) : (atan2(g0_10 + g0_7, g0_8 - g0_9)))));
+        angles[1] = 2.0*g0_2;
+        angles[2] = ((g0_3 || g0_6) ? (0.0) : (atan2(g0_10 - g0_7, g0_8 + g0_9)));
     } else if (c1) {
-        const double g1_0 = atan2(q2, q3);
+        const double g1_0 = atan2(q1, q0);
         const double g1_1 = 2.0*g1_0;
         angles[0] = ((g1_0 > 1.5707963267948966) ? (g1_1 - 6.283185307179586) : (((g1_0 < -1.5707963267948966) ? (g1_1 + 6.283185307179586) : (g1_1))));
+        angles[2] = 0.0;
+    } else if (c2) {
+        const double g2_0 = atan2(q2, q3);
+        const double g2_1 = 2.0*g2_0;
+        angles[0] = ((g2_0 > 1.5707963267948966) ? (g2_1 - 6.283185307179586) : (((g2_0 < -1.5707963267948966) ? (g2_1 + 6.283185307179586) : (g2_1))));
         angles[2] = 0.0;
     }
 }
@@ -2292,9 +2822,9 @@ void symquat_quat_to_euler_xzx_fixed_n(size_t n, const double *restrict q, doubl
 
 /* quat_to_euler_yxy_fixed: The angles of the Y-X-Y turns about the fixed axes (extrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 30 (22 in the common case + 8 where a rare branch runs; 38 with every rare branch).
+ * Total ops: 79 (26 in the common case + 53 where a rare branch runs; 95 with every rare branch).
  * Arrays: q[4] -> angles[3] per element.
- * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
+ * q and −q alike, any finite q ≠ 0 (only the direction matters: where the squares of the components would underflow or overflow, the same angles are computed from q/max|q_k| in a rare branch; q = 0 gives NaN); ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
 static void quat_to_euler_yxy_fixed_kernel(const double *q, double *angles)
 {
@@ -2302,25 +2832,49 @@ static void quat_to_euler_yxy_fixed_kernel(const double *q, double *angles)
     const double q1 = q[1];
     const double q2 = q[2];
     const double q3 = q[3];
-    const double x4 = q1*q2;
+    const double x7 = q1*q2;
     const double x0 = q0*q3;
     const double x1 = q0*q1;
     const double x2 = q2*q3;
-    const double x3 = atan2(sqrt((q1*q1) + (q3*q3)), sqrt((q0*q0) + (q2*q2)));
-    const int c0 = x3 <= 5e-08;
-    const int c1 = x3 >= 1.5707962767948966;
-    angles[0] = atan2(x0 + x4, x1 - x2);
-    angles[1] = 2.0*x3;
-    angles[2] = atan2(x4 - x0, x1 + x2);
+    const double x3 = (q1*q1) + (q3*q3);
+    const double x4 = (q0*q0) + (q2*q2);
+    const double x5 = atan2(sqrt(x3), sqrt(x4));
+    const double x6 = x3 + x4;
+    const int c0 = x6 > 1.0715086071862673e+301 || x6 < 4.008336720017946e-292;
+    const int c1 = x5 <= 5e-08;
+    const int c2 = x5 >= 1.5707962767948966;
+    angles[0] = atan2(x0 + x7, x1 - x2);
+    angles[1] = 2.0*x5;
+    angles[2] = atan2(x7 - x0, x1 + x2);
     if (c0) {
-        const double g0_0 = atan2(q2, q0);
+        const double s = fmax(fmax(fabs(q0), fabs(q1)), fmax(fabs(q2), fabs(q3)));
+        const double u0 = q0/s;
+        const double u1 = q1/s;
+        const double u2 = q2/s;
+        const double u3 = q3/s;
+        const double g0_10 = u1*u2;
+        const double g0_0 = atan2(u2, u0);
         const double g0_1 = 2.0*g0_0;
-        angles[0] = ((g0_0 > 1.5707963267948966) ? (g0_1 - 6.283185307179586) : (((g0_0 < -1.5707963267948966) ? (g0_1 + 6.283185307179586) : (g0_1))));
-        angles[2] = 0.0;
+        const double g0_2 = atan2(sqrt((u1*u1) + (u3*u3)), sqrt((u0*u0) + (u2*u2)));
+        const int g0_3 = g0_2 <= 5e-08;
+        const double g0_4 = atan2(u3, u1);
+        const double g0_5 = 2.0*g0_4;
+        const int g0_6 = g0_2 >= 1.5707962767948966;
+        const double g0_7 = u0*u3;
+        const double g0_8 = u0*u1;
+        const double g0_9 = u2*u3;
+        angles[0] = ((g0_3) ? (((g0_0 > 1.5707963267948966) ? (g0_1 - 6.283185307179586) : (((g0_0 < -1.5707963267948966) ? (g0_1 + 6.283185307179586) : (g0_1))))) : (((g0_6) ? (((g0_4 > 1.5707963267948966) ? (g0_5 - 6.283185307179586) : (((g0_4 < -1.5707963267948966) ? (g0_5 + 6.283185307179586) : (g0_5))))) : (atan2(g0_10 + g0_7, g0_8 - g0_9)))));
+        angles[1] = 2.0*g0_2;
+        angles[2] = ((g0_3 || g0_6) ? (0.0) : (atan2(g0_10 - g0_7, g0_8 + g0_9)));
     } else if (c1) {
-        const double g1_0 = atan2(q3, q1);
+        const double g1_0 = atan2(q2, q0);
         const double g1_1 = 2.0*g1_0;
         angles[0] = ((g1_0 > 1.5707963267948966) ? (g1_1 - 6.283185307179586) : (((g1_0 < -1.5707963267948966) ? (g1_1 + 6.283185307179586) : (g1_1))));
+        angles[2] = 0.0;
+    } else if (c2) {
+        const double g2_0 = atan2(q3, q1);
+        const double g2_1 = 2.0*g2_0;
+        angles[0] = ((g2_0 > 1.5707963267948966) ? (g2_1 - 6.283185307179586) : (((g2_0 < -1.5707963267948966) ? (g2_1 + 6.283185307179586) : (g2_1))));
         angles[2] = 0.0;
     }
 }
@@ -2339,9 +2893,9 @@ void symquat_quat_to_euler_yxy_fixed_n(size_t n, const double *restrict q, doubl
 
 /* quat_to_euler_yzy_fixed: The angles of the Y-Z-Y turns about the fixed axes (extrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 31 (22 in the common case + 9 where a rare branch runs; 39 with every rare branch).
+ * Total ops: 80 (26 in the common case + 54 where a rare branch runs; 97 with every rare branch).
  * Arrays: q[4] -> angles[3] per element.
- * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
+ * q and −q alike, any finite q ≠ 0 (only the direction matters: where the squares of the components would underflow or overflow, the same angles are computed from q/max|q_k| in a rare branch; q = 0 gives NaN); ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
 static void quat_to_euler_yzy_fixed_kernel(const double *q, double *angles)
 {
@@ -2349,25 +2903,49 @@ static void quat_to_euler_yzy_fixed_kernel(const double *q, double *angles)
     const double q1 = q[1];
     const double q2 = q[2];
     const double q3 = q[3];
-    const double x4 = q2*q3;
+    const double x7 = q2*q3;
     const double x0 = q0*q1;
     const double x1 = q0*q3;
     const double x2 = q1*q2;
-    const double x3 = atan2(sqrt((q1*q1) + (q3*q3)), sqrt((q0*q0) + (q2*q2)));
-    const int c0 = x3 <= 5e-08;
-    const int c1 = x3 >= 1.5707962767948966;
-    angles[0] = atan2(x4 - x0, x1 + x2);
-    angles[1] = 2.0*x3;
-    angles[2] = atan2(x0 + x4, x1 - x2);
+    const double x3 = (q1*q1) + (q3*q3);
+    const double x4 = (q0*q0) + (q2*q2);
+    const double x5 = atan2(sqrt(x3), sqrt(x4));
+    const double x6 = x3 + x4;
+    const int c0 = x6 > 1.0715086071862673e+301 || x6 < 4.008336720017946e-292;
+    const int c1 = x5 <= 5e-08;
+    const int c2 = x5 >= 1.5707962767948966;
+    angles[0] = atan2(x7 - x0, x1 + x2);
+    angles[1] = 2.0*x5;
+    angles[2] = atan2(x0 + x7, x1 - x2);
     if (c0) {
-        const double g0_0 = atan2(q2, q0);
+        const double s = fmax(fmax(fabs(q0), fabs(q1)), fmax(fabs(q2), fabs(q3)));
+        const double u0 = q0/s;
+        const double u1 = q1/s;
+        const double u2 = q2/s;
+        const double u3 = q3/s;
+        const double g0_10 = u2*u3;
+        const double g0_0 = atan2(u2, u0);
         const double g0_1 = 2.0*g0_0;
-        angles[0] = ((g0_0 > 1.5707963267948966) ? (g0_1 - 6.283185307179586) : (((g0_0 < -1.5707963267948966) ? (g0_1 + 6.283185307179586) : (g0_1))));
-        angles[2] = 0.0;
+        const double g0_2 = atan2(sqrt((u1*u1) + (u3*u3)), sqrt((u0*u0) + (u2*u2)));
+        const int g0_3 = g0_2 <= 5e-08;
+        const double g0_4 = atan2(-u1, u3);
+        const double g0_5 = 2.0*g0_4;
+        const int g0_6 = g0_2 >= 1.5707962767948966;
+        const double g0_7 = u0*u1;
+        const double g0_8 = u0*u3;
+        const double g0_9 = u1*u2;
+        angles[0] = ((g0_3) ? (((g0_0 > 1.5707963267948966) ? (g0_1 - 6.283185307179586) : (((g0_0 < -1.5707963267948966) ? (g0_1 + 6.283185307179586) : (g0_1))))) : (((g0_6) ? (((g0_4 > 1.5707963267948966) ? (g0_5 - 6.283185307179586) : (((g0_4 < -1.5707963267948966) ? (g0_5 + 6.283185307179586) : (g0_5))))) : (atan2(g0_10 - g0_7, g0_8 + g0_9)))));
+        angles[1] = 2.0*g0_2;
+        angles[2] = ((g0_3 || g0_6) ? (0.0) : (atan2(g0_10 + g0_7, g0_8 - g0_9)));
     } else if (c1) {
-        const double g1_0 = atan2(-q1, q3);
+        const double g1_0 = atan2(q2, q0);
         const double g1_1 = 2.0*g1_0;
         angles[0] = ((g1_0 > 1.5707963267948966) ? (g1_1 - 6.283185307179586) : (((g1_0 < -1.5707963267948966) ? (g1_1 + 6.283185307179586) : (g1_1))));
+        angles[2] = 0.0;
+    } else if (c2) {
+        const double g2_0 = atan2(-q1, q3);
+        const double g2_1 = 2.0*g2_0;
+        angles[0] = ((g2_0 > 1.5707963267948966) ? (g2_1 - 6.283185307179586) : (((g2_0 < -1.5707963267948966) ? (g2_1 + 6.283185307179586) : (g2_1))));
         angles[2] = 0.0;
     }
 }
@@ -2386,9 +2964,9 @@ void symquat_quat_to_euler_yzy_fixed_n(size_t n, const double *restrict q, doubl
 
 /* quat_to_euler_zxz_fixed: The angles of the Z-X-Z turns about the fixed axes (extrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 31 (22 in the common case + 9 where a rare branch runs; 39 with every rare branch).
+ * Total ops: 80 (26 in the common case + 54 where a rare branch runs; 97 with every rare branch).
  * Arrays: q[4] -> angles[3] per element.
- * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
+ * q and −q alike, any finite q ≠ 0 (only the direction matters: where the squares of the components would underflow or overflow, the same angles are computed from q/max|q_k| in a rare branch; q = 0 gives NaN); ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
 static void quat_to_euler_zxz_fixed_kernel(const double *q, double *angles)
 {
@@ -2396,25 +2974,49 @@ static void quat_to_euler_zxz_fixed_kernel(const double *q, double *angles)
     const double q1 = q[1];
     const double q2 = q[2];
     const double q3 = q[3];
-    const double x4 = q1*q3;
+    const double x7 = q1*q3;
     const double x0 = q0*q2;
     const double x1 = q0*q1;
     const double x2 = q2*q3;
-    const double x3 = atan2(sqrt((q1*q1) + (q2*q2)), sqrt((q0*q0) + (q3*q3)));
-    const int c0 = x3 <= 5e-08;
-    const int c1 = x3 >= 1.5707962767948966;
-    angles[0] = atan2(x4 - x0, x1 + x2);
-    angles[1] = 2.0*x3;
-    angles[2] = atan2(x0 + x4, x1 - x2);
+    const double x3 = (q1*q1) + (q2*q2);
+    const double x4 = (q0*q0) + (q3*q3);
+    const double x5 = atan2(sqrt(x3), sqrt(x4));
+    const double x6 = x3 + x4;
+    const int c0 = x6 > 1.0715086071862673e+301 || x6 < 4.008336720017946e-292;
+    const int c1 = x5 <= 5e-08;
+    const int c2 = x5 >= 1.5707962767948966;
+    angles[0] = atan2(x7 - x0, x1 + x2);
+    angles[1] = 2.0*x5;
+    angles[2] = atan2(x0 + x7, x1 - x2);
     if (c0) {
-        const double g0_0 = atan2(q3, q0);
+        const double s = fmax(fmax(fabs(q0), fabs(q1)), fmax(fabs(q2), fabs(q3)));
+        const double u0 = q0/s;
+        const double u1 = q1/s;
+        const double u2 = q2/s;
+        const double u3 = q3/s;
+        const double g0_10 = u1*u3;
+        const double g0_0 = atan2(u3, u0);
         const double g0_1 = 2.0*g0_0;
-        angles[0] = ((g0_0 > 1.5707963267948966) ? (g0_1 - 6.283185307179586) : (((g0_0 < -1.5707963267948966) ? (g0_1 + 6.283185307179586) : (g0_1))));
-        angles[2] = 0.0;
+        const double g0_2 = atan2(sqrt((u1*u1) + (u2*u2)), sqrt((u0*u0) + (u3*u3)));
+        const int g0_3 = g0_2 <= 5e-08;
+        const double g0_4 = atan2(-u2, u1);
+        const double g0_5 = 2.0*g0_4;
+        const int g0_6 = g0_2 >= 1.5707962767948966;
+        const double g0_7 = u0*u2;
+        const double g0_8 = u0*u1;
+        const double g0_9 = u2*u3;
+        angles[0] = ((g0_3) ? (((g0_0 > 1.5707963267948966) ? (g0_1 - 6.283185307179586) : (((g0_0 < -1.5707963267948966) ? (g0_1 + 6.283185307179586) : (g0_1))))) : (((g0_6) ? (((g0_4 > 1.5707963267948966) ? (g0_5 - 6.283185307179586) : (((g0_4 < -1.5707963267948966) ? (g0_5 + 6.283185307179586) : (g0_5))))) : (atan2(g0_10 - g0_7, g0_8 + g0_9)))));
+        angles[1] = 2.0*g0_2;
+        angles[2] = ((g0_3 || g0_6) ? (0.0) : (atan2(g0_10 + g0_7, g0_8 - g0_9)));
     } else if (c1) {
-        const double g1_0 = atan2(-q2, q1);
+        const double g1_0 = atan2(q3, q0);
         const double g1_1 = 2.0*g1_0;
         angles[0] = ((g1_0 > 1.5707963267948966) ? (g1_1 - 6.283185307179586) : (((g1_0 < -1.5707963267948966) ? (g1_1 + 6.283185307179586) : (g1_1))));
+        angles[2] = 0.0;
+    } else if (c2) {
+        const double g2_0 = atan2(-q2, q1);
+        const double g2_1 = 2.0*g2_0;
+        angles[0] = ((g2_0 > 1.5707963267948966) ? (g2_1 - 6.283185307179586) : (((g2_0 < -1.5707963267948966) ? (g2_1 + 6.283185307179586) : (g2_1))));
         angles[2] = 0.0;
     }
 }
@@ -2433,9 +3035,9 @@ void symquat_quat_to_euler_zxz_fixed_n(size_t n, const double *restrict q, doubl
 
 /* quat_to_euler_zyz_fixed: The angles of the Z-Y-Z turns about the fixed axes (extrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 30 (22 in the common case + 8 where a rare branch runs; 38 with every rare branch).
+ * Total ops: 79 (26 in the common case + 53 where a rare branch runs; 95 with every rare branch).
  * Arrays: q[4] -> angles[3] per element.
- * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
+ * q and −q alike, any finite q ≠ 0 (only the direction matters: where the squares of the components would underflow or overflow, the same angles are computed from q/max|q_k| in a rare branch; q = 0 gives NaN); ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
 static void quat_to_euler_zyz_fixed_kernel(const double *q, double *angles)
 {
@@ -2443,25 +3045,49 @@ static void quat_to_euler_zyz_fixed_kernel(const double *q, double *angles)
     const double q1 = q[1];
     const double q2 = q[2];
     const double q3 = q[3];
-    const double x4 = q2*q3;
+    const double x7 = q2*q3;
     const double x0 = q0*q1;
     const double x1 = q0*q2;
     const double x2 = q1*q3;
-    const double x3 = atan2(sqrt((q1*q1) + (q2*q2)), sqrt((q0*q0) + (q3*q3)));
-    const int c0 = x3 <= 5e-08;
-    const int c1 = x3 >= 1.5707962767948966;
-    angles[0] = atan2(x0 + x4, x1 - x2);
-    angles[1] = 2.0*x3;
-    angles[2] = atan2(x4 - x0, x1 + x2);
+    const double x3 = (q1*q1) + (q2*q2);
+    const double x4 = (q0*q0) + (q3*q3);
+    const double x5 = atan2(sqrt(x3), sqrt(x4));
+    const double x6 = x3 + x4;
+    const int c0 = x6 > 1.0715086071862673e+301 || x6 < 4.008336720017946e-292;
+    const int c1 = x5 <= 5e-08;
+    const int c2 = x5 >= 1.5707962767948966;
+    angles[0] = atan2(x0 + x7, x1 - x2);
+    angles[1] = 2.0*x5;
+    angles[2] = atan2(x7 - x0, x1 + x2);
     if (c0) {
-        const double g0_0 = atan2(q3, q0);
+        const double s = fmax(fmax(fabs(q0), fabs(q1)), fmax(fabs(q2), fabs(q3)));
+        const double u0 = q0/s;
+        const double u1 = q1/s;
+        const double u2 = q2/s;
+        const double u3 = q3/s;
+        const double g0_10 = u2*u3;
+        const double g0_0 = atan2(u3, u0);
         const double g0_1 = 2.0*g0_0;
-        angles[0] = ((g0_0 > 1.5707963267948966) ? (g0_1 - 6.283185307179586) : (((g0_0 < -1.5707963267948966) ? (g0_1 + 6.283185307179586) : (g0_1))));
-        angles[2] = 0.0;
+        const double g0_2 = atan2(sqrt((u1*u1) + (u2*u2)), sqrt((u0*u0) + (u3*u3)));
+        const int g0_3 = g0_2 <= 5e-08;
+        const double g0_4 = atan2(u1, u2);
+        const double g0_5 = 2.0*g0_4;
+        const int g0_6 = g0_2 >= 1.5707962767948966;
+        const double g0_7 = u0*u1;
+        const double g0_8 = u0*u2;
+        const double g0_9 = u1*u3;
+        angles[0] = ((g0_3) ? (((g0_0 > 1.5707963267948966) ? (g0_1 - 6.283185307179586) : (((g0_0 < -1.5707963267948966) ? (g0_1 + 6.283185307179586) : (g0_1))))) : (((g0_6) ? (((g0_4 > 1.5707963267948966) ? (g0_5 - 6.283185307179586) : (((g0_4 < -1.5707963267948966) ? (g0_5 + 6.283185307179586) : (g0_5))))) : (atan2(g0_10 + g0_7, g0_8 - g0_9)))));
+        angles[1] = 2.0*g0_2;
+        angles[2] = ((g0_3 || g0_6) ? (0.0) : (atan2(g0_10 - g0_7, g0_8 + g0_9)));
     } else if (c1) {
-        const double g1_0 = atan2(q1, q2);
+        const double g1_0 = atan2(q3, q0);
         const double g1_1 = 2.0*g1_0;
         angles[0] = ((g1_0 > 1.5707963267948966) ? (g1_1 - 6.283185307179586) : (((g1_0 < -1.5707963267948966) ? (g1_1 + 6.283185307179586) : (g1_1))));
+        angles[2] = 0.0;
+    } else if (c2) {
+        const double g2_0 = atan2(q1, q2);
+        const double g2_1 = 2.0*g2_0;
+        angles[0] = ((g2_0 > 1.5707963267948966) ? (g2_1 - 6.283185307179586) : (((g2_0 < -1.5707963267948966) ? (g2_1 + 6.283185307179586) : (g2_1))));
         angles[2] = 0.0;
     }
 }

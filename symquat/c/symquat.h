@@ -299,216 +299,216 @@ void symquat_euler_zyz_fixed_to_quat_n(size_t n, const double *angles, double *o
 
 /* quat_to_euler_xyz: The angles of the X-Y-Z turns about the turned axes (intrinsic) that give the rotation of q.
  * Catalog: eq34, xyz-explicit (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 37 (27 in the common case + 10 where a rare branch runs; 47 with every rare branch).
+ * Total ops: 90 (31 in the common case + 59 where a rare branch runs; 110 with every rare branch).
  * Arrays: q[4] -> angles[3] per element.
- * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
+ * q and −q alike, any finite q ≠ 0 (only the direction matters: where the squares of the components would underflow or overflow, the same angles are computed from q/max|q_k| in a rare branch; q = 0 gives NaN); ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
 void symquat_quat_to_euler_xyz(const double *q, double *angles);
 void symquat_quat_to_euler_xyz_n(size_t n, const double *q, double *angles);
 
 /* quat_to_euler_xzy: The angles of the X-Z-Y turns about the turned axes (intrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 37 (27 in the common case + 10 where a rare branch runs; 47 with every rare branch).
+ * Total ops: 89 (31 in the common case + 58 where a rare branch runs; 109 with every rare branch).
  * Arrays: q[4] -> angles[3] per element.
- * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
+ * q and −q alike, any finite q ≠ 0 (only the direction matters: where the squares of the components would underflow or overflow, the same angles are computed from q/max|q_k| in a rare branch; q = 0 gives NaN); ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
 void symquat_quat_to_euler_xzy(const double *q, double *angles);
 void symquat_quat_to_euler_xzy_n(size_t n, const double *q, double *angles);
 
 /* quat_to_euler_yxz: The angles of the Y-X-Z turns about the turned axes (intrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 37 (27 in the common case + 10 where a rare branch runs; 47 with every rare branch).
+ * Total ops: 89 (31 in the common case + 58 where a rare branch runs; 109 with every rare branch).
  * Arrays: q[4] -> angles[3] per element.
- * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
+ * q and −q alike, any finite q ≠ 0 (only the direction matters: where the squares of the components would underflow or overflow, the same angles are computed from q/max|q_k| in a rare branch; q = 0 gives NaN); ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
 void symquat_quat_to_euler_yxz(const double *q, double *angles);
 void symquat_quat_to_euler_yxz_n(size_t n, const double *q, double *angles);
 
 /* quat_to_euler_yzx: The angles of the Y-Z-X turns about the turned axes (intrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 37 (27 in the common case + 10 where a rare branch runs; 47 with every rare branch).
+ * Total ops: 90 (31 in the common case + 59 where a rare branch runs; 110 with every rare branch).
  * Arrays: q[4] -> angles[3] per element.
- * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
+ * q and −q alike, any finite q ≠ 0 (only the direction matters: where the squares of the components would underflow or overflow, the same angles are computed from q/max|q_k| in a rare branch; q = 0 gives NaN); ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
 void symquat_quat_to_euler_yzx(const double *q, double *angles);
 void symquat_quat_to_euler_yzx_n(size_t n, const double *q, double *angles);
 
 /* quat_to_euler_zxy: The angles of the Z-X-Y turns about the turned axes (intrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 37 (27 in the common case + 10 where a rare branch runs; 47 with every rare branch).
+ * Total ops: 90 (31 in the common case + 59 where a rare branch runs; 110 with every rare branch).
  * Arrays: q[4] -> angles[3] per element.
- * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
+ * q and −q alike, any finite q ≠ 0 (only the direction matters: where the squares of the components would underflow or overflow, the same angles are computed from q/max|q_k| in a rare branch; q = 0 gives NaN); ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
 void symquat_quat_to_euler_zxy(const double *q, double *angles);
 void symquat_quat_to_euler_zxy_n(size_t n, const double *q, double *angles);
 
 /* quat_to_euler_zyx: The angles of the Z-Y-X turns about the turned axes (intrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 37 (27 in the common case + 10 where a rare branch runs; 47 with every rare branch).
+ * Total ops: 89 (31 in the common case + 58 where a rare branch runs; 109 with every rare branch).
  * Arrays: q[4] -> angles[3] per element.
- * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
+ * q and −q alike, any finite q ≠ 0 (only the direction matters: where the squares of the components would underflow or overflow, the same angles are computed from q/max|q_k| in a rare branch; q = 0 gives NaN); ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
 void symquat_quat_to_euler_zyx(const double *q, double *angles);
 void symquat_quat_to_euler_zyx_n(size_t n, const double *q, double *angles);
 
 /* quat_to_euler_xyx: The angles of the X-Y-X turns about the turned axes (intrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 30 (22 in the common case + 8 where a rare branch runs; 38 with every rare branch).
+ * Total ops: 79 (26 in the common case + 53 where a rare branch runs; 95 with every rare branch).
  * Arrays: q[4] -> angles[3] per element.
- * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
+ * q and −q alike, any finite q ≠ 0 (only the direction matters: where the squares of the components would underflow or overflow, the same angles are computed from q/max|q_k| in a rare branch; q = 0 gives NaN); ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
 void symquat_quat_to_euler_xyx(const double *q, double *angles);
 void symquat_quat_to_euler_xyx_n(size_t n, const double *q, double *angles);
 
 /* quat_to_euler_xzx: The angles of the X-Z-X turns about the turned axes (intrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 31 (22 in the common case + 9 where a rare branch runs; 39 with every rare branch).
+ * Total ops: 80 (26 in the common case + 54 where a rare branch runs; 97 with every rare branch).
  * Arrays: q[4] -> angles[3] per element.
- * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
+ * q and −q alike, any finite q ≠ 0 (only the direction matters: where the squares of the components would underflow or overflow, the same angles are computed from q/max|q_k| in a rare branch; q = 0 gives NaN); ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
 void symquat_quat_to_euler_xzx(const double *q, double *angles);
 void symquat_quat_to_euler_xzx_n(size_t n, const double *q, double *angles);
 
 /* quat_to_euler_yxy: The angles of the Y-X-Y turns about the turned axes (intrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 31 (22 in the common case + 9 where a rare branch runs; 39 with every rare branch).
+ * Total ops: 80 (26 in the common case + 54 where a rare branch runs; 97 with every rare branch).
  * Arrays: q[4] -> angles[3] per element.
- * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
+ * q and −q alike, any finite q ≠ 0 (only the direction matters: where the squares of the components would underflow or overflow, the same angles are computed from q/max|q_k| in a rare branch; q = 0 gives NaN); ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
 void symquat_quat_to_euler_yxy(const double *q, double *angles);
 void symquat_quat_to_euler_yxy_n(size_t n, const double *q, double *angles);
 
 /* quat_to_euler_yzy: The angles of the Y-Z-Y turns about the turned axes (intrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 30 (22 in the common case + 8 where a rare branch runs; 38 with every rare branch).
+ * Total ops: 79 (26 in the common case + 53 where a rare branch runs; 95 with every rare branch).
  * Arrays: q[4] -> angles[3] per element.
- * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
+ * q and −q alike, any finite q ≠ 0 (only the direction matters: where the squares of the components would underflow or overflow, the same angles are computed from q/max|q_k| in a rare branch; q = 0 gives NaN); ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
 void symquat_quat_to_euler_yzy(const double *q, double *angles);
 void symquat_quat_to_euler_yzy_n(size_t n, const double *q, double *angles);
 
 /* quat_to_euler_zxz: The angles of the Z-X-Z turns about the turned axes (intrinsic) that give the rotation of q.
  * Catalog: eq34, zxz-explicit (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 30 (22 in the common case + 8 where a rare branch runs; 38 with every rare branch).
+ * Total ops: 79 (26 in the common case + 53 where a rare branch runs; 95 with every rare branch).
  * Arrays: q[4] -> angles[3] per element.
- * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
+ * q and −q alike, any finite q ≠ 0 (only the direction matters: where the squares of the components would underflow or overflow, the same angles are computed from q/max|q_k| in a rare branch; q = 0 gives NaN); ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
 void symquat_quat_to_euler_zxz(const double *q, double *angles);
 void symquat_quat_to_euler_zxz_n(size_t n, const double *q, double *angles);
 
 /* quat_to_euler_zyz: The angles of the Z-Y-Z turns about the turned axes (intrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 31 (22 in the common case + 9 where a rare branch runs; 39 with every rare branch).
+ * Total ops: 80 (26 in the common case + 54 where a rare branch runs; 97 with every rare branch).
  * Arrays: q[4] -> angles[3] per element.
- * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
+ * q and −q alike, any finite q ≠ 0 (only the direction matters: where the squares of the components would underflow or overflow, the same angles are computed from q/max|q_k| in a rare branch; q = 0 gives NaN); ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
 void symquat_quat_to_euler_zyz(const double *q, double *angles);
 void symquat_quat_to_euler_zyz_n(size_t n, const double *q, double *angles);
 
 /* quat_to_euler_xyz_fixed: The angles of the X-Y-Z turns about the fixed axes (extrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 37 (27 in the common case + 10 where a rare branch runs; 47 with every rare branch).
+ * Total ops: 90 (31 in the common case + 59 where a rare branch runs; 110 with every rare branch).
  * Arrays: q[4] -> angles[3] per element.
- * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
+ * q and −q alike, any finite q ≠ 0 (only the direction matters: where the squares of the components would underflow or overflow, the same angles are computed from q/max|q_k| in a rare branch; q = 0 gives NaN); ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
 void symquat_quat_to_euler_xyz_fixed(const double *q, double *angles);
 void symquat_quat_to_euler_xyz_fixed_n(size_t n, const double *q, double *angles);
 
 /* quat_to_euler_xzy_fixed: The angles of the X-Z-Y turns about the fixed axes (extrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 37 (27 in the common case + 10 where a rare branch runs; 47 with every rare branch).
+ * Total ops: 89 (31 in the common case + 58 where a rare branch runs; 109 with every rare branch).
  * Arrays: q[4] -> angles[3] per element.
- * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
+ * q and −q alike, any finite q ≠ 0 (only the direction matters: where the squares of the components would underflow or overflow, the same angles are computed from q/max|q_k| in a rare branch; q = 0 gives NaN); ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
 void symquat_quat_to_euler_xzy_fixed(const double *q, double *angles);
 void symquat_quat_to_euler_xzy_fixed_n(size_t n, const double *q, double *angles);
 
 /* quat_to_euler_yxz_fixed: The angles of the Y-X-Z turns about the fixed axes (extrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 37 (27 in the common case + 10 where a rare branch runs; 47 with every rare branch).
+ * Total ops: 89 (31 in the common case + 58 where a rare branch runs; 109 with every rare branch).
  * Arrays: q[4] -> angles[3] per element.
- * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
+ * q and −q alike, any finite q ≠ 0 (only the direction matters: where the squares of the components would underflow or overflow, the same angles are computed from q/max|q_k| in a rare branch; q = 0 gives NaN); ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
 void symquat_quat_to_euler_yxz_fixed(const double *q, double *angles);
 void symquat_quat_to_euler_yxz_fixed_n(size_t n, const double *q, double *angles);
 
 /* quat_to_euler_yzx_fixed: The angles of the Y-Z-X turns about the fixed axes (extrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 37 (27 in the common case + 10 where a rare branch runs; 47 with every rare branch).
+ * Total ops: 90 (31 in the common case + 59 where a rare branch runs; 110 with every rare branch).
  * Arrays: q[4] -> angles[3] per element.
- * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
+ * q and −q alike, any finite q ≠ 0 (only the direction matters: where the squares of the components would underflow or overflow, the same angles are computed from q/max|q_k| in a rare branch; q = 0 gives NaN); ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
 void symquat_quat_to_euler_yzx_fixed(const double *q, double *angles);
 void symquat_quat_to_euler_yzx_fixed_n(size_t n, const double *q, double *angles);
 
 /* quat_to_euler_zxy_fixed: The angles of the Z-X-Y turns about the fixed axes (extrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 37 (27 in the common case + 10 where a rare branch runs; 47 with every rare branch).
+ * Total ops: 90 (31 in the common case + 59 where a rare branch runs; 110 with every rare branch).
  * Arrays: q[4] -> angles[3] per element.
- * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
+ * q and −q alike, any finite q ≠ 0 (only the direction matters: where the squares of the components would underflow or overflow, the same angles are computed from q/max|q_k| in a rare branch; q = 0 gives NaN); ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
 void symquat_quat_to_euler_zxy_fixed(const double *q, double *angles);
 void symquat_quat_to_euler_zxy_fixed_n(size_t n, const double *q, double *angles);
 
 /* quat_to_euler_zyx_fixed: The angles of the Z-Y-X turns about the fixed axes (extrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 37 (27 in the common case + 10 where a rare branch runs; 47 with every rare branch).
+ * Total ops: 89 (31 in the common case + 58 where a rare branch runs; 109 with every rare branch).
  * Arrays: q[4] -> angles[3] per element.
- * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
+ * q and −q alike, any finite q ≠ 0 (only the direction matters: where the squares of the components would underflow or overflow, the same angles are computed from q/max|q_k| in a rare branch; q = 0 gives NaN); ranges: first and third angle in [−π, π], the middle in [−π/2, π/2]; gimbal lock (the middle angle within 1e-07 of ±π/2): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
 void symquat_quat_to_euler_zyx_fixed(const double *q, double *angles);
 void symquat_quat_to_euler_zyx_fixed_n(size_t n, const double *q, double *angles);
 
 /* quat_to_euler_xyx_fixed: The angles of the X-Y-X turns about the fixed axes (extrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 31 (22 in the common case + 9 where a rare branch runs; 39 with every rare branch).
+ * Total ops: 80 (26 in the common case + 54 where a rare branch runs; 97 with every rare branch).
  * Arrays: q[4] -> angles[3] per element.
- * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
+ * q and −q alike, any finite q ≠ 0 (only the direction matters: where the squares of the components would underflow or overflow, the same angles are computed from q/max|q_k| in a rare branch; q = 0 gives NaN); ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
 void symquat_quat_to_euler_xyx_fixed(const double *q, double *angles);
 void symquat_quat_to_euler_xyx_fixed_n(size_t n, const double *q, double *angles);
 
 /* quat_to_euler_xzx_fixed: The angles of the X-Z-X turns about the fixed axes (extrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 30 (22 in the common case + 8 where a rare branch runs; 38 with every rare branch).
+ * Total ops: 79 (26 in the common case + 53 where a rare branch runs; 95 with every rare branch).
  * Arrays: q[4] -> angles[3] per element.
- * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
+ * q and −q alike, any finite q ≠ 0 (only the direction matters: where the squares of the components would underflow or overflow, the same angles are computed from q/max|q_k| in a rare branch; q = 0 gives NaN); ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
 void symquat_quat_to_euler_xzx_fixed(const double *q, double *angles);
 void symquat_quat_to_euler_xzx_fixed_n(size_t n, const double *q, double *angles);
 
 /* quat_to_euler_yxy_fixed: The angles of the Y-X-Y turns about the fixed axes (extrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 30 (22 in the common case + 8 where a rare branch runs; 38 with every rare branch).
+ * Total ops: 79 (26 in the common case + 53 where a rare branch runs; 95 with every rare branch).
  * Arrays: q[4] -> angles[3] per element.
- * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
+ * q and −q alike, any finite q ≠ 0 (only the direction matters: where the squares of the components would underflow or overflow, the same angles are computed from q/max|q_k| in a rare branch; q = 0 gives NaN); ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
 void symquat_quat_to_euler_yxy_fixed(const double *q, double *angles);
 void symquat_quat_to_euler_yxy_fixed_n(size_t n, const double *q, double *angles);
 
 /* quat_to_euler_yzy_fixed: The angles of the Y-Z-Y turns about the fixed axes (extrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 31 (22 in the common case + 9 where a rare branch runs; 39 with every rare branch).
+ * Total ops: 80 (26 in the common case + 54 where a rare branch runs; 97 with every rare branch).
  * Arrays: q[4] -> angles[3] per element.
- * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
+ * q and −q alike, any finite q ≠ 0 (only the direction matters: where the squares of the components would underflow or overflow, the same angles are computed from q/max|q_k| in a rare branch; q = 0 gives NaN); ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
 void symquat_quat_to_euler_yzy_fixed(const double *q, double *angles);
 void symquat_quat_to_euler_yzy_fixed_n(size_t n, const double *q, double *angles);
 
 /* quat_to_euler_zxz_fixed: The angles of the Z-X-Z turns about the fixed axes (extrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 31 (22 in the common case + 9 where a rare branch runs; 39 with every rare branch).
+ * Total ops: 80 (26 in the common case + 54 where a rare branch runs; 97 with every rare branch).
  * Arrays: q[4] -> angles[3] per element.
- * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
+ * q and −q alike, any finite q ≠ 0 (only the direction matters: where the squares of the components would underflow or overflow, the same angles are computed from q/max|q_k| in a rare branch; q = 0 gives NaN); ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
 void symquat_quat_to_euler_zxz_fixed(const double *q, double *angles);
 void symquat_quat_to_euler_zxz_fixed_n(size_t n, const double *q, double *angles);
 
 /* quat_to_euler_zyz_fixed: The angles of the Z-Y-Z turns about the fixed axes (extrinsic) that give the rotation of q.
  * Catalog: eq34 (notebook 04_angles); source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler.
- * Total ops: 30 (22 in the common case + 8 where a rare branch runs; 38 with every rare branch).
+ * Total ops: 79 (26 in the common case + 53 where a rare branch runs; 95 with every rare branch).
  * Arrays: q[4] -> angles[3] per element.
- * q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
+ * q and −q alike, any finite q ≠ 0 (only the direction matters: where the squares of the components would underflow or overflow, the same angles are computed from q/max|q_k| in a rare branch; q = 0 gives NaN); ranges: first and third angle in [−π, π], the middle in [0, π]; gimbal lock (the middle angle within 1e-07 of 0 or π): the third angle is 0, the first carries the whole turn (as symquat.euler.to_euler).
  */
 void symquat_quat_to_euler_zyz_fixed(const double *q, double *angles);
 void symquat_quat_to_euler_zyz_fixed_n(size_t n, const double *q, double *angles);

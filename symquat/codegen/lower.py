@@ -204,7 +204,10 @@ def _split_guards(exprs):
         values = [under(e, k) for _, e in pieces]
         if any(v is None for v in values):
             return None
-        branches.append(([i for i, _ in pieces], values))
+        # an output that branch k leaves at its common value is not computed again there
+        # (the middle Euler angle in the gimbal-lock branches)
+        kept = [(i, v) for (i, _), v in zip(pieces, values) if v != defaults[i]]
+        branches.append(([i for i, _ in kept], [v for _, v in kept]))
     return defaults, conditions, branches
 
 
@@ -265,7 +268,10 @@ def lower(fn) -> Program:
         guards = []
         for k, (indices, values) in enumerate(branches if split is not None else ()):
             g = _cse(values, f"g{k}_", taken)
-            guards.append((csyms[k], tuple(indices), Block(tuple(fn.guard_pre) + g.assignments, g.outputs)))
+            # the pre-assignments of the rare branches, in the branches that use them
+            used = set().union(*(sympy.sympify(e).free_symbols for e in list(g.outputs) + [e for _, e in g.assignments]))
+            pre = tuple(fn.guard_pre) if used & {s for s, _ in fn.guard_pre} else ()
+            guards.append((csyms[k], tuple(indices), Block(pre + g.assignments, g.outputs)))
         return Program(Block(tuple(body), outs), guards=tuple(guards))
     sel = _cse(fn.selectors, "s", taken)
     dsyms = tuple(sympy.Symbol(f"d{k}", real=True) for k in range(len(fn.selectors)))

@@ -671,6 +671,9 @@ def _euler_inverse_functions():
 
             (core,) = beta_np.atoms(sympy.atan)
             angles, angles_np = with_locks(regular[1]), with_locks(beta_np, core)
+            # any |q| > 0: where the squares would under- or overflow, the rare branch takes
+            # the same angles of u = q/s, s = max |q_k| (proved equal: degree 0 in q)
+            angles, angles_np, guard_pre = _scaled_branch(angles, angles_np, L, qa, s)
             tag = seq.lower() + ("" if case == "upper" else "_fixed")
             what = ("turns about the turned axes (intrinsic)" if case == "upper"
                     else "turns about the fixed axes (extrinsic)")
@@ -679,18 +682,127 @@ def _euler_inverse_functions():
                 (qa,), (Output("angles", "angles", tuple(e.xreplace(on_q) for e in angles)),),
                 ("eq34",) + (("zxz-explicit",) if s == "ZXZ" else ("xyz-explicit",) if s == "XYZ" else ()),
                 "04_angles", "symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler",
-                notes=(f"q and −q alike, any 1e-145 ≤ |q| ≤ 1e153 (only the direction matters, but products of "
-                       f"components must neither underflow nor overflow: normalise q first outside that range); ranges: first and third angle in [−π, π], the middle "
+                notes=(f"q and −q alike, any finite q ≠ 0 (only the direction matters: where the squares of the "
+                       f"components would underflow or overflow, {RANGE_NOTE}); ranges: first and third angle in [−π, π], the middle "
                        f"in {'[0, π]' if seq[0] == seq[2] else '[−π/2, π/2]'}; gimbal lock (the middle angle "
                        f"within {GIMBAL_TOL:g} of {'0 or π' if seq[0] == seq[2] else '±π/2'}): the third "
                        f"angle is 0, the first carries the whole turn (as symquat.euler.to_euler)",),
-                family="quat_to_euler", seq=s, guarded=True,
+                family="quat_to_euler", seq=s, guarded=True, guard_pre=guard_pre,
             ))
             fn = out[-1]
             out[-1] = dataclasses.replace(fn, numpy_form=dataclasses.replace(
                 fn, outputs=(Output("angles", "angles", tuple(e.xreplace(on_q) for e in angles_np)),),
                 source=fn.source + "; the middle angle as 2 atan(√(B/A)) of the same sums of squares"))
     return out
+
+
+#: the band of m = A + B (the sums of squares of the middle angle: |q|², or 2|q|² for an
+#: asymmetric sequence) where the common path of quat → Euler is used as it is.  Above 2⁻⁹⁶⁸
+#: every product of components that is not negligible is a normal double (the outer angles'
+#: atan2 arguments are ≥ m·1e-7 outside the lock bands, 2⁻³⁰ ulp above a subnormal's error);
+#: below 2¹⁰⁰⁰ nothing overflows (every product, and every sum of two, is ≤ m).
+EULER_SCALE_BAND = (Rational(1, 2**968), sympy.Float(2.0**1000))
+RANGE_NOTE = ("the same angles are computed from q/max|q_k| in a rare branch; q = 0 gives NaN")
+
+
+def _scaled_branch(angles, angles_np, L, qa, seq):
+    """Both forms of quat → Euler with a first, rare branch on u = q/s, s = max |q_k|.
+
+    The condition is m < 2⁻⁹⁶⁸ or m > 2¹⁰⁰⁰ with m = A + B the sum of the two sums of squares
+    of the middle angle (so the common path adds one addition to what it computes anyway), in
+    each form its own A, B (the same polynomial, proved).  The branch is the whole function
+    (gimbal-lock pieces included) evaluated on u; :func:`_prove_degree_zero` proves every
+    output homogeneous of degree 0, so f(q/s) = f(q) for s > 0.  Returns the two forms and
+    the guard's pre-assignments (s, u0 … u3: computed as written, so that SymPy cannot fold
+    (q/s)² back into q²/s²).
+    """
+    on_q = dict(zip(L, qa.symbols))
+    U = _syms("u", 4)
+    s = Symbol("s", real=True)
+
+    def sums(expr, numpy):
+        if numpy:
+            (quot,) = expr.atoms(quotient)
+            B, A = quot.args
+        else:
+            (root,) = [r for r in expr.atoms(sympy.atan2) if all(
+                a.is_Pow and a.exp == Rational(1, 2) for a in r.args)]
+            B, A = (a.base for a in root.args)
+        return A + B
+
+    ms = [sums(angles[1], False), sums(angles_np[1], True)]
+    prove([sympy.expand(ms[0])], [sympy.expand(ms[1])], what=f"{seq}: A + B of both middle-angle forms")
+    norm = L.norm()
+    k = sympy.cancel(sympy.expand(ms[0]) / norm)
+    prove([sympy.expand(ms[0])], [sympy.expand(k * norm)], what=f"{seq}: A + B = {k}|Λ|²")
+    lo, hi = EULER_SCALE_BAND
+    out = []
+    for form, m in zip((angles, angles_np), ms):
+        rare = sympy.Or(m < lo, m > hi)
+        scaled = []
+        for k_, e in enumerate(form):
+            _prove_degree_zero(e, L, what=f"{seq}: angle {k_}")
+            e_u = e.xreplace(dict(zip(L, U)))
+            pieces = e.args if isinstance(e, sympy.Piecewise) else ((e, True),)
+            scaled.append(sympy.Piecewise((e_u, rare), *pieces))
+        out.append(tuple(scaled))
+    q = qa.symbols
+    pre = ((s, fmax(fmax(sympy.Abs(q[0]), sympy.Abs(q[1])), fmax(sympy.Abs(q[2]), sympy.Abs(q[3])))),)
+    pre += tuple((u, c / s) for u, c in zip(U, q))
+    return out[0], out[1], pre
+
+
+def _prove_degree_zero(expr, L, what=""):
+    """Raise unless ``expr`` (in Λ) is unchanged by Λ → S Λ for every S > 0.
+
+    By structure: each ``atan2(P, Q)`` and ``quotient(P, Q)`` of the expression has P and Q
+    homogeneous of one degree d, i.e. P(SΛ) = S^d P(Λ) (:func:`prove`, by expansion, with
+    square roots of such forms of degree 2e taken as degree e), so atan2(S^d P, S^d Q) =
+    atan2(P, Q) and S^d P / (S^d Q) = P/Q; and, with those nodes held fixed, no component of
+    Λ is left anywhere else (values, Piecewise conditions).
+    """
+    S = Symbol("S", positive=True)
+    on_S = {l: S * l for l in L}
+
+    def degree(x):
+        x = sympy.sympify(x)
+        if x.is_Pow and x.exp == Rational(1, 2):
+            d = degree(x.base)
+            return None if d is None or d % 2 else d // 2
+        if x.is_Mul:
+            ds = [degree(f) for f in x.args]
+            return None if None in ds else sum(ds)
+        try:
+            poly = sympy.Poly(x, *L)
+        except sympy.PolynomialError:
+            return None
+        if not poly.is_homogeneous:
+            return None
+        d = poly.homogeneous_order()
+        return d
+
+    def scaled_ok(x, d):
+        # x(SΛ) = S^d x(Λ): polynomials by expansion, square roots through their radicands
+        x = sympy.sympify(x)
+        if x.is_Pow and x.exp == Rational(1, 2):
+            return scaled_ok(x.base, 2 * d)
+        if x.is_Mul:
+            return all(scaled_ok(f, degree(f)) for f in x.args)
+        prove([sympy.expand(x.xreplace(on_S))], [sympy.expand(S**d * x)],
+              what=f"{what}: {x} homogeneous of degree {d}")
+        return True
+
+    held = {}
+    for node in sorted(expr.atoms(sympy.atan2, quotient), key=sympy.default_sort_key):
+        ds = [degree(a) for a in node.args]
+        if None in ds or ds[0] != ds[1]:
+            raise AssertionError(f"generated form not proved of degree 0: {what}: {node}")
+        for a in node.args:
+            scaled_ok(a, ds[0])
+        held[node] = sympy.Dummy()
+    rest = expr.xreplace(held)
+    if rest.free_symbols & set(L):
+        raise AssertionError(f"generated form not proved of degree 0: {what}: {rest}")
 
 
 def _linear_forms(L):
