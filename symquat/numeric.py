@@ -2732,30 +2732,33 @@ def quat_to_euler(q, seq, out=None):
     source: symquat.euler.to_euler(L, seq) (symbolic), lock branches from from_euler; the middle angle as 2 atan(√(B/A)) of the same sums of squares.
     Total ops per sequence:
 
-    - ``XYZ``: 90
-    - ``XZY``: 89
-    - ``YXZ``: 89
-    - ``YZX``: 90
-    - ``ZXY``: 90
-    - ``ZYX``: 89
-    - ``XYX``: 79
-    - ``XZX``: 80
-    - ``YXY``: 80
-    - ``YZY``: 79
-    - ``ZXZ``: 79
-    - ``ZYZ``: 80
-    - ``xyz``: 90
-    - ``xzy``: 89
-    - ``yxz``: 89
-    - ``yzx``: 90
-    - ``zxy``: 90
-    - ``zyx``: 89
-    - ``xyx``: 80
-    - ``xzx``: 79
-    - ``yxy``: 79
-    - ``yzy``: 80
-    - ``zxz``: 80
-    - ``zyz``: 79
+    - ``XYZ``: 31 (90 where a rare branch runs)
+    - ``XZY``: 31 (89 where a rare branch runs)
+    - ``YXZ``: 31 (89 where a rare branch runs)
+    - ``YZX``: 31 (90 where a rare branch runs)
+    - ``ZXY``: 31 (90 where a rare branch runs)
+    - ``ZYX``: 31 (89 where a rare branch runs)
+    - ``XYX``: 26 (79 where a rare branch runs)
+    - ``XZX``: 26 (80 where a rare branch runs)
+    - ``YXY``: 26 (80 where a rare branch runs)
+    - ``YZY``: 26 (79 where a rare branch runs)
+    - ``ZXZ``: 26 (79 where a rare branch runs)
+    - ``ZYZ``: 26 (80 where a rare branch runs)
+    - ``xyz``: 31 (90 where a rare branch runs)
+    - ``xzy``: 31 (89 where a rare branch runs)
+    - ``yxz``: 31 (89 where a rare branch runs)
+    - ``yzx``: 31 (90 where a rare branch runs)
+    - ``zxy``: 31 (90 where a rare branch runs)
+    - ``zyx``: 31 (89 where a rare branch runs)
+    - ``xyx``: 26 (80 where a rare branch runs)
+    - ``xzx``: 26 (79 where a rare branch runs)
+    - ``yxy``: 26 (79 where a rare branch runs)
+    - ``yzy``: 26 (80 where a rare branch runs)
+    - ``zxz``: 26 (80 where a rare branch runs)
+    - ``zyz``: 26 (79 where a rare branch runs)
+
+    Any finite q ≠ 0 (only its direction matters; q and −q give the same angles): where the squares of the components would underflow or overflow (|q| below about 1e-146 or above 1e150), the same angles are computed from q / max|q_k| in a rare branch; q = 0 gives NaN.
+    The first and third angles lie in [−π, π], the middle one in [0, π] (symmetric sequences) or [−π/2, π/2] (asymmetric ones); at gimbal lock (the middle angle within 1e-07 of 0 or π, or of ±π/2) the third angle is 0 and the first carries the whole turn.
 
     Examples
     --------

@@ -223,3 +223,18 @@ def test_quat_to_euler_middle_angle_forms_agree(lib):
         tag = seq.lower() + ("" if seq.isupper() else "_fixed")
         c = lib.call(f"quat_to_euler_{tag}", q)
         np.testing.assert_allclose(N.quat_to_euler(q, seq)[:, 1], c[:, 1], rtol=0, atol=4 * EPS)
+
+
+def test_quat_to_euler_of_quaternions_of_extreme_norm(lib):
+    """|q| from subnormal to 1e300, at and near gimbal lock, among ordinary quaternions across a
+    block boundary: every C kernel gives the numpy angles (the rare branch on q/max|q_k|)."""
+    from test_numeric import ALL_SEQUENCES, extreme_euler_quats  # tests/ is on sys.path
+
+    for seq in ALL_SEQUENCES:
+        q, where = extreme_euler_quats(seq, n=9000)
+        tag = seq.lower() + ("" if seq.isupper() else "_fixed")
+        got = lib.call(f"quat_to_euler_{tag}", q)
+        ref = N.quat_to_euler(q, seq)
+        assert not np.isnan(got).any(), seq
+        gap = np.abs(got - ref)
+        assert np.minimum(gap, 2 * np.pi - gap).max() <= 4 * EPS, seq

@@ -462,3 +462,78 @@ def test_axis_angle_rare_elements_among_common_ones():
     u = q[:, 1:] / np.abs(q[:, 1:]).max(-1, keepdims=True)
     np.testing.assert_allclose(axis, np.sign(q[:, :1]) * u / np.linalg.norm(u, axis=-1, keepdims=True),
                                rtol=0, atol=4 * EPS)
+
+
+def extreme_euler_quats(seq, n=20000, seed=3):
+    """Quaternions of extreme norm for ``seq`` scattered among n ordinary unit quaternions.
+
+    |q| = 1e-300, 1e-200, 1e-160, 1e155, 1e200, 1e300 times the quaternions of angles with the
+    middle one at, within 1e-9 … 3e-8 of (the gimbal-lock band) and 1e-6 from each lock, and
+    away from it, plus quaternions with subnormal components; placed at the start and across
+    the first block boundary (8192).  Returns (q, the indices of the extreme ones).
+    """
+    symmetric = seq[0].lower() == seq[2].lower()
+    locks = (0.0, np.pi) if symmetric else (-np.pi / 2, np.pi / 2)
+    lo, hi = (0.0, np.pi) if symmetric else (-np.pi / 2, np.pi / 2)
+    mids = [m + d for m in locks for d in (0.0, 1e-9, -1e-9, 3e-8, -3e-8, 1e-6, -1e-6) if lo <= m + d <= hi]
+    mids += [0.7, 1.3 if symmetric else -0.4]
+    u = N.euler_to_quat([[a, m, c] for m in mids for a, c in ((0.3, -1.1), (2.5, 0.4))], seq)
+    subnormal = [[5e-324, 0, 0, 0], [0, 3e-320, -4e-320, 0], [1e-320, 0, 0, -1e-320], [0, 0, 0, -5e-324],
+                 [1e-310, 2e-322, 0, 7e-311]]
+    extreme = np.concatenate([u * c for c in (1e-300, 1e-200, 1e-160, 1e155, 1e200, 1e300)] + [subnormal])
+    q = unit_quats(n, np.random.default_rng(seed))
+    k = len(extreme) // 3
+    where = np.concatenate([np.arange(k), 8192 - k + np.arange(len(extreme) - k)])
+    q[where] = extreme
+    return q, where
+
+
+def _angle_gap(a, b):
+    d = np.abs(np.asarray(a) - np.asarray(b))
+    return np.minimum(d, 2 * np.pi - d)
+
+
+@pytest.mark.parametrize("seq", ALL_SEQUENCES)
+def test_quat_to_euler_of_quaternions_of_extreme_norm(seq):
+    """Where the squares of q's components would underflow or overflow (|q| < 1e-145 or
+    > 1e153) the angles are those of the direction q/max|q_k|: the rare branch, among ordinary
+    quaternions in any block, which keep their own values."""
+    q, where = extreme_euler_quats(seq)
+    got = N.quat_to_euler(q, seq)
+    assert not np.isnan(got).any()
+    u = q / np.abs(q).max(-1, keepdims=True)
+    assert _angle_gap(got[where], N.quat_to_euler(u[where], seq)).max() <= 2 * EPS
+    rest = np.setdiff1d(np.arange(len(q)), where)
+    assert np.array_equal(got[rest], N.quat_to_euler(q[rest], seq))
+    # and, against the exact direction (a power-of-two scaling is exact), away from the lock
+    # bands, where the angles are well-conditioned
+    m, e = np.frexp(np.abs(q[where]).max(-1))
+    exact = np.ldexp(q[where], -e[:, None])
+    middle = got[where, 1]
+    lock = (np.minimum(np.abs(middle), np.abs(np.pi - middle)) if seq[0].lower() == seq[2].lower()
+            else np.pi / 2 - np.abs(middle))
+    far = lock > 1e-3
+    assert far.sum() >= 20
+    assert _angle_gap(got[where][far], N.quat_to_euler(exact[far], seq)).max() <= 16 * EPS
+
+
+@pytest.mark.parametrize("seq", ["ZXZ", "XYZ", "zyx", "yzy"])
+def test_quat_to_euler_at_gimbal_lock_of_extreme_norm(seq):
+    """At lock and at 1e-200 / 1e300 times it: the third angle 0, the first the whole turn."""
+    symmetric = seq[0].lower() == seq[2].lower()
+    for middle in ((0.0, np.pi) if symmetric else (-np.pi / 2, np.pi / 2)):
+        u = N.euler_to_quat([0.4, middle, 0.3], seq)
+        for scale in (1e-200, 1e-300, 1e300):
+            angles = N.quat_to_euler(u * scale, seq)
+            assert angles[2] == 0.0
+            assert abs(angles[1] - middle) <= 1e-7
+            np.testing.assert_allclose(angles, N.quat_to_euler(u, seq), rtol=0, atol=1e-7)
+
+
+def test_quat_to_euler_before_the_rare_branch_gave_wrong_angles_silently():
+    """The failure this branch fixes: 1e-160 q gave atan2(0, 0) = 0 for the outer angles, and
+    1e200 q gave NaN.  q = 0 has no direction: NaN."""
+    u = N.euler_to_quat([0.4, 1.1, -0.3], "ZXZ")
+    for scale in (1e-160, 1e200):
+        np.testing.assert_allclose(N.quat_to_euler(u * scale, "ZXZ"), [0.4, 1.1, -0.3], rtol=0, atol=8 * EPS)
+    assert np.isnan(N.quat_to_euler([0.0, 0, 0, 0], "ZXZ")).all()

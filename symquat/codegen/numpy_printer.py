@@ -395,7 +395,8 @@ def _any_test(rel, defs=None, hoisted=None) -> str:
     without computing x (the elementwise addition costs more than a reduction); x is
     computed only where the test fails, for the mask.
 
-    >>> _any_test((x < 0.25) | (x > 4.0), {x: a + b, a: a**2 + b**2, b: a**2})
+    >>> p, r, t = Symbol("p"), Symbol("r"), Symbol("t")
+    >>> _any_test((x < 0.25) | (x > 4.0), {x: a + b, a: p**2 + r**2, b: p**2 + t**2})
     'not ((a.min(initial=np.inf) >= 0.25 or b.min(initial=np.inf) >= 0.25) and a.max(initial=-np.inf) <= 2.0 and b.max(initial=-np.inf) <= 2.0)'
 
     Where a band ``c >= t`` of c = atan(√(a/b)) is hoisted as well (``hoisted``; the gimbal
@@ -700,6 +701,20 @@ _FAMILY_SUMMARY = {
 }
 
 
+#: the conventions of a family, stated once in its docstring (the C comments state them per sequence)
+_FAMILY_NOTES = {
+    "quat_to_euler": (
+        "Any finite q ≠ 0 (only its direction matters; q and −q give the same angles): where "
+        "the squares of the components would underflow or overflow (|q| below about 1e-146 or "
+        "above 1e150), the same angles are computed from q / max|q_k| in a rare branch; q = 0 "
+        "gives NaN",
+        "The first and third angles lie in [−π, π], the middle one in [0, π] (symmetric "
+        "sequences) or [−π/2, π/2] (asymmetric ones); at gimbal lock (the middle angle within "
+        "1e-07 of 0 or π, or of ±π/2) the third angle is 0 and the first carries the whole turn",
+    ),
+}
+
+
 def _param_doc(fn) -> list[str]:
     lines = ["Parameters", "----------"]
     for a in fn.args:
@@ -732,7 +747,12 @@ def _docstring(fn, prog, family=None) -> list[str]:
         lines += [f"Generated from the catalog: {', '.join(ids)} (notebook {fn.notebook});",
                   f"source: {fn.source}.", "Total ops per sequence:", ""]
         for f, p in family:
-            lines.append(f"- ``{f.seq}``: {p.ops}")
+            lines.append(f"- ``{f.seq}``: {p.body.ops} ({p.ops} where a rare branch runs)" if p.guards
+                         else f"- ``{f.seq}``: {p.ops}")
+        notes = _FAMILY_NOTES.get(fn.family, ())
+        if notes:
+            lines.append("")
+            lines += [f"{n}." for n in notes]
     lines += ["", "Examples", "--------", ">>> import numpy as np"]
     lines += _example(fn)
     return ['    """' + lines[0]] + [("    " + l) if l else "" for l in lines[1:]] + ['    """']
