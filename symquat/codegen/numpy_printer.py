@@ -488,7 +488,8 @@ def _kernel(fn, prog) -> list[str]:
         # a value that only a hoisted test's mask needs (and the test does not reduce) is
         # computed only where that test fails
         uses = [e for s, e in prog.body.assignments if s not in hoisted] + list(prog.body.outputs)
-        uses += [e for _, _, g in prog.guards for e in list(g.outputs) + [v for _, v in g.assignments]]
+        in_guards = [e for _, _, g in prog.guards for e in list(g.outputs) + [v for _, v in g.assignments]]
+        uses += in_guards
         used = set().union(*(sympy.sympify(e).free_symbols for e in uses))
         lazy = {}
         for cond, rel in hoisted.items():
@@ -514,7 +515,7 @@ def _kernel(fn, prog) -> list[str]:
             tests = _summand_tests(hoisted[cond], defs, hoisted)
             parts = _summands(x, defs)
             last = max(k for k, (_, e) in enumerate(body) if set(parts) & sympy.sympify(e).free_symbols)
-            free = not any(set(parts) & sympy.sympify(e).free_symbols for e in prog.body.outputs)
+            free = not any(set(parts) & sympy.sympify(e).free_symbols for e in list(prog.body.outputs) + in_guards)
             early[cond] = (last, f"{x.name}_clear = {tests[0]}", tests[1])
             if free:
                 freed[cond] = parts

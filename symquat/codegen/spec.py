@@ -752,6 +752,10 @@ def _scaled_branch(angles, angles_np, L, qa, seq):
     return out[0], out[1], pre
 
 
+#: (polynomial, d) proved homogeneous of degree d in Λ (by :func:`_prove_degree_zero`)
+_DEGREE_PROVED: set = set()
+
+
 def _prove_degree_zero(expr, L, what=""):
     """Raise unless ``expr`` (in Λ) is unchanged by Λ → S Λ for every S > 0.
 
@@ -783,13 +787,17 @@ def _prove_degree_zero(expr, L, what=""):
 
     def scaled_ok(x, d):
         # x(SΛ) = S^d x(Λ): polynomials by expansion, square roots through their radicands
+        # (each fact proved once: the forms and outputs of a sequence share their nodes)
         x = sympy.sympify(x)
+        if (x, d) in _DEGREE_PROVED:
+            return True
         if x.is_Pow and x.exp == Rational(1, 2):
             return scaled_ok(x.base, 2 * d)
         if x.is_Mul:
             return all(scaled_ok(f, degree(f)) for f in x.args)
         prove([sympy.expand(x.xreplace(on_S))], [sympy.expand(S**d * x)],
               what=f"{what}: {x} homogeneous of degree {d}")
+        _DEGREE_PROVED.add((x, d))
         return True
 
     held = {}
