@@ -1093,13 +1093,11 @@ def _quat_to_euler_xyz(q, angles):
     x8 = x0**2 + x3**2
     x9 = x1**2 + x4**2
     x10 = np.arctan(np.sqrt((x8)/(x9)))
-    x11_clear = (x8.min(initial=np.inf) >= 4.008336720017946e-292 or x9.min(initial=np.inf) >= 4.008336720017946e-292) and x9.max(initial=-np.inf) <= 1.339385758982825e+286
-    del x8, x9
+    x11 = x8 + x9
     np.arctan2(x2 - x5, x6 + x7, out=angles[:, 0])
     np.subtract(2*x10, 1.5707963267948966, out=angles[:, 1])
     np.arctan2(x2 + x5, x6 - x7, out=angles[:, 2])
-    x10_max = x10.max(initial=-np.inf)
-    if not x10_max < 1.5707962767948966:
+    if not x10.max(initial=-np.inf) < 1.5707962767948966:
         g = np.flatnonzero(np.greater_equal(x10, 1.5707962767948966))
         if g.size:
             q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
@@ -1115,8 +1113,7 @@ def _quat_to_euler_xyz(q, angles):
             g1_1 = 2*g1_0
             angles[g, 0] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
             angles[g, 2] = 0.0
-    if not (x11_clear and x10_max < 1.5707962767948966):
-        x11 = (x0**2 + x3**2) + (x1**2 + x4**2)
+    if not (x11.min(initial=np.inf) >= 4.008336720017946e-292 and x11.max(initial=-np.inf) <= 1.0715086071862673e+301):
         g = np.flatnonzero(np.logical_or(np.greater(x11, 1.0715086071862673e+301), np.less(x11, 4.008336720017946e-292)))
         if g.size:
             q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
@@ -1159,13 +1156,11 @@ def _quat_to_euler_xzy(q, angles):
     x7 = x0**2 + x3**2
     x8 = x1**2 + x2**2
     x9 = np.arctan(np.sqrt((x7)/(x8)))
-    x10_clear = (x7.min(initial=np.inf) >= 4.008336720017946e-292 or x8.min(initial=np.inf) >= 4.008336720017946e-292) and x8.max(initial=-np.inf) <= 1.339385758982825e+286
-    del x7, x8
+    x10 = x7 + x8
     np.arctan2(x11 + x4, x5 - x6, out=angles[:, 0])
     np.subtract(2*x9, 1.5707963267948966, out=angles[:, 1])
     np.arctan2(x11 - x4, x5 + x6, out=angles[:, 2])
-    x9_max = x9.max(initial=-np.inf)
-    if not x9_max < 1.5707962767948966:
+    if not x9.max(initial=-np.inf) < 1.5707962767948966:
         g = np.flatnonzero(np.greater_equal(x9, 1.5707962767948966))
         if g.size:
             q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
@@ -1181,8 +1176,7 @@ def _quat_to_euler_xzy(q, angles):
             g1_1 = 2*g1_0
             angles[g, 0] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
             angles[g, 2] = 0.0
-    if not (x10_clear and x9_max < 1.5707962767948966):
-        x10 = (x0**2 + x3**2) + (x1**2 + x2**2)
+    if not (x10.min(initial=np.inf) >= 4.008336720017946e-292 and x10.max(initial=-np.inf) <= 1.0715086071862673e+301):
         g = np.flatnonzero(np.logical_or(np.greater(x10, 1.0715086071862673e+301), np.less(x10, 4.008336720017946e-292)))
         if g.size:
             q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
@@ -1224,13 +1218,11 @@ def _quat_to_euler_yxz(q, angles):
     x7 = x0**2 + x3**2
     x8 = x1**2 + x2**2
     x9 = np.arctan(np.sqrt((x7)/(x8)))
-    x10_clear = (x7.min(initial=np.inf) >= 4.008336720017946e-292 or x8.min(initial=np.inf) >= 4.008336720017946e-292) and x8.max(initial=-np.inf) <= 1.339385758982825e+286
-    del x7, x8
+    x10 = x7 + x8
     np.arctan2(x11 + x4, x5 - x6, out=angles[:, 0])
     np.subtract(2*x9, 1.5707963267948966, out=angles[:, 1])
     np.arctan2(x11 - x4, x5 + x6, out=angles[:, 2])
-    x9_max = x9.max(initial=-np.inf)
-    if not x9_max < 1.5707962767948966:
+    if not x9.max(initial=-np.inf) < 1.5707962767948966:
         g = np.flatnonzero(np.greater_equal(x9, 1.5707962767948966))
         if g.size:
             q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
@@ -1246,8 +1238,7 @@ def _quat_to_euler_yxz(q, angles):
             g1_1 = 2*g1_0
             angles[g, 0] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
             angles[g, 2] = 0.0
-    if not (x10_clear and x9_max < 1.5707962767948966):
-        x10 = (x0**2 + x3**2) + (x1**2 + x2**2)
+    if not (x10.min(initial=np.inf) >= 4.008336720017946e-292 and x10.max(initial=-np.inf) <= 1.0715086071862673e+301):
         g = np.flatnonzero(np.logical_or(np.greater(x10, 1.0715086071862673e+301), np.less(x10, 4.008336720017946e-292)))
         if g.size:
             q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
@@ -1289,13 +1280,11 @@ def _quat_to_euler_yzx(q, angles):
     x8 = x0**2 + x3**2
     x9 = x1**2 + x4**2
     x10 = np.arctan(np.sqrt((x8)/(x9)))
-    x11_clear = (x8.min(initial=np.inf) >= 4.008336720017946e-292 or x9.min(initial=np.inf) >= 4.008336720017946e-292) and x9.max(initial=-np.inf) <= 1.339385758982825e+286
-    del x8, x9
+    x11 = x8 + x9
     np.arctan2(x2 - x5, x6 + x7, out=angles[:, 0])
     np.subtract(2*x10, 1.5707963267948966, out=angles[:, 1])
     np.arctan2(x2 + x5, x6 - x7, out=angles[:, 2])
-    x10_max = x10.max(initial=-np.inf)
-    if not x10_max < 1.5707962767948966:
+    if not x10.max(initial=-np.inf) < 1.5707962767948966:
         g = np.flatnonzero(np.greater_equal(x10, 1.5707962767948966))
         if g.size:
             q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
@@ -1311,8 +1300,7 @@ def _quat_to_euler_yzx(q, angles):
             g1_1 = 2*g1_0
             angles[g, 0] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
             angles[g, 2] = 0.0
-    if not (x11_clear and x10_max < 1.5707962767948966):
-        x11 = (x0**2 + x3**2) + (x1**2 + x4**2)
+    if not (x11.min(initial=np.inf) >= 4.008336720017946e-292 and x11.max(initial=-np.inf) <= 1.0715086071862673e+301):
         g = np.flatnonzero(np.logical_or(np.greater(x11, 1.0715086071862673e+301), np.less(x11, 4.008336720017946e-292)))
         if g.size:
             q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
@@ -1354,13 +1342,11 @@ def _quat_to_euler_zxy(q, angles):
     x8 = x0**2 + x3**2
     x9 = x1**2 + x4**2
     x10 = np.arctan(np.sqrt((x8)/(x9)))
-    x11_clear = (x8.min(initial=np.inf) >= 4.008336720017946e-292 or x9.min(initial=np.inf) >= 4.008336720017946e-292) and x9.max(initial=-np.inf) <= 1.339385758982825e+286
-    del x8, x9
+    x11 = x8 + x9
     np.arctan2(x2 - x5, x6 + x7, out=angles[:, 0])
     np.subtract(2*x10, 1.5707963267948966, out=angles[:, 1])
     np.arctan2(x2 + x5, x6 - x7, out=angles[:, 2])
-    x10_max = x10.max(initial=-np.inf)
-    if not x10_max < 1.5707962767948966:
+    if not x10.max(initial=-np.inf) < 1.5707962767948966:
         g = np.flatnonzero(np.greater_equal(x10, 1.5707962767948966))
         if g.size:
             q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
@@ -1376,8 +1362,7 @@ def _quat_to_euler_zxy(q, angles):
             g1_1 = 2*g1_0
             angles[g, 0] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
             angles[g, 2] = 0.0
-    if not (x11_clear and x10_max < 1.5707962767948966):
-        x11 = (x0**2 + x3**2) + (x1**2 + x4**2)
+    if not (x11.min(initial=np.inf) >= 4.008336720017946e-292 and x11.max(initial=-np.inf) <= 1.0715086071862673e+301):
         g = np.flatnonzero(np.logical_or(np.greater(x11, 1.0715086071862673e+301), np.less(x11, 4.008336720017946e-292)))
         if g.size:
             q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
@@ -1419,13 +1404,11 @@ def _quat_to_euler_zyx(q, angles):
     x7 = x0**2 + x3**2
     x8 = x1**2 + x2**2
     x9 = np.arctan(np.sqrt((x7)/(x8)))
-    x10_clear = (x7.min(initial=np.inf) >= 4.008336720017946e-292 or x8.min(initial=np.inf) >= 4.008336720017946e-292) and x8.max(initial=-np.inf) <= 1.339385758982825e+286
-    del x7, x8
+    x10 = x7 + x8
     np.arctan2(x11 + x4, x5 - x6, out=angles[:, 0])
     np.subtract(2*x9, 1.5707963267948966, out=angles[:, 1])
     np.arctan2(x11 - x4, x5 + x6, out=angles[:, 2])
-    x9_max = x9.max(initial=-np.inf)
-    if not x9_max < 1.5707962767948966:
+    if not x9.max(initial=-np.inf) < 1.5707962767948966:
         g = np.flatnonzero(np.greater_equal(x9, 1.5707962767948966))
         if g.size:
             q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
@@ -1441,8 +1424,7 @@ def _quat_to_euler_zyx(q, angles):
             g1_1 = 2*g1_0
             angles[g, 0] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
             angles[g, 2] = 0.0
-    if not (x10_clear and x9_max < 1.5707962767948966):
-        x10 = (x0**2 + x3**2) + (x1**2 + x2**2)
+    if not (x10.min(initial=np.inf) >= 4.008336720017946e-292 and x10.max(initial=-np.inf) <= 1.0715086071862673e+301):
         g = np.flatnonzero(np.logical_or(np.greater(x10, 1.0715086071862673e+301), np.less(x10, 4.008336720017946e-292)))
         if g.size:
             q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
@@ -1480,13 +1462,11 @@ def _quat_to_euler_xyx(q, angles):
     x3 = q2**2 + q3**2
     x4 = q0**2 + q1**2
     x5 = np.arctan(np.sqrt((x3)/(x4)))
-    x6_clear = (x3.min(initial=np.inf) >= 4.008336720017946e-292 or x4.min(initial=np.inf) >= 4.008336720017946e-292) and x4.max(initial=-np.inf) <= 1.339385758982825e+286
-    del x3, x4
+    x6 = x3 + x4
     np.arctan2(x0 + x7, x1 - x2, out=angles[:, 0])
     np.multiply(2.0, x5, out=angles[:, 1])
     np.arctan2(x7 - x0, x1 + x2, out=angles[:, 2])
-    x5_max = x5.max(initial=-np.inf)
-    if not x5_max < 1.5707962767948966:
+    if not x5.max(initial=-np.inf) < 1.5707962767948966:
         g = np.flatnonzero(np.greater_equal(x5, 1.5707962767948966))
         if g.size:
             q2_, q3_ = q2[g], q3[g]
@@ -1502,8 +1482,7 @@ def _quat_to_euler_xyx(q, angles):
             g1_1 = 2*g1_0
             angles[g, 0] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
             angles[g, 2] = 0.0
-    if not (x6_clear and x5_max < 1.5707962767948966):
-        x6 = (q2**2 + q3**2) + (q0**2 + q1**2)
+    if not (x6.min(initial=np.inf) >= 4.008336720017946e-292 and x6.max(initial=-np.inf) <= 1.0715086071862673e+301):
         g = np.flatnonzero(np.logical_or(np.greater(x6, 1.0715086071862673e+301), np.less(x6, 4.008336720017946e-292)))
         if g.size:
             q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
@@ -1537,13 +1516,11 @@ def _quat_to_euler_xzx(q, angles):
     x3 = q2**2 + q3**2
     x4 = q0**2 + q1**2
     x5 = np.arctan(np.sqrt((x3)/(x4)))
-    x6_clear = (x3.min(initial=np.inf) >= 4.008336720017946e-292 or x4.min(initial=np.inf) >= 4.008336720017946e-292) and x4.max(initial=-np.inf) <= 1.339385758982825e+286
-    del x3, x4
+    x6 = x3 + x4
     np.arctan2(x7 - x0, x1 + x2, out=angles[:, 0])
     np.multiply(2.0, x5, out=angles[:, 1])
     np.arctan2(x0 + x7, x1 - x2, out=angles[:, 2])
-    x5_max = x5.max(initial=-np.inf)
-    if not x5_max < 1.5707962767948966:
+    if not x5.max(initial=-np.inf) < 1.5707962767948966:
         g = np.flatnonzero(np.greater_equal(x5, 1.5707962767948966))
         if g.size:
             q2_, q3_ = q2[g], q3[g]
@@ -1559,8 +1536,7 @@ def _quat_to_euler_xzx(q, angles):
             g1_1 = 2*g1_0
             angles[g, 0] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
             angles[g, 2] = 0.0
-    if not (x6_clear and x5_max < 1.5707962767948966):
-        x6 = (q2**2 + q3**2) + (q0**2 + q1**2)
+    if not (x6.min(initial=np.inf) >= 4.008336720017946e-292 and x6.max(initial=-np.inf) <= 1.0715086071862673e+301):
         g = np.flatnonzero(np.logical_or(np.greater(x6, 1.0715086071862673e+301), np.less(x6, 4.008336720017946e-292)))
         if g.size:
             q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
@@ -1594,13 +1570,11 @@ def _quat_to_euler_yxy(q, angles):
     x3 = q1**2 + q3**2
     x4 = q0**2 + q2**2
     x5 = np.arctan(np.sqrt((x3)/(x4)))
-    x6_clear = (x3.min(initial=np.inf) >= 4.008336720017946e-292 or x4.min(initial=np.inf) >= 4.008336720017946e-292) and x4.max(initial=-np.inf) <= 1.339385758982825e+286
-    del x3, x4
+    x6 = x3 + x4
     np.arctan2(x7 - x0, x1 + x2, out=angles[:, 0])
     np.multiply(2.0, x5, out=angles[:, 1])
     np.arctan2(x0 + x7, x1 - x2, out=angles[:, 2])
-    x5_max = x5.max(initial=-np.inf)
-    if not x5_max < 1.5707962767948966:
+    if not x5.max(initial=-np.inf) < 1.5707962767948966:
         g = np.flatnonzero(np.greater_equal(x5, 1.5707962767948966))
         if g.size:
             q1_, q3_ = q1[g], q3[g]
@@ -1616,8 +1590,7 @@ def _quat_to_euler_yxy(q, angles):
             g1_1 = 2*g1_0
             angles[g, 0] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
             angles[g, 2] = 0.0
-    if not (x6_clear and x5_max < 1.5707962767948966):
-        x6 = (q1**2 + q3**2) + (q0**2 + q2**2)
+    if not (x6.min(initial=np.inf) >= 4.008336720017946e-292 and x6.max(initial=-np.inf) <= 1.0715086071862673e+301):
         g = np.flatnonzero(np.logical_or(np.greater(x6, 1.0715086071862673e+301), np.less(x6, 4.008336720017946e-292)))
         if g.size:
             q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
@@ -1651,13 +1624,11 @@ def _quat_to_euler_yzy(q, angles):
     x3 = q1**2 + q3**2
     x4 = q0**2 + q2**2
     x5 = np.arctan(np.sqrt((x3)/(x4)))
-    x6_clear = (x3.min(initial=np.inf) >= 4.008336720017946e-292 or x4.min(initial=np.inf) >= 4.008336720017946e-292) and x4.max(initial=-np.inf) <= 1.339385758982825e+286
-    del x3, x4
+    x6 = x3 + x4
     np.arctan2(x0 + x7, x1 - x2, out=angles[:, 0])
     np.multiply(2.0, x5, out=angles[:, 1])
     np.arctan2(x7 - x0, x1 + x2, out=angles[:, 2])
-    x5_max = x5.max(initial=-np.inf)
-    if not x5_max < 1.5707962767948966:
+    if not x5.max(initial=-np.inf) < 1.5707962767948966:
         g = np.flatnonzero(np.greater_equal(x5, 1.5707962767948966))
         if g.size:
             q1_, q3_ = q1[g], q3[g]
@@ -1673,8 +1644,7 @@ def _quat_to_euler_yzy(q, angles):
             g1_1 = 2*g1_0
             angles[g, 0] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
             angles[g, 2] = 0.0
-    if not (x6_clear and x5_max < 1.5707962767948966):
-        x6 = (q1**2 + q3**2) + (q0**2 + q2**2)
+    if not (x6.min(initial=np.inf) >= 4.008336720017946e-292 and x6.max(initial=-np.inf) <= 1.0715086071862673e+301):
         g = np.flatnonzero(np.logical_or(np.greater(x6, 1.0715086071862673e+301), np.less(x6, 4.008336720017946e-292)))
         if g.size:
             q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
@@ -1708,13 +1678,11 @@ def _quat_to_euler_zxz(q, angles):
     x3 = q1**2 + q2**2
     x4 = q0**2 + q3**2
     x5 = np.arctan(np.sqrt((x3)/(x4)))
-    x6_clear = (x3.min(initial=np.inf) >= 4.008336720017946e-292 or x4.min(initial=np.inf) >= 4.008336720017946e-292) and x4.max(initial=-np.inf) <= 1.339385758982825e+286
-    del x3, x4
+    x6 = x3 + x4
     np.arctan2(x0 + x7, x1 - x2, out=angles[:, 0])
     np.multiply(2.0, x5, out=angles[:, 1])
     np.arctan2(x7 - x0, x1 + x2, out=angles[:, 2])
-    x5_max = x5.max(initial=-np.inf)
-    if not x5_max < 1.5707962767948966:
+    if not x5.max(initial=-np.inf) < 1.5707962767948966:
         g = np.flatnonzero(np.greater_equal(x5, 1.5707962767948966))
         if g.size:
             q1_, q2_ = q1[g], q2[g]
@@ -1730,8 +1698,7 @@ def _quat_to_euler_zxz(q, angles):
             g1_1 = 2*g1_0
             angles[g, 0] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
             angles[g, 2] = 0.0
-    if not (x6_clear and x5_max < 1.5707962767948966):
-        x6 = (q1**2 + q2**2) + (q0**2 + q3**2)
+    if not (x6.min(initial=np.inf) >= 4.008336720017946e-292 and x6.max(initial=-np.inf) <= 1.0715086071862673e+301):
         g = np.flatnonzero(np.logical_or(np.greater(x6, 1.0715086071862673e+301), np.less(x6, 4.008336720017946e-292)))
         if g.size:
             q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
@@ -1765,13 +1732,11 @@ def _quat_to_euler_zyz(q, angles):
     x3 = q1**2 + q2**2
     x4 = q0**2 + q3**2
     x5 = np.arctan(np.sqrt((x3)/(x4)))
-    x6_clear = (x3.min(initial=np.inf) >= 4.008336720017946e-292 or x4.min(initial=np.inf) >= 4.008336720017946e-292) and x4.max(initial=-np.inf) <= 1.339385758982825e+286
-    del x3, x4
+    x6 = x3 + x4
     np.arctan2(x7 - x0, x1 + x2, out=angles[:, 0])
     np.multiply(2.0, x5, out=angles[:, 1])
     np.arctan2(x0 + x7, x1 - x2, out=angles[:, 2])
-    x5_max = x5.max(initial=-np.inf)
-    if not x5_max < 1.5707962767948966:
+    if not x5.max(initial=-np.inf) < 1.5707962767948966:
         g = np.flatnonzero(np.greater_equal(x5, 1.5707962767948966))
         if g.size:
             q1_, q2_ = q1[g], q2[g]
@@ -1787,8 +1752,7 @@ def _quat_to_euler_zyz(q, angles):
             g1_1 = 2*g1_0
             angles[g, 0] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
             angles[g, 2] = 0.0
-    if not (x6_clear and x5_max < 1.5707962767948966):
-        x6 = (q1**2 + q2**2) + (q0**2 + q3**2)
+    if not (x6.min(initial=np.inf) >= 4.008336720017946e-292 and x6.max(initial=-np.inf) <= 1.0715086071862673e+301):
         g = np.flatnonzero(np.logical_or(np.greater(x6, 1.0715086071862673e+301), np.less(x6, 4.008336720017946e-292)))
         if g.size:
             q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
@@ -1826,13 +1790,11 @@ def _quat_to_euler_xyz_fixed(q, angles):
     x7 = x0**2 + x3**2
     x8 = x1**2 + x2**2
     x9 = np.arctan(np.sqrt((x7)/(x8)))
-    x10_clear = (x7.min(initial=np.inf) >= 4.008336720017946e-292 or x8.min(initial=np.inf) >= 4.008336720017946e-292) and x8.max(initial=-np.inf) <= 1.339385758982825e+286
-    del x7, x8
+    x10 = x7 + x8
     np.arctan2(x11 - x4, x5 + x6, out=angles[:, 0])
     np.subtract(2*x9, 1.5707963267948966, out=angles[:, 1])
     np.arctan2(x11 + x4, x5 - x6, out=angles[:, 2])
-    x9_max = x9.max(initial=-np.inf)
-    if not x9_max < 1.5707962767948966:
+    if not x9.max(initial=-np.inf) < 1.5707962767948966:
         g = np.flatnonzero(np.greater_equal(x9, 1.5707962767948966))
         if g.size:
             q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
@@ -1848,8 +1810,7 @@ def _quat_to_euler_xyz_fixed(q, angles):
             g1_1 = 2*g1_0
             angles[g, 0] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
             angles[g, 2] = 0.0
-    if not (x10_clear and x9_max < 1.5707962767948966):
-        x10 = (x0**2 + x3**2) + (x1**2 + x2**2)
+    if not (x10.min(initial=np.inf) >= 4.008336720017946e-292 and x10.max(initial=-np.inf) <= 1.0715086071862673e+301):
         g = np.flatnonzero(np.logical_or(np.greater(x10, 1.0715086071862673e+301), np.less(x10, 4.008336720017946e-292)))
         if g.size:
             q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
@@ -1892,13 +1853,11 @@ def _quat_to_euler_xzy_fixed(q, angles):
     x8 = x0**2 + x3**2
     x9 = x1**2 + x4**2
     x10 = np.arctan(np.sqrt((x8)/(x9)))
-    x11_clear = (x8.min(initial=np.inf) >= 4.008336720017946e-292 or x9.min(initial=np.inf) >= 4.008336720017946e-292) and x9.max(initial=-np.inf) <= 1.339385758982825e+286
-    del x8, x9
+    x11 = x8 + x9
     np.arctan2(x2 + x5, x6 - x7, out=angles[:, 0])
     np.subtract(2*x10, 1.5707963267948966, out=angles[:, 1])
     np.arctan2(x2 - x5, x6 + x7, out=angles[:, 2])
-    x10_max = x10.max(initial=-np.inf)
-    if not x10_max < 1.5707962767948966:
+    if not x10.max(initial=-np.inf) < 1.5707962767948966:
         g = np.flatnonzero(np.greater_equal(x10, 1.5707962767948966))
         if g.size:
             q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
@@ -1914,8 +1873,7 @@ def _quat_to_euler_xzy_fixed(q, angles):
             g1_1 = 2*g1_0
             angles[g, 0] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
             angles[g, 2] = 0.0
-    if not (x11_clear and x10_max < 1.5707962767948966):
-        x11 = (x0**2 + x3**2) + (x1**2 + x4**2)
+    if not (x11.min(initial=np.inf) >= 4.008336720017946e-292 and x11.max(initial=-np.inf) <= 1.0715086071862673e+301):
         g = np.flatnonzero(np.logical_or(np.greater(x11, 1.0715086071862673e+301), np.less(x11, 4.008336720017946e-292)))
         if g.size:
             q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
@@ -1957,13 +1915,11 @@ def _quat_to_euler_yxz_fixed(q, angles):
     x8 = x0**2 + x3**2
     x9 = x1**2 + x4**2
     x10 = np.arctan(np.sqrt((x8)/(x9)))
-    x11_clear = (x8.min(initial=np.inf) >= 4.008336720017946e-292 or x9.min(initial=np.inf) >= 4.008336720017946e-292) and x9.max(initial=-np.inf) <= 1.339385758982825e+286
-    del x8, x9
+    x11 = x8 + x9
     np.arctan2(x2 + x5, x6 - x7, out=angles[:, 0])
     np.subtract(2*x10, 1.5707963267948966, out=angles[:, 1])
     np.arctan2(x2 - x5, x6 + x7, out=angles[:, 2])
-    x10_max = x10.max(initial=-np.inf)
-    if not x10_max < 1.5707962767948966:
+    if not x10.max(initial=-np.inf) < 1.5707962767948966:
         g = np.flatnonzero(np.greater_equal(x10, 1.5707962767948966))
         if g.size:
             q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
@@ -1979,8 +1935,7 @@ def _quat_to_euler_yxz_fixed(q, angles):
             g1_1 = 2*g1_0
             angles[g, 0] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
             angles[g, 2] = 0.0
-    if not (x11_clear and x10_max < 1.5707962767948966):
-        x11 = (x0**2 + x3**2) + (x1**2 + x4**2)
+    if not (x11.min(initial=np.inf) >= 4.008336720017946e-292 and x11.max(initial=-np.inf) <= 1.0715086071862673e+301):
         g = np.flatnonzero(np.logical_or(np.greater(x11, 1.0715086071862673e+301), np.less(x11, 4.008336720017946e-292)))
         if g.size:
             q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
@@ -2022,13 +1977,11 @@ def _quat_to_euler_yzx_fixed(q, angles):
     x7 = x0**2 + x3**2
     x8 = x1**2 + x2**2
     x9 = np.arctan(np.sqrt((x7)/(x8)))
-    x10_clear = (x7.min(initial=np.inf) >= 4.008336720017946e-292 or x8.min(initial=np.inf) >= 4.008336720017946e-292) and x8.max(initial=-np.inf) <= 1.339385758982825e+286
-    del x7, x8
+    x10 = x7 + x8
     np.arctan2(x11 - x4, x5 + x6, out=angles[:, 0])
     np.subtract(2*x9, 1.5707963267948966, out=angles[:, 1])
     np.arctan2(x11 + x4, x5 - x6, out=angles[:, 2])
-    x9_max = x9.max(initial=-np.inf)
-    if not x9_max < 1.5707962767948966:
+    if not x9.max(initial=-np.inf) < 1.5707962767948966:
         g = np.flatnonzero(np.greater_equal(x9, 1.5707962767948966))
         if g.size:
             q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
@@ -2044,8 +1997,7 @@ def _quat_to_euler_yzx_fixed(q, angles):
             g1_1 = 2*g1_0
             angles[g, 0] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
             angles[g, 2] = 0.0
-    if not (x10_clear and x9_max < 1.5707962767948966):
-        x10 = (x0**2 + x3**2) + (x1**2 + x2**2)
+    if not (x10.min(initial=np.inf) >= 4.008336720017946e-292 and x10.max(initial=-np.inf) <= 1.0715086071862673e+301):
         g = np.flatnonzero(np.logical_or(np.greater(x10, 1.0715086071862673e+301), np.less(x10, 4.008336720017946e-292)))
         if g.size:
             q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
@@ -2087,13 +2039,11 @@ def _quat_to_euler_zxy_fixed(q, angles):
     x7 = x0**2 + x3**2
     x8 = x1**2 + x2**2
     x9 = np.arctan(np.sqrt((x7)/(x8)))
-    x10_clear = (x7.min(initial=np.inf) >= 4.008336720017946e-292 or x8.min(initial=np.inf) >= 4.008336720017946e-292) and x8.max(initial=-np.inf) <= 1.339385758982825e+286
-    del x7, x8
+    x10 = x7 + x8
     np.arctan2(x11 - x4, x5 + x6, out=angles[:, 0])
     np.subtract(2*x9, 1.5707963267948966, out=angles[:, 1])
     np.arctan2(x11 + x4, x5 - x6, out=angles[:, 2])
-    x9_max = x9.max(initial=-np.inf)
-    if not x9_max < 1.5707962767948966:
+    if not x9.max(initial=-np.inf) < 1.5707962767948966:
         g = np.flatnonzero(np.greater_equal(x9, 1.5707962767948966))
         if g.size:
             q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
@@ -2109,8 +2059,7 @@ def _quat_to_euler_zxy_fixed(q, angles):
             g1_1 = 2*g1_0
             angles[g, 0] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
             angles[g, 2] = 0.0
-    if not (x10_clear and x9_max < 1.5707962767948966):
-        x10 = (x0**2 + x3**2) + (x1**2 + x2**2)
+    if not (x10.min(initial=np.inf) >= 4.008336720017946e-292 and x10.max(initial=-np.inf) <= 1.0715086071862673e+301):
         g = np.flatnonzero(np.logical_or(np.greater(x10, 1.0715086071862673e+301), np.less(x10, 4.008336720017946e-292)))
         if g.size:
             q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
@@ -2152,13 +2101,11 @@ def _quat_to_euler_zyx_fixed(q, angles):
     x8 = x0**2 + x3**2
     x9 = x1**2 + x4**2
     x10 = np.arctan(np.sqrt((x8)/(x9)))
-    x11_clear = (x8.min(initial=np.inf) >= 4.008336720017946e-292 or x9.min(initial=np.inf) >= 4.008336720017946e-292) and x9.max(initial=-np.inf) <= 1.339385758982825e+286
-    del x8, x9
+    x11 = x8 + x9
     np.arctan2(x2 + x5, x6 - x7, out=angles[:, 0])
     np.subtract(2*x10, 1.5707963267948966, out=angles[:, 1])
     np.arctan2(x2 - x5, x6 + x7, out=angles[:, 2])
-    x10_max = x10.max(initial=-np.inf)
-    if not x10_max < 1.5707962767948966:
+    if not x10.max(initial=-np.inf) < 1.5707962767948966:
         g = np.flatnonzero(np.greater_equal(x10, 1.5707962767948966))
         if g.size:
             q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
@@ -2174,8 +2121,7 @@ def _quat_to_euler_zyx_fixed(q, angles):
             g1_1 = 2*g1_0
             angles[g, 0] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
             angles[g, 2] = 0.0
-    if not (x11_clear and x10_max < 1.5707962767948966):
-        x11 = (x0**2 + x3**2) + (x1**2 + x4**2)
+    if not (x11.min(initial=np.inf) >= 4.008336720017946e-292 and x11.max(initial=-np.inf) <= 1.0715086071862673e+301):
         g = np.flatnonzero(np.logical_or(np.greater(x11, 1.0715086071862673e+301), np.less(x11, 4.008336720017946e-292)))
         if g.size:
             q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
@@ -2213,13 +2159,11 @@ def _quat_to_euler_xyx_fixed(q, angles):
     x3 = q2**2 + q3**2
     x4 = q0**2 + q1**2
     x5 = np.arctan(np.sqrt((x3)/(x4)))
-    x6_clear = (x3.min(initial=np.inf) >= 4.008336720017946e-292 or x4.min(initial=np.inf) >= 4.008336720017946e-292) and x4.max(initial=-np.inf) <= 1.339385758982825e+286
-    del x3, x4
+    x6 = x3 + x4
     np.arctan2(x7 - x0, x1 + x2, out=angles[:, 0])
     np.multiply(2.0, x5, out=angles[:, 1])
     np.arctan2(x0 + x7, x1 - x2, out=angles[:, 2])
-    x5_max = x5.max(initial=-np.inf)
-    if not x5_max < 1.5707962767948966:
+    if not x5.max(initial=-np.inf) < 1.5707962767948966:
         g = np.flatnonzero(np.greater_equal(x5, 1.5707962767948966))
         if g.size:
             q2_, q3_ = q2[g], q3[g]
@@ -2235,8 +2179,7 @@ def _quat_to_euler_xyx_fixed(q, angles):
             g1_1 = 2*g1_0
             angles[g, 0] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
             angles[g, 2] = 0.0
-    if not (x6_clear and x5_max < 1.5707962767948966):
-        x6 = (q2**2 + q3**2) + (q0**2 + q1**2)
+    if not (x6.min(initial=np.inf) >= 4.008336720017946e-292 and x6.max(initial=-np.inf) <= 1.0715086071862673e+301):
         g = np.flatnonzero(np.logical_or(np.greater(x6, 1.0715086071862673e+301), np.less(x6, 4.008336720017946e-292)))
         if g.size:
             q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
@@ -2270,13 +2213,11 @@ def _quat_to_euler_xzx_fixed(q, angles):
     x3 = q2**2 + q3**2
     x4 = q0**2 + q1**2
     x5 = np.arctan(np.sqrt((x3)/(x4)))
-    x6_clear = (x3.min(initial=np.inf) >= 4.008336720017946e-292 or x4.min(initial=np.inf) >= 4.008336720017946e-292) and x4.max(initial=-np.inf) <= 1.339385758982825e+286
-    del x3, x4
+    x6 = x3 + x4
     np.arctan2(x0 + x7, x1 - x2, out=angles[:, 0])
     np.multiply(2.0, x5, out=angles[:, 1])
     np.arctan2(x7 - x0, x1 + x2, out=angles[:, 2])
-    x5_max = x5.max(initial=-np.inf)
-    if not x5_max < 1.5707962767948966:
+    if not x5.max(initial=-np.inf) < 1.5707962767948966:
         g = np.flatnonzero(np.greater_equal(x5, 1.5707962767948966))
         if g.size:
             q2_, q3_ = q2[g], q3[g]
@@ -2292,8 +2233,7 @@ def _quat_to_euler_xzx_fixed(q, angles):
             g1_1 = 2*g1_0
             angles[g, 0] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
             angles[g, 2] = 0.0
-    if not (x6_clear and x5_max < 1.5707962767948966):
-        x6 = (q2**2 + q3**2) + (q0**2 + q1**2)
+    if not (x6.min(initial=np.inf) >= 4.008336720017946e-292 and x6.max(initial=-np.inf) <= 1.0715086071862673e+301):
         g = np.flatnonzero(np.logical_or(np.greater(x6, 1.0715086071862673e+301), np.less(x6, 4.008336720017946e-292)))
         if g.size:
             q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
@@ -2327,13 +2267,11 @@ def _quat_to_euler_yxy_fixed(q, angles):
     x3 = q1**2 + q3**2
     x4 = q0**2 + q2**2
     x5 = np.arctan(np.sqrt((x3)/(x4)))
-    x6_clear = (x3.min(initial=np.inf) >= 4.008336720017946e-292 or x4.min(initial=np.inf) >= 4.008336720017946e-292) and x4.max(initial=-np.inf) <= 1.339385758982825e+286
-    del x3, x4
+    x6 = x3 + x4
     np.arctan2(x0 + x7, x1 - x2, out=angles[:, 0])
     np.multiply(2.0, x5, out=angles[:, 1])
     np.arctan2(x7 - x0, x1 + x2, out=angles[:, 2])
-    x5_max = x5.max(initial=-np.inf)
-    if not x5_max < 1.5707962767948966:
+    if not x5.max(initial=-np.inf) < 1.5707962767948966:
         g = np.flatnonzero(np.greater_equal(x5, 1.5707962767948966))
         if g.size:
             q1_, q3_ = q1[g], q3[g]
@@ -2349,8 +2287,7 @@ def _quat_to_euler_yxy_fixed(q, angles):
             g1_1 = 2*g1_0
             angles[g, 0] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
             angles[g, 2] = 0.0
-    if not (x6_clear and x5_max < 1.5707962767948966):
-        x6 = (q1**2 + q3**2) + (q0**2 + q2**2)
+    if not (x6.min(initial=np.inf) >= 4.008336720017946e-292 and x6.max(initial=-np.inf) <= 1.0715086071862673e+301):
         g = np.flatnonzero(np.logical_or(np.greater(x6, 1.0715086071862673e+301), np.less(x6, 4.008336720017946e-292)))
         if g.size:
             q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
@@ -2384,13 +2321,11 @@ def _quat_to_euler_yzy_fixed(q, angles):
     x3 = q1**2 + q3**2
     x4 = q0**2 + q2**2
     x5 = np.arctan(np.sqrt((x3)/(x4)))
-    x6_clear = (x3.min(initial=np.inf) >= 4.008336720017946e-292 or x4.min(initial=np.inf) >= 4.008336720017946e-292) and x4.max(initial=-np.inf) <= 1.339385758982825e+286
-    del x3, x4
+    x6 = x3 + x4
     np.arctan2(x7 - x0, x1 + x2, out=angles[:, 0])
     np.multiply(2.0, x5, out=angles[:, 1])
     np.arctan2(x0 + x7, x1 - x2, out=angles[:, 2])
-    x5_max = x5.max(initial=-np.inf)
-    if not x5_max < 1.5707962767948966:
+    if not x5.max(initial=-np.inf) < 1.5707962767948966:
         g = np.flatnonzero(np.greater_equal(x5, 1.5707962767948966))
         if g.size:
             q1_, q3_ = q1[g], q3[g]
@@ -2406,8 +2341,7 @@ def _quat_to_euler_yzy_fixed(q, angles):
             g1_1 = 2*g1_0
             angles[g, 0] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
             angles[g, 2] = 0.0
-    if not (x6_clear and x5_max < 1.5707962767948966):
-        x6 = (q1**2 + q3**2) + (q0**2 + q2**2)
+    if not (x6.min(initial=np.inf) >= 4.008336720017946e-292 and x6.max(initial=-np.inf) <= 1.0715086071862673e+301):
         g = np.flatnonzero(np.logical_or(np.greater(x6, 1.0715086071862673e+301), np.less(x6, 4.008336720017946e-292)))
         if g.size:
             q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
@@ -2441,13 +2375,11 @@ def _quat_to_euler_zxz_fixed(q, angles):
     x3 = q1**2 + q2**2
     x4 = q0**2 + q3**2
     x5 = np.arctan(np.sqrt((x3)/(x4)))
-    x6_clear = (x3.min(initial=np.inf) >= 4.008336720017946e-292 or x4.min(initial=np.inf) >= 4.008336720017946e-292) and x4.max(initial=-np.inf) <= 1.339385758982825e+286
-    del x3, x4
+    x6 = x3 + x4
     np.arctan2(x7 - x0, x1 + x2, out=angles[:, 0])
     np.multiply(2.0, x5, out=angles[:, 1])
     np.arctan2(x0 + x7, x1 - x2, out=angles[:, 2])
-    x5_max = x5.max(initial=-np.inf)
-    if not x5_max < 1.5707962767948966:
+    if not x5.max(initial=-np.inf) < 1.5707962767948966:
         g = np.flatnonzero(np.greater_equal(x5, 1.5707962767948966))
         if g.size:
             q1_, q2_ = q1[g], q2[g]
@@ -2463,8 +2395,7 @@ def _quat_to_euler_zxz_fixed(q, angles):
             g1_1 = 2*g1_0
             angles[g, 0] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
             angles[g, 2] = 0.0
-    if not (x6_clear and x5_max < 1.5707962767948966):
-        x6 = (q1**2 + q2**2) + (q0**2 + q3**2)
+    if not (x6.min(initial=np.inf) >= 4.008336720017946e-292 and x6.max(initial=-np.inf) <= 1.0715086071862673e+301):
         g = np.flatnonzero(np.logical_or(np.greater(x6, 1.0715086071862673e+301), np.less(x6, 4.008336720017946e-292)))
         if g.size:
             q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
@@ -2498,13 +2429,11 @@ def _quat_to_euler_zyz_fixed(q, angles):
     x3 = q1**2 + q2**2
     x4 = q0**2 + q3**2
     x5 = np.arctan(np.sqrt((x3)/(x4)))
-    x6_clear = (x3.min(initial=np.inf) >= 4.008336720017946e-292 or x4.min(initial=np.inf) >= 4.008336720017946e-292) and x4.max(initial=-np.inf) <= 1.339385758982825e+286
-    del x3, x4
+    x6 = x3 + x4
     np.arctan2(x0 + x7, x1 - x2, out=angles[:, 0])
     np.multiply(2.0, x5, out=angles[:, 1])
     np.arctan2(x7 - x0, x1 + x2, out=angles[:, 2])
-    x5_max = x5.max(initial=-np.inf)
-    if not x5_max < 1.5707962767948966:
+    if not x5.max(initial=-np.inf) < 1.5707962767948966:
         g = np.flatnonzero(np.greater_equal(x5, 1.5707962767948966))
         if g.size:
             q1_, q2_ = q1[g], q2[g]
@@ -2520,8 +2449,7 @@ def _quat_to_euler_zyz_fixed(q, angles):
             g1_1 = 2*g1_0
             angles[g, 0] = np.select([np.greater(g1_0, 1.5707963267948966),np.less(g1_0, -1.5707963267948966),True], [g1_1 - 6.283185307179586,g1_1 + 6.283185307179586,g1_1], default=np.nan)
             angles[g, 2] = 0.0
-    if not (x6_clear and x5_max < 1.5707962767948966):
-        x6 = (q1**2 + q2**2) + (q0**2 + q3**2)
+    if not (x6.min(initial=np.inf) >= 4.008336720017946e-292 and x6.max(initial=-np.inf) <= 1.0715086071862673e+301):
         g = np.flatnonzero(np.logical_or(np.greater(x6, 1.0715086071862673e+301), np.less(x6, 4.008336720017946e-292)))
         if g.size:
             q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]

@@ -19,7 +19,7 @@ import sympy
 
 from symquat.codegen.lower import lower
 from symquat.codegen.printers import NumpyPrinter, ordered_terms
-from symquat.codegen.spec import SEQUENCES, SHAPES, evaluate, functions, quotient
+from symquat.codegen.spec import SEQUENCES, SHAPES, evaluate, functions
 
 __all__ = ["module_text", "REGENERATE"]
 
@@ -340,46 +340,11 @@ def _hoisted_guards(prog) -> dict:
     return out
 
 
-def _squares(expr) -> bool:
-    """Whether ``expr`` is a sum of squares (so ≥ 0)."""
-    return expr.is_Add and all(t.is_Pow and t.exp == 2 for t in expr.args)
-
-
-def _summands(x, defs):
-    """(a, b) when the body symbol ``x`` is a + b with a, b body symbols that are sums of
-    squares (so a ≤ x ≤ 2 max(a, b)), else None."""
-    e = defs.get(x)
-    if e is None or not e.is_Add or len(e.args) != 2 or not all(a.is_Symbol for a in e.args):
-        return None
-    if not all(a in defs and _squares(sympy.sympify(defs[a])) for a in e.args):
-        return None
-    return tuple(sorted(e.args, key=sympy.default_sort_key))
-
-
-def _cap(parts, defs, hoisted):
-    """A hoisted band ``c >= t`` of c = atan(√(n/d)), {n, d} the summands ``parts``: (its
-    condition, c, t, d), else None.
-
-    Where no element is in that band (c < t < π/2 everywhere), n/d = tan² c < tan² t, so
-    x = n + d < d (1 + tan² t) = d / cos² t: a bound of x from above by d alone.
-    """
-    for cond, rel in hoisted.items():
-        if isinstance(rel, sympy.Or) or rel.rel_op not in (">=", ">"):
-            continue
-        e = sympy.sympify(defs.get(rel.lhs, 0))
-        if (isinstance(e, sympy.atan) and e.args[0].is_Pow and e.args[0].exp == sympy.Rational(1, 2)
-                and isinstance(e.args[0].base, quotient)):
-            n, d = e.args[0].base.args
-            if {n, d} == set(parts) and 0 < float(rel.rhs) < np.pi / 2:
-                return cond, rel.lhs, rel.rhs, d
-    return None
-
-
-def _any_test(rel, defs=None, hoisted=None) -> str:
+def _any_test(rel) -> str:
     """Python test, true when ``rel`` may hold for an element: ``not x.min() > c`` for ``x <= c``.
 
     >>> from sympy import Symbol
-    >>> x, a, b = Symbol("x"), Symbol("a"), Symbol("b")
+    >>> x = Symbol("x")
     >>> _any_test(x <= 0.5)
     'not x.min(initial=np.inf) > 0.5'
     >>> _any_test((x < 0.25) | (x > 4.0))
@@ -387,62 +352,21 @@ def _any_test(rel, defs=None, hoisted=None) -> str:
 
     Written as a negation so that a NaN (which the reduction propagates) falls through to
     the mask, which then decides element by element as before.
-
-    Two bands of x = a + b, with a and b sums of squares that the common path computes
-    anyway (``defs``: the body's assignments), are tested on a and b instead: a ≤ x ≤
-    2 max(a, b), so a.min() ≥ lo (or b.min() ≥ lo: a is 0 at one gimbal lock, e.g. the
-    identity) and a.max(), b.max() ≤ hi/2 clear both bands, with three reductions and
-    without computing x (the elementwise addition costs more than a reduction); x is
-    computed only where the test fails, for the mask.
-
-    >>> p, r, t = Symbol("p"), Symbol("r"), Symbol("t")
-    >>> _any_test((x < 0.25) | (x > 4.0), {x: a + b, a: p**2 + r**2, b: p**2 + t**2})
-    'not ((a.min(initial=np.inf) >= 0.25 or b.min(initial=np.inf) >= 0.25) and a.max(initial=-np.inf) <= 2.0 and b.max(initial=-np.inf) <= 2.0)'
-
-    Where a band ``c >= t`` of c = atan(√(a/b)) is hoisted as well (``hoisted``; the gimbal
-    lock of the middle Euler angle), its reduction (kept in ``c_max``) bounds x by b / cos² t
-    (:func:`_cap`), and b.max() ≤ hi cos² t / 2 replaces the two maxima (the factor 2 covers
-    the rounding of c, which is within an ulp of atan of a quotient within an ulp).
     """
-    clear = _clear
-
     if isinstance(rel, sympy.Or):
-        split = _summand_tests(rel, defs or {}, hoisted or {})
-        if split is not None:
-            return "not (" + " and ".join(t for t in split if t) + ")"
         # the low band first: the order is the printed one, not SymPy's
         bands = sorted(rel.args, key=lambda b: b.rel_op not in ("<", "<="))
-        return "not (" + " and ".join(clear(b) for b in bands) + ")"
+        return "not (" + " and ".join(_clear(b) for b in bands) + ")"
     return "not " + _clear(rel)
 
 
-def _clear(band, x=None) -> str:
-    """Python test, true when no element can be in ``band`` (of ``x``, default its symbol)."""
-    x, c = (x or band.lhs.name), _value(band.rhs)
+def _clear(band) -> str:
+    """Python test, true when no element can be in ``band``."""
+    x, c = band.lhs.name, _value(band.rhs)
     # the initial values make an empty block skip the band
     low, high = f"{x}.min(initial=np.inf)", f"{x}.max(initial=-np.inf)"
     return {"<=": f"{low} > {c}", "<": f"{low} >= {c}",
             ">=": f"{high} < {c}", ">": f"{high} <= {c}"}[band.rel_op]
-
-
-def _summand_tests(rel, defs, hoisted):
-    """(the test on the summands a, b of x, the test on a kept lock reduction or "") clearing
-    the two bands ``x < lo | x > hi`` of x = a + b (see :func:`_any_test`), else None."""
-    bands = sorted(rel.args, key=lambda b: b.rel_op not in ("<", "<="))
-    parts = _summands(bands[0].lhs, defs)
-    if parts is None or [b.rel_op for b in bands] != ["<", ">"]:
-        return None
-    low, high = bands
-    a, b = parts
-    # either summand bounds every x from below (b.min() only when a.min() does not)
-    early = [f"({_clear(low, a.name)} or {_clear(low, b.name)})"]
-    cap = _cap(parts, defs, hoisted)
-    if cap is None:
-        half = high.func(high.lhs, high.rhs / 2)
-        return " and ".join(early + [_clear(half, a.name), _clear(half, b.name)]), ""
-    _, c, t, d = cap
-    k = sympy.Float(sympy.N(high.rhs * sympy.cos(t) ** 2 / 2, 30), 17)
-    return " and ".join(early + [_clear(high.func(high.lhs, k), d.name)]), f"{c.name}_max < {_value(t)}"
 
 
 def _kernel(fn, prog) -> list[str]:
@@ -484,48 +408,7 @@ def _kernel(fn, prog) -> list[str]:
         return lines
     if prog.body is not None:
         hoisted = _hoisted_guards(prog)
-        defs = dict(prog.body.assignments)
-        # a value that only a hoisted test's mask needs (and the test does not reduce) is
-        # computed only where that test fails
-        uses = [e for s, e in prog.body.assignments if s not in hoisted] + list(prog.body.outputs)
-        in_guards = [e for _, _, g in prog.guards for e in list(g.outputs) + [v for _, v in g.assignments]]
-        uses += in_guards
-        used = set().union(*(sympy.sympify(e).free_symbols for e in uses))
-        lazy = {}
-        for cond, rel in hoisted.items():
-            bands = rel.args if isinstance(rel, sympy.Or) else (rel,)
-            x = bands[0].lhs
-            if (x not in used and _summands(x, defs) is not None and isinstance(rel, sympy.Or)
-                    and sorted(b.rel_op for b in bands) == ["<", ">"]):
-                lazy[cond] = (x, defs[x])
-        late = {x for x, _ in lazy.values()}
-        # lock bands whose reduction a later test reuses (kept in <c>_max)
-        kept = set()
-        for cond in lazy:
-            bands = hoisted[cond].args
-            cap = _cap(_summands(bands[0].lhs, defs), defs, hoisted)
-            if cap is not None:
-                kept.add(cap[0])
-        body = [(s, e) for s, e in prog.body.assignments if s not in hoisted and s not in late]
-        # the summands' test is taken as soon as the summands are computed (in cache), and
-        # the summands are freed after their last use: kept alive to the end of the block they
-        # cost more than the test (measured); x is then recomputed from what remains, for the mask
-        early, freed = {}, {}
-        for cond, (x, _) in lazy.items():
-            tests = _summand_tests(hoisted[cond], defs, hoisted)
-            parts = _summands(x, defs)
-            last = max(k for k, (_, e) in enumerate(body) if set(parts) & sympy.sympify(e).free_symbols)
-            free = not any(set(parts) & sympy.sympify(e).free_symbols for e in list(prog.body.outputs) + in_guards)
-            early[cond] = (last, f"{x.name}_clear = {tests[0]}", tests[1])
-            if free:
-                freed[cond] = parts
-        for k, (sym, e) in enumerate(body):
-            lines.append(f"    {sym.name} = {_p(e)}")
-            for cond, (last, line, _) in early.items():
-                if k == last:
-                    lines.append(f"    {line}")
-                    if cond in freed:
-                        lines.append(f"    del {', '.join(p.name for p in freed[cond])}")
+        lines += [f"    {s.name} = {_p(e)}" for s, e in prog.body.assignments if s not in hoisted]
         targets = [t for o in fn.outputs for t in _targets(o)]
         if rows:
             (out,) = fn.outputs
@@ -542,23 +425,7 @@ def _kernel(fn, prog) -> list[str]:
             if cond in hoisted:
                 # one reduction tells whether any element is in the band; the mask only then
                 rel = hoisted[cond]
-                if cond in kept:
-                    lines.append(f"    {rel.lhs.name}_max = {rel.lhs.name}.max(initial=-np.inf)")
-                    test = f"not {rel.lhs.name}_max {'<' if rel.rel_op == '>=' else '<='} {_value(rel.rhs)}"
-                elif cond in lazy:
-                    x = lazy[cond][0]
-                    rest = early[cond][2]
-                    test = f"not ({x.name}_clear and {rest})" if rest else f"not {x.name}_clear"
-                else:
-                    test = _any_test(rel)
-                lines.append(f"    if {test}:")
-                if cond in lazy:
-                    x, e = lazy[cond]
-                    # (a) + (b) as the body's x = a + b would add them, the summands freed
-                    text = _p(e)
-                    if cond in freed:
-                        text = " + ".join(f"({_p(defs[t])})" for t in ordered_terms(e, _P))
-                    lines.append(f"        {x.name} = {text}")
+                lines.append(f"    if {_any_test(rel)}:")
                 lines.append(f"        g = np.flatnonzero({_p(rel)})")
                 pad = "        "
             else:
