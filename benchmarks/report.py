@@ -40,13 +40,14 @@ OPS_ROWS = [
     ("axis-angle → quaternion", ["axis_angle_to_quat"], "6",
      "trig form (the numpy form: 10, one tan instead of sin and cos)"),
     ("quaternion → axis-angle", ["quat_to_axis_angle"], "—",
-     "atan2, no arccos: 17 in the common case; where \\|λ\\|² under- or overflows, the vector part "
-     "scaled by max \\|λk\\| first (rare branch, 28 more)"),
+     "atan2, no arccos; where \\|λ\\|² under- or overflows, the vector part scaled by max \\|λk\\| first"),
     ("conjugate / norm / inverse", ["quat_conj", "quat_norm", "quat_inv"], "—",
      "eq11 / eq12 / eq13 (the numpy inverse: x / ((x∘x) @ W))"),
-    ("quaternion → Euler, symmetric", "to_euler_sym", "—", "atan2 forms and the gimbal-lock branches"),
+    ("quaternion → Euler, symmetric", "to_euler_sym", "—",
+     "atan2 forms; rare branches: gimbal lock, and q/max\\|q_k\\| where the squares under- or overflow"),
     ("quaternion → Euler, asymmetric", "to_euler_asym", "—",
-     "atan2 of products of the linear forms (1 ± i_j)∘Λ, and the gimbal-lock branches"),
+     "atan2 of products of the linear forms (1 ± i_j)∘Λ; rare branches: gimbal lock, and q/max\\|q_k\\| "
+     "where the squares under- or overflow"),
     ("quaternion → 2×2 complex matrix", ["quat_to_complex_matrix"], "—", "numpy only"),
 ]
 
@@ -54,8 +55,16 @@ OPS_ROWS = [
 def opcounts() -> str:
     """The op-count table, from ``symquat.codegen.op_counts()`` (needs the package importable)."""
     from symquat.codegen import op_counts
+    from symquat.codegen.lower import lower
+    from symquat.codegen.spec import functions
 
     oc = op_counts()
+    # functions with rare branches: the common case apart (op_counts() adds the longest one)
+    common = {}
+    for f in functions():
+        prog = lower(f)
+        if prog.body is not None and prog.guards:
+            common[f.name] = prog.body.ops
 
     def family(kind):
         names = [k for k in oc if ("_fixed" not in k)]
@@ -79,7 +88,11 @@ def opcounts() -> str:
                 return " / ".join(map(str, xs))
             return str(xs[0]) if min(xs) == max(xs) else f"{min(xs)}–{max(xs)}"
 
-        cell = f"**{span(per)}**" + (f" ({span(allb)} in all branches)" if allb != per else "")
+        if all(k in common for k in names):
+            cell = (f"**{span([common[k] for k in names])}** in the common case ({span(per)} where a "
+                    f"rare branch runs, {span(allb)} in all branches)")
+        else:
+            cell = f"**{span(per)}**" + (f" ({span(allb)} in all branches)" if allb != per else "")
         lines.append(f"| {label} | {cell} | {symforce} | {how} |")
     return "\n".join(lines)
 
