@@ -279,11 +279,31 @@ def _quat_inv(q, out, out_buf):
     # the squares go into the output block, the denominators into the buffer
     d = np.matmul(np.multiply(q, q, out=out), _QUAT_INV_W,
                   out=out_buf.reshape(-1, 4)[:len(q)])
+    n = d[:, 0]
     np.divide(q, d, out=out)
+    q0, q1, q2, q3 = q.T
+    if not (n.min(initial=np.inf) >= 4.008336720017946e-292 and n.max(initial=-np.inf) <= 1.0715086071862673e+301):
+        g = np.flatnonzero(np.logical_or(np.greater(n, 1.0715086071862673e+301), np.less(n, 4.008336720017946e-292)))
+        if g.size:
+            q0_, q1_, q2_, q3_ = q0[g], q1[g], q2[g], q3[g]
+            s = np.fmax(np.fmax(np.abs(q0_), np.abs(q1_)), np.fmax(np.abs(q2_), np.abs(q3_)))
+            u0 = q0_/s
+            u1 = q1_/s
+            u2 = q2_/s
+            u3 = q3_/s
+            w = 1/(u0**2 + u1**2 + u2**2 + u3**2)
+            v0 = u0*w
+            v1 = u1*w
+            v2 = u2*w
+            v3 = u3*w
+            out[g, 0] = v0/s
+            out[g, 1] = (-v1)/s
+            out[g, 2] = (-v2)/s
+            out[g, 3] = (-v3)/s
 
 
 def quat_inv(q, out=None):
-    """The inverse q⁻¹ = q̄ / |q| (inf/nan for q = 0, as a division by zero).
+    """The inverse q⁻¹ = q̄ / |q| (NaN for q = 0).
 
     Parameters
     ----------
@@ -301,8 +321,9 @@ def quat_inv(q, out=None):
     -----
     Generated from the catalog: eq13 (notebook 01_algebra);
     source: derive("eq13").result.
-    Total ops: 13.
+    Total ops: 46 (16 in the common case + 30 where a rare branch runs; 46 with every rare branch).
     q⁻¹ = q̄ / (q0² + q1² + q2² + q3²), printed as q̄ r with r = 1/|q| computed once.
+    any finite q ≠ 0: where |q| would underflow or overflow, q is scaled by 1/max|q_k| first (a rare branch); q = 0 gives NaN.
 
     Examples
     --------
@@ -310,7 +331,7 @@ def quat_inv(q, out=None):
     >>> np.round(quat_inv([1, 1, 1, 1]), 12) + 0.0
     array([ 0.25, -0.25, -0.25, -0.25])
     """
-    return _run(_quat_inv, 'quat_inv', ((q, 'q', 'quat'), ), (('quat', _F64), ), out, rows=4)
+    return _run(_quat_inv, 'quat_inv', ((q, 'q', 'quat'), ), (('quat', _F64), ), out, quiet=True, rows=4)
 
 
 def _quat_rotate(q, v, out):
@@ -530,6 +551,7 @@ def matrix_to_quat(m, out=None):
     source: symquat.rotation.matrix_to_quat_branches (eq29, eq30), each proved equal to the branch solved here from quat-to-matrix; sign chosen for q0 ≥ 0.
     Total ops: 33 per element (the selection 23 and the longest branch), 62 in all branches.
     branch k is taken where 4 q_k² (1 + tr m, 1 + 2 m_kk − tr m) is the largest: the square root is of a number ≥ 1 and no quotient is by a small number, so the result is exact at 180°; the sign makes q0 ≥ 0.
+    m must be a rotation matrix (orthogonal, det m = 1): it is not checked, and for any other m (|q|² m from quat_to_matrix of a non-unit q included) the result is no rotation's quaternion; normalise q first.
 
     Examples
     --------
@@ -603,13 +625,15 @@ def _quat_to_axis_angle(q, axis, angle):
             u1 = q1_/s
             u2 = q2_/s
             u3 = q3_/s
+            c = np.fmax(s, np.abs(q0_))
             g0_0 = np.sqrt(u1**2 + u2**2 + u3**2)
             g0_1 = np.copysign(1, q0_)/g0_0
             g0_2 = np.greater(s, 0)
-            axis[g, 0] = np.where(g0_2, g0_1*u1, 1)
-            axis[g, 1] = np.where(g0_2, g0_1*u2, 0)
-            axis[g, 2] = np.where(g0_2, g0_1*u3, 0)
-            angle[g] = np.where(g0_2, 2*np.arctan2(g0_0*s, np.abs(q0_)), 0)
+            g0_3 = np.greater(c, 0)
+            axis[g, 0] = np.select([g0_2,g0_3,True], [g0_1*u1,1,np.nan], default=np.nan)
+            axis[g, 1] = np.select([g0_2,g0_3,True], [g0_1*u2,0,np.nan], default=np.nan)
+            axis[g, 2] = np.select([g0_2,g0_3,True], [g0_1*u3,0,np.nan], default=np.nan)
+            angle[g] = np.select([g0_2,g0_3,True], [2*np.arctan2(g0_0*(s/c), np.abs(q0_)/c),0,np.nan], default=np.nan)
 
 
 def quat_to_axis_angle(q, out=None):
@@ -633,8 +657,8 @@ def quat_to_axis_angle(q, out=None):
     -----
     Generated from the catalog: trig-form, eq28 (notebook 02_rotation);
     source: inverse of the trig form: φ/2 = atan2(|q|, |q0|), e = sign(q0) q/|q| (vector part q); where |q|² underflows or overflows, q scaled by 1/max|qk| before squaring.
-    Total ops: 45 (17 in the common case + 28 where a rare branch runs; 45 with every rare branch).
-    no arccos: accurate at tiny angles; any |q| > 0 (only the direction matters); where the squares of the vector part would underflow or overflow it is scaled by 1/max|qk| first; for a zero vector part (no turn) the axis is (1, 0, 0) and the angle 0.
+    Total ops: 54 (17 in the common case + 37 where a rare branch runs; 54 with every rare branch).
+    no arccos: accurate at tiny angles; any finite q ≠ 0 (only the direction matters); where the squares of the vector part would underflow or overflow it is scaled by 1/max|qk| first; for a zero vector part (no turn) the axis is (1, 0, 0) and the angle 0; q = 0 gives NaN.
 
     Examples
     --------
@@ -1092,7 +1116,7 @@ def _quat_to_euler_xyz(q, angles):
     x7 = x0*x4
     x8 = x0**2 + x3**2
     x9 = x1**2 + x4**2
-    x10 = np.arctan(np.sqrt((x8)/(x9)))
+    x10 = np.arctan(np.sqrt(x8/x9))
     x11 = x8 + x9
     np.arctan2(x2 - x5, x6 + x7, out=angles[:, 0])
     np.subtract(2*x10, 1.5707963267948966, out=angles[:, 1])
@@ -1155,7 +1179,7 @@ def _quat_to_euler_xzy(q, angles):
     x6 = x1*x3
     x7 = x0**2 + x3**2
     x8 = x1**2 + x2**2
-    x9 = np.arctan(np.sqrt((x7)/(x8)))
+    x9 = np.arctan(np.sqrt(x7/x8))
     x10 = x7 + x8
     np.arctan2(x11 + x4, x5 - x6, out=angles[:, 0])
     np.subtract(2*x9, 1.5707963267948966, out=angles[:, 1])
@@ -1217,7 +1241,7 @@ def _quat_to_euler_yxz(q, angles):
     x6 = x1*x3
     x7 = x0**2 + x3**2
     x8 = x1**2 + x2**2
-    x9 = np.arctan(np.sqrt((x7)/(x8)))
+    x9 = np.arctan(np.sqrt(x7/x8))
     x10 = x7 + x8
     np.arctan2(x11 + x4, x5 - x6, out=angles[:, 0])
     np.subtract(2*x9, 1.5707963267948966, out=angles[:, 1])
@@ -1279,7 +1303,7 @@ def _quat_to_euler_yzx(q, angles):
     x7 = x0*x4
     x8 = x0**2 + x3**2
     x9 = x1**2 + x4**2
-    x10 = np.arctan(np.sqrt((x8)/(x9)))
+    x10 = np.arctan(np.sqrt(x8/x9))
     x11 = x8 + x9
     np.arctan2(x2 - x5, x6 + x7, out=angles[:, 0])
     np.subtract(2*x10, 1.5707963267948966, out=angles[:, 1])
@@ -1341,7 +1365,7 @@ def _quat_to_euler_zxy(q, angles):
     x7 = x0*x4
     x8 = x0**2 + x3**2
     x9 = x1**2 + x4**2
-    x10 = np.arctan(np.sqrt((x8)/(x9)))
+    x10 = np.arctan(np.sqrt(x8/x9))
     x11 = x8 + x9
     np.arctan2(x2 - x5, x6 + x7, out=angles[:, 0])
     np.subtract(2*x10, 1.5707963267948966, out=angles[:, 1])
@@ -1403,7 +1427,7 @@ def _quat_to_euler_zyx(q, angles):
     x6 = x1*x3
     x7 = x0**2 + x3**2
     x8 = x1**2 + x2**2
-    x9 = np.arctan(np.sqrt((x7)/(x8)))
+    x9 = np.arctan(np.sqrt(x7/x8))
     x10 = x7 + x8
     np.arctan2(x11 + x4, x5 - x6, out=angles[:, 0])
     np.subtract(2*x9, 1.5707963267948966, out=angles[:, 1])
@@ -1461,7 +1485,7 @@ def _quat_to_euler_xyx(q, angles):
     x2 = q1*q3
     x3 = q2**2 + q3**2
     x4 = q0**2 + q1**2
-    x5 = np.arctan(np.sqrt((x3)/(x4)))
+    x5 = np.arctan(np.sqrt(x3/x4))
     x6 = x3 + x4
     np.arctan2(x0 + x7, x1 - x2, out=angles[:, 0])
     np.multiply(2.0, x5, out=angles[:, 1])
@@ -1515,7 +1539,7 @@ def _quat_to_euler_xzx(q, angles):
     x2 = q1*q2
     x3 = q2**2 + q3**2
     x4 = q0**2 + q1**2
-    x5 = np.arctan(np.sqrt((x3)/(x4)))
+    x5 = np.arctan(np.sqrt(x3/x4))
     x6 = x3 + x4
     np.arctan2(x7 - x0, x1 + x2, out=angles[:, 0])
     np.multiply(2.0, x5, out=angles[:, 1])
@@ -1569,7 +1593,7 @@ def _quat_to_euler_yxy(q, angles):
     x2 = q2*q3
     x3 = q1**2 + q3**2
     x4 = q0**2 + q2**2
-    x5 = np.arctan(np.sqrt((x3)/(x4)))
+    x5 = np.arctan(np.sqrt(x3/x4))
     x6 = x3 + x4
     np.arctan2(x7 - x0, x1 + x2, out=angles[:, 0])
     np.multiply(2.0, x5, out=angles[:, 1])
@@ -1623,7 +1647,7 @@ def _quat_to_euler_yzy(q, angles):
     x2 = q1*q2
     x3 = q1**2 + q3**2
     x4 = q0**2 + q2**2
-    x5 = np.arctan(np.sqrt((x3)/(x4)))
+    x5 = np.arctan(np.sqrt(x3/x4))
     x6 = x3 + x4
     np.arctan2(x0 + x7, x1 - x2, out=angles[:, 0])
     np.multiply(2.0, x5, out=angles[:, 1])
@@ -1677,7 +1701,7 @@ def _quat_to_euler_zxz(q, angles):
     x2 = q2*q3
     x3 = q1**2 + q2**2
     x4 = q0**2 + q3**2
-    x5 = np.arctan(np.sqrt((x3)/(x4)))
+    x5 = np.arctan(np.sqrt(x3/x4))
     x6 = x3 + x4
     np.arctan2(x0 + x7, x1 - x2, out=angles[:, 0])
     np.multiply(2.0, x5, out=angles[:, 1])
@@ -1731,7 +1755,7 @@ def _quat_to_euler_zyz(q, angles):
     x2 = q1*q3
     x3 = q1**2 + q2**2
     x4 = q0**2 + q3**2
-    x5 = np.arctan(np.sqrt((x3)/(x4)))
+    x5 = np.arctan(np.sqrt(x3/x4))
     x6 = x3 + x4
     np.arctan2(x7 - x0, x1 + x2, out=angles[:, 0])
     np.multiply(2.0, x5, out=angles[:, 1])
@@ -1789,7 +1813,7 @@ def _quat_to_euler_xyz_fixed(q, angles):
     x6 = x1*x3
     x7 = x0**2 + x3**2
     x8 = x1**2 + x2**2
-    x9 = np.arctan(np.sqrt((x7)/(x8)))
+    x9 = np.arctan(np.sqrt(x7/x8))
     x10 = x7 + x8
     np.arctan2(x11 - x4, x5 + x6, out=angles[:, 0])
     np.subtract(2*x9, 1.5707963267948966, out=angles[:, 1])
@@ -1852,7 +1876,7 @@ def _quat_to_euler_xzy_fixed(q, angles):
     x7 = x0*x4
     x8 = x0**2 + x3**2
     x9 = x1**2 + x4**2
-    x10 = np.arctan(np.sqrt((x8)/(x9)))
+    x10 = np.arctan(np.sqrt(x8/x9))
     x11 = x8 + x9
     np.arctan2(x2 + x5, x6 - x7, out=angles[:, 0])
     np.subtract(2*x10, 1.5707963267948966, out=angles[:, 1])
@@ -1914,7 +1938,7 @@ def _quat_to_euler_yxz_fixed(q, angles):
     x7 = x0*x4
     x8 = x0**2 + x3**2
     x9 = x1**2 + x4**2
-    x10 = np.arctan(np.sqrt((x8)/(x9)))
+    x10 = np.arctan(np.sqrt(x8/x9))
     x11 = x8 + x9
     np.arctan2(x2 + x5, x6 - x7, out=angles[:, 0])
     np.subtract(2*x10, 1.5707963267948966, out=angles[:, 1])
@@ -1976,7 +2000,7 @@ def _quat_to_euler_yzx_fixed(q, angles):
     x6 = x1*x3
     x7 = x0**2 + x3**2
     x8 = x1**2 + x2**2
-    x9 = np.arctan(np.sqrt((x7)/(x8)))
+    x9 = np.arctan(np.sqrt(x7/x8))
     x10 = x7 + x8
     np.arctan2(x11 - x4, x5 + x6, out=angles[:, 0])
     np.subtract(2*x9, 1.5707963267948966, out=angles[:, 1])
@@ -2038,7 +2062,7 @@ def _quat_to_euler_zxy_fixed(q, angles):
     x6 = x1*x3
     x7 = x0**2 + x3**2
     x8 = x1**2 + x2**2
-    x9 = np.arctan(np.sqrt((x7)/(x8)))
+    x9 = np.arctan(np.sqrt(x7/x8))
     x10 = x7 + x8
     np.arctan2(x11 - x4, x5 + x6, out=angles[:, 0])
     np.subtract(2*x9, 1.5707963267948966, out=angles[:, 1])
@@ -2100,7 +2124,7 @@ def _quat_to_euler_zyx_fixed(q, angles):
     x7 = x0*x4
     x8 = x0**2 + x3**2
     x9 = x1**2 + x4**2
-    x10 = np.arctan(np.sqrt((x8)/(x9)))
+    x10 = np.arctan(np.sqrt(x8/x9))
     x11 = x8 + x9
     np.arctan2(x2 + x5, x6 - x7, out=angles[:, 0])
     np.subtract(2*x10, 1.5707963267948966, out=angles[:, 1])
@@ -2158,7 +2182,7 @@ def _quat_to_euler_xyx_fixed(q, angles):
     x2 = q1*q3
     x3 = q2**2 + q3**2
     x4 = q0**2 + q1**2
-    x5 = np.arctan(np.sqrt((x3)/(x4)))
+    x5 = np.arctan(np.sqrt(x3/x4))
     x6 = x3 + x4
     np.arctan2(x7 - x0, x1 + x2, out=angles[:, 0])
     np.multiply(2.0, x5, out=angles[:, 1])
@@ -2212,7 +2236,7 @@ def _quat_to_euler_xzx_fixed(q, angles):
     x2 = q1*q2
     x3 = q2**2 + q3**2
     x4 = q0**2 + q1**2
-    x5 = np.arctan(np.sqrt((x3)/(x4)))
+    x5 = np.arctan(np.sqrt(x3/x4))
     x6 = x3 + x4
     np.arctan2(x0 + x7, x1 - x2, out=angles[:, 0])
     np.multiply(2.0, x5, out=angles[:, 1])
@@ -2266,7 +2290,7 @@ def _quat_to_euler_yxy_fixed(q, angles):
     x2 = q2*q3
     x3 = q1**2 + q3**2
     x4 = q0**2 + q2**2
-    x5 = np.arctan(np.sqrt((x3)/(x4)))
+    x5 = np.arctan(np.sqrt(x3/x4))
     x6 = x3 + x4
     np.arctan2(x0 + x7, x1 - x2, out=angles[:, 0])
     np.multiply(2.0, x5, out=angles[:, 1])
@@ -2320,7 +2344,7 @@ def _quat_to_euler_yzy_fixed(q, angles):
     x2 = q1*q2
     x3 = q1**2 + q3**2
     x4 = q0**2 + q2**2
-    x5 = np.arctan(np.sqrt((x3)/(x4)))
+    x5 = np.arctan(np.sqrt(x3/x4))
     x6 = x3 + x4
     np.arctan2(x7 - x0, x1 + x2, out=angles[:, 0])
     np.multiply(2.0, x5, out=angles[:, 1])
@@ -2374,7 +2398,7 @@ def _quat_to_euler_zxz_fixed(q, angles):
     x2 = q2*q3
     x3 = q1**2 + q2**2
     x4 = q0**2 + q3**2
-    x5 = np.arctan(np.sqrt((x3)/(x4)))
+    x5 = np.arctan(np.sqrt(x3/x4))
     x6 = x3 + x4
     np.arctan2(x7 - x0, x1 + x2, out=angles[:, 0])
     np.multiply(2.0, x5, out=angles[:, 1])
@@ -2428,7 +2452,7 @@ def _quat_to_euler_zyz_fixed(q, angles):
     x2 = q1*q3
     x3 = q1**2 + q2**2
     x4 = q0**2 + q3**2
-    x5 = np.arctan(np.sqrt((x3)/(x4)))
+    x5 = np.arctan(np.sqrt(x3/x4))
     x6 = x3 + x4
     np.arctan2(x0 + x7, x1 - x2, out=angles[:, 0])
     np.multiply(2.0, x5, out=angles[:, 1])

@@ -116,6 +116,28 @@ def test_axis_angle_at_extreme_angles_and_norms(lib):
     np.testing.assert_allclose(angle, [1e-323, 1e-319], rtol=0.01, atol=0)
 
 
+def test_inverse_and_axis_angle_at_extreme_norms_agree_with_numpy(lib):
+    """The rare scaled branches of quat_inv and quat_to_axis_angle, in C: bit for bit the
+    numpy results (the same printed operations), NaN and signed zeros included; the common
+    inverse (a division in numpy, a reciprocal in C) and the angle (numpy's arctan2, libm's
+    atan2) within 2 ulp."""
+    r = np.random.default_rng(7)
+    u = r.standard_normal((40, 4))
+    u[::5, 2:] = 0.0
+    scales = np.repeat([1e-320, 1e-300, 1e-160, 1.0, 1e160, 1e300], 40)[:, None]
+    q = np.vstack([np.tile(u, (6, 1)) * scales,
+                   [[np.nan, 0, 0, 0], [0, 0, 0, 0], [5e-324] * 4, [1e-310, 1e-311, 0, 0]]])
+    c, n = lib.call("quat_inv", q), N.quat_inv(q)
+    rare = np.ones(len(q), bool)
+    rare[120:160] = False  # the rows of norm 1
+    np.testing.assert_array_equal(c[rare], n[rare])
+    np.testing.assert_allclose(c[~rare], n[~rare], rtol=0, atol=2 * EPS * np.abs(n[~rare]).max())
+    (ca, cg), (na, ng) = lib.call("quat_to_axis_angle", q), N.quat_to_axis_angle(q)
+    np.testing.assert_array_equal(ca, na)
+    # numpy's arctan2 and libm's atan2 may differ by an ulp
+    np.testing.assert_allclose(cg, ng, rtol=2 * EPS, atol=0)
+
+
 def test_one_element_functions_and_in_place(lib):
 
     p = np.array([1.0, 2.0, 3.0, 4.0])

@@ -203,7 +203,8 @@ def test_a_wrong_tan_form_of_the_trig_form_is_refused():
 
 def test_the_inverse_is_printed_as_one_division_by_blas_denominators():
     """quat_inv is s_k x_k / Σ x_j²: the printer finds W (each row the signs s) and prints three
-    array operations; the conjugate (no denominator) and the product are not matched."""
+    array operations, then the rare branch's test on the sum of squares (a column of d); the
+    conjugate (no denominator) and the product are not matched."""
     import inspect
 
     import numpy as np
@@ -220,7 +221,9 @@ def test_the_inverse_is_printed_as_one_division_by_blas_denominators():
         assert _quadratic_scale(fns[name], lower(fns[name])) is None, name
     np.testing.assert_array_equal(N._QUAT_INV_W, W)
     text = inspect.getsource(N._quat_inv)
-    assert text.count("np.") == 3 and "np.divide" in text and "np.matmul" in text
+    common, rare = text.split("    if not ", 1)
+    assert common.count("np.") == 3 and "np.divide" in common and "np.matmul" in common
+    assert "n = d[:, 0]" in common and rare.startswith("(n.min(")
 
 
 def test_a_rare_branch_gets_its_own_pre_assignments():

@@ -276,6 +276,77 @@ def test_axis_angle_at_extreme_angles_and_norms(k):
         assert abs(angle - phi) <= 1e-3 * phi
 
 
+def exact_inverse(q):
+    """q̄ / |q| of float64 q, in exact rational arithmetic, then rounded once."""
+    from fractions import Fraction
+
+    def rounded(f):  # float(f), with ±inf beyond the doubles
+        try:
+            return float(f)
+        except OverflowError:
+            return np.inf if f > 0 else -np.inf
+
+    x = [Fraction(float(c)) for c in q]
+    n = sum(c * c for c in x)
+    return np.array([rounded(x[0] / n)] + [rounded(-c / n) for c in x[1:]])
+
+
+def test_inverse_of_quaternions_of_any_norm():
+    """Where |q| (the sum of squares) under- or overflows, the rare branch scales q first: the
+    inverse is then within 2 ulp of the exact one (it was inf/NaN below |q|^½ = 1e-154 and 0
+    above 1e154); a zero component stays 0; an inverse beyond the doubles is ±inf."""
+    r = rng()
+    u = unit_quats(64, r)
+    u[::8, 2:] = 0.0  # zero components must stay (signed) zeros, not 0·inf = NaN
+    for c in (1e-300, 1e-200, 1e-160, 1e-150, 1e150, 1e160, 1e200, 1e300):
+        q = u * c
+        got, ref = N.quat_inv(q), np.array([exact_inverse(x) for x in q])
+        scale = np.abs(ref).max(-1, keepdims=True)
+        assert np.all(np.abs(got - ref) <= 2 * EPS * scale), c
+        zeros = got[::8, 2:]  # the conjugate's −0
+        assert np.all(zeros == 0) and np.all(np.signbit(zeros) != np.signbit(q[::8, 2:]))
+    got = N.quat_inv([[5e-324, 0, 0, 0], [1e-310, 1e-311, 0, 0], [3e160, 4e160, 0, 0]])
+    np.testing.assert_array_equal(got[0], [np.inf, -0.0, -0.0, -0.0])
+    np.testing.assert_array_equal(got[1], [np.inf, -np.inf, -0.0, -0.0])
+    np.testing.assert_allclose(got[2], exact_inverse([3e160, 4e160, 0, 0]), rtol=2 * EPS, atol=0)
+    assert np.isnan(N.quat_inv([0.0, 0, 0, 0])).all()
+
+
+@settings(max_examples=200, deadline=None)
+@given(arrays(float, (4,), elements=st.floats(-1, 1, allow_nan=False)).filter(lambda x: np.abs(x).max() > 1e-3),
+       st.integers(-320, 307))
+def test_inverse_is_exact_within_two_ulp_at_every_scale(x, k):
+    q = x * 10.0**k
+    if not np.any(q):
+        return
+    ref = exact_inverse(q)
+    if not np.all(np.isfinite(ref)):  # the inverse itself overflows
+        return
+    got = N.quat_inv(q)
+    # an inverse in the subnormal range has a grid of 2⁻¹⁰⁷⁴: absolute then
+    assert np.all(np.abs(got - ref) <= 2 * np.maximum(EPS * np.abs(ref).max(), 5e-324)), (q, got, ref)
+
+
+def test_axis_angle_keeps_nan_and_subnormal_quaternions_exact():
+    """A NaN scalar part with a zero vector part is NaN, not the identity turn; q = 0 is NaN;
+    a subnormal q has the angle of its direction (its two atan2 arguments are divided by
+    max(|λ|, |λ0|) before the product that would round on the subnormal grid)."""
+    for q in ([np.nan, 0, 0, 0], [np.nan, -0.0, 0, -0.0], [0.0, 0, 0, 0]):
+        axis, angle = N.quat_to_axis_angle(q)
+        assert np.isnan(axis).all() and np.isnan(angle), q
+    assert np.isnan(N.quat_to_axis_angle([np.nan, 1e-300, 0, 0])[1])
+    for q in ([1, 0, 0, 0], [-1, 0, 0, 0], [np.inf, 0, 0, 0]):
+        axis, angle = N.quat_to_axis_angle(q)
+        assert np.array_equal(axis, [1, 0, 0]) and angle == 0, q
+    t = 5e-324
+    for q, d in (([t, t, t, t], [1, 1, 1, 1]), ([t, t, t, 0], [1, 1, 1, 0]),
+                 ([1e-309, -2e-309, 2e-309, 4e-309], [1, -2, 2, 4])):
+        axis, angle = N.quat_to_axis_angle(q)
+        e, phi = N.quat_to_axis_angle(np.array(d, float))
+        np.testing.assert_allclose(axis, e, rtol=0, atol=4 * EPS)
+        assert abs(angle - phi) <= 4 * EPS * phi, (q, angle, phi)
+
+
 def test_rotate_and_matrix_are_homogeneous_in_q():
     """The printed forms are the catalog's rotation-coordinates with no unit-norm reduction:
     for any q, quat_rotate(q, v) = vec(q∘v∘q̄) = |q|² R(q/|q|) v and quat_to_matrix(q) = |q|² A."""

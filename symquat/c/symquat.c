@@ -107,11 +107,12 @@ void symquat_quat_norm_n(size_t n, const double *restrict q, double *restrict ou
     }
 }
 
-/* quat_inv: The inverse q⁻¹ = q̄ / |q| (inf/nan for q = 0, as a division by zero).
+/* quat_inv: The inverse q⁻¹ = q̄ / |q| (NaN for q = 0).
  * Catalog: eq13 (notebook 01_algebra); source: derive("eq13").result.
- * Total ops: 13.
+ * Total ops: 46 (16 in the common case + 30 where a rare branch runs; 46 with every rare branch).
  * Arrays: q[4] -> out[4] per element.
  * q⁻¹ = q̄ / (q0² + q1² + q2² + q3²), printed as q̄ r with r = 1/|q| computed once.
+ * any finite q ≠ 0: where |q| would underflow or overflow, q is scaled by 1/max|q_k| first (a rare branch); q = 0 gives NaN.
  */
 static void quat_inv_kernel(const double *q, double *out)
 {
@@ -119,12 +120,30 @@ static void quat_inv_kernel(const double *q, double *out)
     const double q1 = q[1];
     const double q2 = q[2];
     const double q3 = q[3];
-    const double r = 1.0/((q0*q0) + (q1*q1) + (q2*q2) + (q3*q3));
+    const double n = (q0*q0) + (q1*q1) + (q2*q2) + (q3*q3);
+    const double r = 1.0/n;
     const double nr = -r;
+    const int c0 = n > 1.0715086071862673e+301 || n < 4.008336720017946e-292;
     out[0] = q0*r;
     out[1] = nr*q1;
     out[2] = nr*q2;
     out[3] = nr*q3;
+    if (c0) {
+        const double s = fmax(fmax(fabs(q0), fabs(q1)), fmax(fabs(q2), fabs(q3)));
+        const double u0 = q0/s;
+        const double u1 = q1/s;
+        const double u2 = q2/s;
+        const double u3 = q3/s;
+        const double w = 1.0/((u0*u0) + (u1*u1) + (u2*u2) + (u3*u3));
+        const double v0 = u0*w;
+        const double v1 = u1*w;
+        const double v2 = u2*w;
+        const double v3 = u3*w;
+        out[0] = v0/s;
+        out[1] = (-v1)/s;
+        out[2] = (-v2)/s;
+        out[3] = (-v3)/s;
+    }
 }
 
 void symquat_quat_inv(const double *q, double *out)
@@ -245,6 +264,7 @@ void symquat_quat_to_matrix_n(size_t n, const double *restrict q, double *restri
  * Total ops: 33 (selection 23 + longest branch; 62 in all branches).
  * Arrays: m[9] -> out[4] per element.
  * branch k is taken where 4 q_k² (1 + tr m, 1 + 2 m_kk − tr m) is the largest: the square root is of a number ≥ 1 and no quotient is by a small number, so the result is exact at 180°; the sign makes q0 ≥ 0.
+ * m must be a rotation matrix (orthogonal, det m = 1): it is not checked, and for any other m (|q|² m from quat_to_matrix of a non-unit q included) the result is no rotation's quaternion; normalise q first.
  */
 static void matrix_to_quat_kernel(const double *m, double *out)
 {
@@ -345,9 +365,9 @@ void symquat_axis_angle_to_quat_n(size_t n, const double *restrict axis, const d
 
 /* quat_to_axis_angle: The unit axis e and the angle φ ∈ [0, π] with q ∝ ±(cos(φ/2) + e sin(φ/2)).
  * Catalog: trig-form, eq28 (notebook 02_rotation); source: inverse of the trig form: φ/2 = atan2(|q|, |q0|), e = sign(q0) q/|q| (vector part q); where |q|² underflows or overflows, q scaled by 1/max|qk| before squaring.
- * Total ops: 45 (17 in the common case + 28 where a rare branch runs; 45 with every rare branch).
+ * Total ops: 54 (17 in the common case + 37 where a rare branch runs; 54 with every rare branch).
  * Arrays: q[4] -> axis[3], angle[1] per element.
- * no arccos: accurate at tiny angles; any |q| > 0 (only the direction matters); where the squares of the vector part would underflow or overflow it is scaled by 1/max|qk| first; for a zero vector part (no turn) the axis is (1, 0, 0) and the angle 0.
+ * no arccos: accurate at tiny angles; any finite q ≠ 0 (only the direction matters); where the squares of the vector part would underflow or overflow it is scaled by 1/max|qk| first; for a zero vector part (no turn) the axis is (1, 0, 0) and the angle 0; q = 0 gives NaN.
  */
 static void quat_to_axis_angle_kernel(const double *q, double *axis, double *angle)
 {
@@ -368,13 +388,15 @@ static void quat_to_axis_angle_kernel(const double *q, double *axis, double *ang
         const double u1 = q1/s;
         const double u2 = q2/s;
         const double u3 = q3/s;
+        const double c = fmax(s, fabs(q0));
         const double g0_0 = sqrt((u1*u1) + (u2*u2) + (u3*u3));
         const double g0_1 = copysign(1.0, q0)/g0_0;
         const int g0_2 = s > 0.0;
-        axis[0] = ((g0_2) ? (g0_1*u1) : (1.0));
-        axis[1] = ((g0_2) ? (g0_1*u2) : (0.0));
-        axis[2] = ((g0_2) ? (g0_1*u3) : (0.0));
-        angle[0] = ((g0_2) ? (2.0*atan2(g0_0*s, fabs(q0))) : (0.0));
+        const int g0_3 = c > 0.0;
+        axis[0] = ((g0_2) ? (g0_1*u1) : (((g0_3) ? (1.0) : (NAN))));
+        axis[1] = ((g0_2) ? (g0_1*u2) : (((g0_3) ? (0.0) : (NAN))));
+        axis[2] = ((g0_2) ? (g0_1*u3) : (((g0_3) ? (0.0) : (NAN))));
+        angle[0] = ((g0_2) ? (2.0*atan2(g0_0*(s/c), fabs(q0)/c)) : (((g0_3) ? (0.0) : (NAN))));
     }
 }
 

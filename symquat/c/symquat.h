@@ -51,11 +51,12 @@ void symquat_quat_conj_n(size_t n, const double *q, double *out);
 void symquat_quat_norm(const double *q, double *out);
 void symquat_quat_norm_n(size_t n, const double *q, double *out);
 
-/* quat_inv: The inverse q⁻¹ = q̄ / |q| (inf/nan for q = 0, as a division by zero).
+/* quat_inv: The inverse q⁻¹ = q̄ / |q| (NaN for q = 0).
  * Catalog: eq13 (notebook 01_algebra); source: derive("eq13").result.
- * Total ops: 13.
+ * Total ops: 46 (16 in the common case + 30 where a rare branch runs; 46 with every rare branch).
  * Arrays: q[4] -> out[4] per element.
  * q⁻¹ = q̄ / (q0² + q1² + q2² + q3²), printed as q̄ r with r = 1/|q| computed once.
+ * any finite q ≠ 0: where |q| would underflow or overflow, q is scaled by 1/max|q_k| first (a rare branch); q = 0 gives NaN.
  */
 void symquat_quat_inv(const double *q, double *out);
 void symquat_quat_inv_n(size_t n, const double *q, double *out);
@@ -83,6 +84,7 @@ void symquat_quat_to_matrix_n(size_t n, const double *q, double *out);
  * Total ops: 33 (selection 23 + longest branch; 62 in all branches).
  * Arrays: m[9] -> out[4] per element.
  * branch k is taken where 4 q_k² (1 + tr m, 1 + 2 m_kk − tr m) is the largest: the square root is of a number ≥ 1 and no quotient is by a small number, so the result is exact at 180°; the sign makes q0 ≥ 0.
+ * m must be a rotation matrix (orthogonal, det m = 1): it is not checked, and for any other m (|q|² m from quat_to_matrix of a non-unit q included) the result is no rotation's quaternion; normalise q first.
  */
 void symquat_matrix_to_quat(const double *m, double *out);
 void symquat_matrix_to_quat_n(size_t n, const double *m, double *out);
@@ -98,9 +100,9 @@ void symquat_axis_angle_to_quat_n(size_t n, const double *axis, const double *an
 
 /* quat_to_axis_angle: The unit axis e and the angle φ ∈ [0, π] with q ∝ ±(cos(φ/2) + e sin(φ/2)).
  * Catalog: trig-form, eq28 (notebook 02_rotation); source: inverse of the trig form: φ/2 = atan2(|q|, |q0|), e = sign(q0) q/|q| (vector part q); where |q|² underflows or overflows, q scaled by 1/max|qk| before squaring.
- * Total ops: 45 (17 in the common case + 28 where a rare branch runs; 45 with every rare branch).
+ * Total ops: 54 (17 in the common case + 37 where a rare branch runs; 54 with every rare branch).
  * Arrays: q[4] -> axis[3], angle[1] per element.
- * no arccos: accurate at tiny angles; any |q| > 0 (only the direction matters); where the squares of the vector part would underflow or overflow it is scaled by 1/max|qk| first; for a zero vector part (no turn) the axis is (1, 0, 0) and the angle 0.
+ * no arccos: accurate at tiny angles; any finite q ≠ 0 (only the direction matters); where the squares of the vector part would underflow or overflow it is scaled by 1/max|qk| first; for a zero vector part (no turn) the axis is (1, 0, 0) and the angle 0; q = 0 gives NaN.
  */
 void symquat_quat_to_axis_angle(const double *q, double *axis, double *angle);
 void symquat_quat_to_axis_angle_n(size_t n, const double *q, double *axis, double *angle);

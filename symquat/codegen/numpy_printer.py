@@ -263,17 +263,17 @@ def _quadratic_scale(fn, prog):
     the squares, (x∘x) @ W with W[j][k] = a_j s_k (every component gets its own ±|q|, by a
     BLAS product of the block with a 4×4 matrix) and one division.  Componentwise code
     costs a strided pass per component, and numpy's broadcast ``q / n[:, None]`` loops over
-    rows of 4.
+    rows of 4.  Rare branches (guards on the sum of squares: :func:`_guard_columns`) run
+    after the division, on the elements they hold for.
     """
-    if prog.body is None or prog.guards or len(fn.args) != 1 or len(fn.outputs) != 1:
+    if prog.body is None or len(fn.args) != 1 or len(fn.outputs) != 1:
         return None
     (arg,), (out,) = fn.args, fn.outputs
     if arg.kind != out.kind or arg.kind == "scalar":
         return None
-    defs = {}
-    for sym, e in prog.body.assignments:
-        defs[sym] = sympy.sympify(e).xreplace(defs)
-    xs = arg.symbols
+    if prog.guards and len(_guard_columns(fn, prog) or ()) != len(prog.guards):
+        return None
+    defs, xs = _denominator_parts(fn, prog)
     W = []
     denominator = None
     for e, x in zip(prog.body.outputs, xs):
@@ -292,6 +292,35 @@ def _quadratic_scale(fn, prog):
     if sympy.expand(sum(c * x**2 for c, x in zip(a, xs)) - denominator) != 0:
         return None
     return [[float(c * sk) for sk in W] for c in a]
+
+
+def _denominator_parts(fn, prog):
+    """(the defining expressions of the body, the components) for :func:`_quadratic_scale`."""
+    defs = {}
+    for sym, e in prog.body.assignments:
+        defs[sym] = sympy.sympify(e).xreplace(defs)
+    return defs, fn.args[0].symbols
+
+
+def _guard_columns(fn, prog):
+    """For a quadratic-scale function with rare branches: {x: k} with the hoisted guard's
+    symbol x equal to column k of (x∘x) @ W, i.e. to ±(the denominator); else None.
+    """
+    defs, xs = _denominator_parts(fn, prog)
+    hoisted = _hoisted_guards(prog)
+    if set(hoisted) != {c for c, _, _ in prog.guards}:
+        return None
+    columns = {}
+    for rel in hoisted.values():
+        x = next(iter(rel.atoms(sympy.Symbol) & set(defs)))
+        for k, (e, xk) in enumerate(zip(prog.body.outputs, xs)):
+            d = sympy.cancel(xk / sympy.sympify(e).xreplace(defs))  # column k: s_k Σ a_j x_j²
+            if sympy.expand(d - defs[x]) == 0:
+                columns[x] = k
+                break
+        else:
+            return None
+    return columns
 
 
 def _real_parts(fn, prog):
@@ -369,6 +398,34 @@ def _clear(band) -> str:
             ">=": f"{high} < {c}", ">": f"{high} <= {c}"}[band.rel_op]
 
 
+def _guard_lines(prog, targets, hoisted) -> list[str]:
+    """The rare branches, last first (the first guard wins): only on the elements they hold for."""
+    lines = []
+    for cond, indices, block in reversed(prog.guards):
+        inputs = sorted({s.name for e in list(block.outputs) + [e for _, e in block.assignments]
+                         for s in sympy.sympify(e).free_symbols} - {s.name for s, _ in block.assignments})
+        rename = {sympy.Symbol(n, real=True): sympy.Symbol(n + "_") for n in inputs}
+        rename.update({sympy.Symbol(n): sympy.Symbol(n + "_") for n in inputs})
+        pad = "    "
+        if cond in hoisted:
+            # one reduction tells whether any element is in the band; the mask only then
+            rel = hoisted[cond]
+            lines.append(f"    if {_any_test(rel)}:")
+            lines.append(f"        g = np.flatnonzero({_p(rel)})")
+            pad = "        "
+        else:
+            lines.append(f"    g = np.flatnonzero({cond.name})")
+        lines.append(f"{pad}if g.size:")
+        if inputs:
+            lines.append(f"{pad}    {', '.join(n + '_' for n in inputs)} = {', '.join(n + '[g]' for n in inputs)}")
+        lines += [f"{pad}    {s.name} = {_p(e.xreplace(rename))}" for s, e in block.assignments]
+        for i, e in zip(indices, block.outputs):
+            t = targets[i]
+            t = t[:-3] + "[g]" if t.endswith("[:]") else t.replace("[:, ", "[g, ")
+            lines.append(f"{pad}    {t} = {_value(sympy.sympify(e).xreplace(rename))}")
+    return lines
+
+
 def _kernel(fn, prog) -> list[str]:
     params = [a.name for a in fn.args] + [o.name for o in fn.outputs]
     name = f"_{fn.name}"
@@ -385,13 +442,20 @@ def _kernel(fn, prog) -> list[str]:
         (arg,), (out,) = fn.args, fn.outputs
         w = f"_{fn.name.upper()}_W"
         k = len(arg.symbols)
-        return [f"#: (x∘x) @ W puts ±(the sum of squares) on every component: {fn.name} is x / that",
+        lines = [f"#: (x∘x) @ W puts ±(the sum of squares) on every component: {fn.name} is x / that",
                 f"{w} = np.array({scale!r})", "", "",
                 f"def {name}({', '.join(params)}, {out.name}_buf):",
                 f"    # the squares go into the output block, the denominators into the buffer",
                 f"    d = np.matmul(np.multiply({arg.name}, {arg.name}, out={out.name}), {w},",
                 f"                  out={out.name}_buf.reshape(-1, {k})[:len({arg.name})])",
                 f"    np.divide({arg.name}, d, out={out.name})"]
+        if prog.guards:
+            # the hoisted tests read the sum of squares from its column of d
+            columns = _guard_columns(fn, prog)
+            lines = lines[:-1] + [f"    {x.name} = d[:, {k}]" for x, k in columns.items()] + lines[-1:]
+            lines += [f"    {u}" for u in _unpack(arg)]
+            lines += _guard_lines(prog, _targets(out), _hoisted_guards(prog))
+        return lines
     rows = _rows(fn, prog)
     if rows:
         params.append(f"{fn.outputs[0].name}_buf")
@@ -415,29 +479,7 @@ def _kernel(fn, prog) -> list[str]:
             targets = [f"{out.name}_[{k}]" for k in range(rows)]
             lines.insert(-len(prog.body.assignments) or len(lines), f"    {out.name}_ = {out.name}_buf[:, :len({out.name})]")
         lines += [f"    {_store(t, e)}" for t, e in zip(targets, prog.body.outputs)]
-        # rare branches, last first (the first guard wins): only on the elements they hold for
-        for cond, indices, block in reversed(prog.guards):
-            inputs = sorted({s.name for e in list(block.outputs) + [e for _, e in block.assignments]
-                             for s in sympy.sympify(e).free_symbols} - {s.name for s, _ in block.assignments})
-            rename = {sympy.Symbol(n, real=True): sympy.Symbol(n + "_") for n in inputs}
-            rename.update({sympy.Symbol(n): sympy.Symbol(n + "_") for n in inputs})
-            pad = "    "
-            if cond in hoisted:
-                # one reduction tells whether any element is in the band; the mask only then
-                rel = hoisted[cond]
-                lines.append(f"    if {_any_test(rel)}:")
-                lines.append(f"        g = np.flatnonzero({_p(rel)})")
-                pad = "        "
-            else:
-                lines.append(f"    g = np.flatnonzero({cond.name})")
-            lines.append(f"{pad}if g.size:")
-            if inputs:
-                lines.append(f"{pad}    {', '.join(n + '_' for n in inputs)} = {', '.join(n + '[g]' for n in inputs)}")
-            lines += [f"{pad}    {s.name} = {_p(e.xreplace(rename))}" for s, e in block.assignments]
-            for i, e in zip(indices, block.outputs):
-                t = targets[i]
-                t = t[:-3] + "[g]" if t.endswith("[:]") else t.replace("[:, ", "[g, ")
-                lines.append(f"{pad}    {t} = {_value(sympy.sympify(e).xreplace(rename))}")
+        lines += _guard_lines(prog, targets, hoisted)
         if rows:
             lines.append(f"    {out.name}[...] = {out.name}_.T")
         return lines

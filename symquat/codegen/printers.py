@@ -97,6 +97,13 @@ class _DoubleLiterals:
         return literal(expr)
 
 
+def _quotient(printer, expr) -> str:
+    """a/b as one division: a in parentheses unless a product or above, b unless above a product."""
+    mul = sympy.printing.precedence.PRECEDENCE["Mul"]
+    a, b = expr.args
+    return f"{printer.parenthesize(a, mul, strict=True)}/{printer.parenthesize(b, mul)}"
+
+
 class NumpyPrinter(_DoubleLiterals, NumPyPrinter):
     """NumPy code for expressions of arrays (``np`` module prefix)."""
 
@@ -121,7 +128,7 @@ class NumpyPrinter(_DoubleLiterals, NumPyPrinter):
         return "np.fmax({}, {})".format(*(self._print(a) for a in expr.args))
 
     def _print_quotient(self, expr):
-        return "({})/({})".format(*(self._print(a) for a in expr.args))
+        return _quotient(self, expr)
 
     def _print_Piecewise(self, expr):
         if len(expr.args) == 2 and expr.args[1].cond == sympy.true:
@@ -131,6 +138,12 @@ class NumpyPrinter(_DoubleLiterals, NumPyPrinter):
 
     def _print_Abs(self, expr):
         return f"np.abs({self._print(expr.args[0])})"
+
+    def _print_Pow(self, expr, rational=False):
+        # a reciprocal is a division, as in C (NumPyPrinter would print x**(-1.0), a pow call)
+        if expr.exp == -1:
+            return "1/" + self.parenthesize(expr.base, sympy.printing.precedence.PRECEDENCE["Mul"], strict=True)
+        return super()._print_Pow(expr, rational)
 
     def _print_Or(self, expr):
         if len(expr.args) == 2:
@@ -157,7 +170,7 @@ class CPrinter(_DoubleLiterals, C99CodePrinter):
         return "fmax({}, {})".format(*(self._print(a) for a in expr.args))
 
     def _print_quotient(self, expr):
-        return "({})/({})".format(*(self._print(a) for a in expr.args))
+        return _quotient(self, expr)
 
     def _print_Piecewise(self, expr):
         # an expression, on one line: ((c1) ? (e1) : ((c2) ? (e2) : (e3)))

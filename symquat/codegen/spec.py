@@ -99,6 +99,9 @@ class quotient(sympy.Function):
     """
 
     nargs = 2
+    # a product's printer parenthesises a factor of this precedence: x·quotient(a, b) prints
+    # x*(a/b), the division first, not x*a/b
+    precedence = sympy.printing.precedence.PRECEDENCE["Mul"]
 
     def _eval_evalf(self, prec):
         x, y = (a.evalf(prec) for a in self.args)
@@ -274,21 +277,45 @@ def _algebra_functions():
     # one reciprocal r = 1/|q| (and −r), then products instead of four divisions
     fractions = [sympy.fraction(sympy.together(c)) for c in comps]
     denominators = {d for _, d in fractions}
-    pre, r, nr = (), None, None
-    if len(denominators) == 1:
-        (den,) = denominators
-        r, nr = Symbol("r", real=True), Symbol("nr", real=True)
-        rewritten = [(-n) * nr if n.could_extract_minus_sign() else n * r for n, _ in fractions]
-        prove([sympy.cancel(c.xreplace({r: 1 / den, nr: -1 / den})) for c in rewritten],
-              [sympy.cancel(c) for c in comps], what="eq13 with the reciprocal computed once")
-        comps = rewritten
-        pre = ((r, (1 / den).xreplace(on_q)), (nr, -r))
-    comps = tuple(sympy.sympify(c).xreplace(on_q) for c in comps)
+    if len(denominators) != 1:
+        raise AssertionError("eq13: the components do not share one denominator |Λ|")
+    (den,) = denominators
+    n, r, nr = Symbol("n", real=True), Symbol("r", real=True), Symbol("nr", real=True)
+    rewritten = [(-num) * nr if num.could_extract_minus_sign() else num * r for num, _ in fractions]
+    prove([sympy.cancel(c.xreplace({r: 1 / den, nr: -1 / den})) for c in rewritten],
+          [sympy.cancel(c) for c in comps], what="eq13 with the reciprocal computed once")
+    common = tuple(sympy.sympify(c).xreplace(on_q) for c in rewritten)
+    pre = ((n, den.xreplace(on_q)), (r, 1 / n), (nr, -r))
+    # Where |q| (the sum of squares) underflows or overflows (|q| < 2⁻⁹⁶⁸ or > 2¹⁰⁰⁰: a length
+    # √|q| below 2e-146 or above 3e150), a rare branch scales q by s = max |q_k| first: u = q/s has |u| in [1, 4], and
+    # q⁻¹ = (ū / |u|) / s.  The division by s comes last (v = u/|u| first, named so that
+    # CSE cannot form 1/(|u| s)): a result near the ends of the range is then subnormal or
+    # infinite only where q⁻¹ is, and a zero component stays 0.  Elsewhere the squares are
+    # exact enough as they are (the largest is ≥ 2⁻⁹⁷⁰) and 1/|q| stays finite.
+    s, w = Symbol("s", real=True), Symbol("w", real=True)
+    U, V = _syms("u", 4), _syms("v", 4)
+    S_ = Symbol("s", positive=True)  # s in the proof
+    # one division per component (SymPy would print v/s as v·(1/s), and 1/s overflows for a
+    # subnormal s where v/s does not)
+    scaled = [quotient(num.xreplace(dict(zip(L, V))), s) for num, _ in fractions]
+    on_u = {**{v: l / S_ / sum((l / S_) ** 2 for l in L) for v, l in zip(V, L)}, s: S_}
+    prove([sympy.cancel(c.replace(quotient, lambda a, b: a / b).xreplace(on_u)) for c in scaled],
+          [sympy.cancel(c) for c in comps],
+          what="eq13 of q/s, divided by s")
+    lo, hi = EULER_SCALE_BAND
+    rare = sympy.Or(n < lo, n > hi)
+    outputs = tuple(sympy.Piecewise((sc, rare), (c, True)) for sc, c in zip(scaled, common))
+    q = qa.symbols
+    guard_pre = ((s, fmax(fmax(sympy.Abs(q[0]), sympy.Abs(q[1])), fmax(sympy.Abs(q[2]), sympy.Abs(q[3])))),)
+    guard_pre += tuple((u, c / s) for u, c in zip(U, q))
+    guard_pre += ((w, 1 / sum(u**2 for u in U)),) + tuple((v, u * w) for v, u in zip(V, U))
     out.append(Function(
-        "quat_inv", "The inverse q⁻¹ = q̄ / |q| (inf/nan for q = 0, as a division by zero).",
-        (qa,), (Output("out", "quat", comps),), ("eq13",), "01_algebra", src,
-        notes=("q⁻¹ = q̄ / (q0² + q1² + q2² + q3²), printed as q̄ r with r = 1/|q| computed once",),
-        pre=pre,
+        "quat_inv", "The inverse q⁻¹ = q̄ / |q| (NaN for q = 0).",
+        (qa,), (Output("out", "quat", outputs),), ("eq13",), "01_algebra", src,
+        notes=("q⁻¹ = q̄ / (q0² + q1² + q2² + q3²), printed as q̄ r with r = 1/|q| computed once",
+               "any finite q ≠ 0: where |q| would underflow or overflow, q is scaled by "
+               "1/max|q_k| first (a rare branch); q = 0 gives NaN"),
+        pre=pre, guarded=True, guard_pre=guard_pre,
     ))
     return out
 
@@ -468,7 +495,10 @@ def _matrix_to_quat(A, L, unit):
         ("eq29", "eq30", "quat-to-matrix"), "03_matrices", src,
         notes=("branch k is taken where 4 q_k² (1 + tr m, 1 + 2 m_kk − tr m) is the largest: "
                "the square root is of a number ≥ 1 and no quotient is by a small number, so the "
-               "result is exact at 180°; the sign makes q0 ≥ 0",),
+               "result is exact at 180°; the sign makes q0 ≥ 0",
+               "m must be a rotation matrix (orthogonal, det m = 1): it is not checked, and "
+               "for any other m (|q|² m from quat_to_matrix of a non-unit q included) the "
+               "result is no rotation's quaternion; normalise q first",),
         selectors=tuple(selectors), cases=tuple(cases),
     )
 
@@ -500,26 +530,33 @@ def _axis_angle_functions():
     common = tuple(c * copysign(1, q0) / n for c in (q1, q2, q3)) + (2 * atan2(n, sympy.Abs(q0)),)
     # Where |λ|² underflows (a turn by 1e-160 rad: λk² < 1e-308, or no turn at all) or
     # overflows (|q| = 1e200), a rare branch scales the vector part by s = max |λk| before it
-    # is squared: u = λ/s has max |uk| = 1, e = sign(λ0) u/|u| and |λ| = s |u|.  Elsewhere the
-    # squares are exact enough as they are (the largest is ≥ 2⁻⁹⁷⁰: no subnormal loses what
-    # matters), and the common path saves the maximum and three divisions.
-    s = Symbol("s", real=True)
+    # is squared: u = λ/s has max |uk| = 1, e = sign(λ0) u/|u| and |λ| = s |u|.  The angle's
+    # two arguments are then divided by c = max(s, |λ0|) (atan2 is homogeneous), so that
+    # s |u| is not rounded on the subnormal grid where q is subnormal: atan2((s/c)|u|, |λ0|/c).
+    # A zero vector part is no turn, axis (1, 0, 0), where λ0 ≠ 0; q = 0 or a NaN λ0 there
+    # gives NaN.  Elsewhere the squares are exact enough as they are (the largest is ≥ 2⁻⁹⁷⁰:
+    # no subnormal loses what matters), and the common path saves the maximum and the divisions.
+    s, c = Symbol("s", real=True), Symbol("c", real=True)
     u = _syms("u", 4)[1:]
-    S_ = Symbol("s", positive=True)  # s in the proof
-    nu = sqrt(sum(c**2 for c in u))
+    S_, C_ = Symbol("s", positive=True), Symbol("c", positive=True)  # s, c in the proof
+    nu = sqrt(sum(x**2 for x in u))
     g = copysign(1, q0) / nu
     # proof of the scaling: with u = λ/s (s > 0), (s |u|)² = λ1² + λ2² + λ3² (both sides ≥ 0)
-    # and e = sign(λ0) u/|u| = sign(λ0) λ/|λ|
-    n_S = sqrt(sum((c / S_) ** 2 for c in (q1, q2, q3)))
+    # and e = sign(λ0) u/|u| = sign(λ0) λ/|λ|; and (s/c)|u| : |λ0|/c = |λ| : |λ0| with c > 0
+    n_S = sqrt(sum((x / S_) ** 2 for x in (q1, q2, q3)))
     prove([sympy.expand((S_ * n_S) ** 2)], [n2], what="|λ| = s |λ/s|")
-    prove([sympy.expand((c / S_) ** 2 / n_S**2) for c in (q1, q2, q3)],
-          [sympy.expand(c**2 / n2) for c in (q1, q2, q3)],
+    prove([sympy.expand((x / S_) ** 2 / n_S**2) for x in (q1, q2, q3)],
+          [sympy.expand(x**2 / n2) for x in (q1, q2, q3)],
           what="(λk/s)/|λ/s| = λk/|λ|")
-    scaled = tuple(sympy.Piecewise((c * g, s > 0), (default, True))
-                   for c, default in zip(u, (1, 0, 0)))
-    scaled += (sympy.Piecewise((2 * atan2(nu * s, sympy.Abs(q0)), s > 0), (0, True)),)
+    prove([sympy.expand(((S_ / C_) * n_S * C_) ** 2), sympy.Abs(q0) / C_ * C_], [n2, sympy.Abs(q0)],
+          what="atan2((s/c)|λ/s|, |λ0|/c) has the arguments of atan2(|λ|, |λ0|) divided by c")
+    no_turn = ((1, 0, 0), 0)
+    scaled = tuple(sympy.Piecewise((x * g, s > 0), (default, c > 0), (sympy.nan, True))
+                   for x, default in zip(u, no_turn[0]))
+    scaled += (sympy.Piecewise((2 * atan2(quotient(s, c) * nu, quotient(sympy.Abs(q0), c)), s > 0),
+                               (no_turn[1], c > 0), (sympy.nan, True)),)
     rare = sympy.Or(n2 < Rational(1, 2**968), n2 > sympy.Float(2.0**1000))
-    outputs = tuple(sympy.Piecewise((r, rare), (c, True)) for r, c in zip(scaled, common))
+    outputs = tuple(sympy.Piecewise((r, rare), (x, True)) for r, x in zip(scaled, common))
     out.append(Function(
         "quat_to_axis_angle",
         "The unit axis e and the angle φ ∈ [0, π] with q ∝ ±(cos(φ/2) + e sin(φ/2)).",
@@ -527,13 +564,14 @@ def _axis_angle_functions():
         ("trig-form", "eq28"), "02_rotation",
         "inverse of the trig form: φ/2 = atan2(|q|, |q0|), e = sign(q0) q/|q| (vector part q); "
         "where |q|² underflows or overflows, q scaled by 1/max|qk| before squaring",
-        notes=("no arccos: accurate at tiny angles; any |q| > 0 (only the direction matters); "
-               "where the squares of the vector part would underflow or overflow it is scaled by "
-               "1/max|qk| first; for a zero vector part (no turn) the axis is (1, 0, 0) and the "
-               "angle 0",),
+        notes=("no arccos: accurate at tiny angles; any finite q ≠ 0 (only the direction "
+               "matters); where the squares of the vector part would underflow or overflow it "
+               "is scaled by 1/max|qk| first; for a zero vector part (no turn) the axis is "
+               "(1, 0, 0) and the angle 0; q = 0 gives NaN",),
         guarded=True,
         guard_pre=((s, fmax(fmax(sympy.Abs(q1), sympy.Abs(q2)), sympy.Abs(q3))),)
-        + tuple((uk, c / s) for uk, c in zip(u, (q1, q2, q3))),
+        + tuple((uk, x / s) for uk, x in zip(u, (q1, q2, q3)))
+        + ((c, fmax(s, sympy.Abs(q0))),),
     ))
     return out
 
