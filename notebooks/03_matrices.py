@@ -138,7 +138,8 @@ assert Quaternion.from_rotation_matrix(A_pi) == half_turn
 
 # %% [markdown]
 # Near 180°, in floating point, the accuracy of each branch against the angle: the trace branch
-# loses everything as the angle approaches π, the largest-square choice stays at machine precision.
+# loses everything as the angle approaches π (and is refused where 1 + tr A rounds to 0 or below),
+# the largest-square choice stays at machine precision.
 
 # %%
 axis = np.array([2.0, -1.0, 2.0]) / 3.0
@@ -148,11 +149,19 @@ for gap in gaps:
     q = Quaternion.from_axis_angle(list(axis), float(np.pi - gap))
     A_q = np.array(sympy.N(q.to_rotation_matrix()).tolist(), dtype=float)
     exact = np.array([float(c) for c in q])
-    trace_branch = Quaternion.from_rotation_matrix(A_q, branch=0)
+    try:
+        trace_branch = Quaternion.from_rotation_matrix(A_q, branch=0)
+    except ValueError:  # 1 + tr A rounded to ≤ 0: no square root to take, the branch is refused
+        trace_branch = None
     best = Quaternion.from_rotation_matrix(A_q)
     for errs, got in ((err_trace, trace_branch), (err_best, best)):
+        if got is None:
+            errs.append(np.nan)
+            continue
         g = np.array([float(c) for c in got])
         errs.append(min(np.abs(g - exact).max(), np.abs(g + exact).max()))
+refused = [f"{g:.0e}" for g, e in zip(gaps, err_trace) if np.isnan(e)]
+print("branch 0 refused (1 + tr A ≤ 0 after rounding) at π − angle =", ", ".join(refused) or "none")
 fig, ax = plt.subplots(figsize=(6, 3.5))
 ax.loglog(gaps, np.maximum(err_trace, 1e-17), "o-", label="branch 0 (trace, eq29)")
 ax.loglog(gaps, np.maximum(err_best, 1e-17), "s-", label="largest square (from_rotation_matrix)")

@@ -106,8 +106,10 @@ def to_axis_angle(q) -> tuple[Matrix, sympy.Expr]:
     r"""(e, φ) with q/|q| = cos(φ/2) + e sin(φ/2), φ = 2 atan2(|λ|, λ0) ∈ [0, 2π].
 
     q need not be unit (the atan2 form is scale-free); the zero quaternion raises ValueError.
-    For a numeric q with zero vector part (the identity, or −1) the axis is the convention
-    e = (1, 0, 0) and φ = 0 (or 2π for −1).  q and −q give φ and 2π − φ about ±e (the same turn).
+    For a q with zero vector part (the identity, or −1, or a symbol λ0) the axis is the
+    convention e = (1, 0, 0) and φ = 2 atan2(0, λ0): 0 (or 2π for −1); a NaN component gives
+    NaN (axis and angle).  q and
+    −q give φ and 2π − φ about ±e (the same turn).
 
     Examples
     --------
@@ -132,11 +134,14 @@ def to_axis_angle(q) -> tuple[Matrix, sympy.Expr]:
     v = q.vector
     v_len = sqrt(v.dot(v))
     if _is_numeric(q):
+        if any(c.has(S.NaN) for c in q):  # as in floating point: NaN in, NaN out
+            return Matrix([S.NaN] * 3), S.NaN
         if all(c == 0 for c in q) or float(abs(sympy.N(q.norm()))) == 0.0:
             raise ValueError("the zero quaternion has no axis and angle")
-        if v_len == 0 or (v_len.is_comparable and float(v_len) == 0.0):
-            axis = Matrix([1, 0, 0])
-            return axis, 2 * atan2(S.Zero, q[0])
+        if v_len.is_comparable and float(v_len) == 0.0:
+            return Matrix([1, 0, 0]), 2 * atan2(S.Zero, q[0])
+    if v_len == 0:  # a real q, symbolic λ0 included: no axis to take, the convention's
+        return Matrix([1, 0, 0]), 2 * atan2(S.Zero, q[0])
     return v / v_len, 2 * atan2(v_len, q[0])
 
 
@@ -268,7 +273,8 @@ def from_rotation_matrix(A, *, branch: int | None = None) -> Quaternion:
     (:func:`matrix_to_quat_branches`).  For numeric A (exact or floating) the branch with the
     largest square is taken (Shepperd), which is exact at and accurate near 180°.  For symbolic
     A the default is branch 0 (λ0 = ½√(1 + tr A)), which assumes 1 + tr A > 0 (turns of less
-    than 180°); ``branch=1, 2, 3`` picks λi's branch (assumes 1 + 2a_ii − tr A > 0).
+    than 180°); ``branch=1, 2, 3`` picks λi's branch (assumes 1 + 2a_ii − tr A > 0).  A branch
+    given for a numeric A whose square is not positive raises ValueError.
 
     A must be 3×3; a numeric A must have det A > 0 and be orthogonal within
     :data:`ORTHOGONALITY_TOLERANCE` (a matrix printed to 7 decimals passes); a float result is
@@ -311,9 +317,14 @@ def from_rotation_matrix(A, *, branch: int | None = None) -> Quaternion:
             raise ValueError(
                 f"A must be a rotation matrix: max |AᵀA − I| = {error:.2e} > {ORTHOGONALITY_TOLERANCE:g}"
             )
+        values = [float(sympy.N(s, 30)) for s in squares]
         if branch is None:
-            values = [float(sympy.N(s, 30)) for s in squares]
             branch = max(range(4), key=lambda k: values[k])
+        elif values[branch] <= 0:
+            needs = "1 + tr A" if branch == 0 else f"1 + 2a_{branch}{branch} − tr A"
+            best = max(range(4), key=lambda k: values[k])
+            raise ValueError(f"branch={branch} needs 4λ{branch}² = {needs} > 0, but it is "
+                             f"{sympy.sstr(squares[branch])} for this A (branch=None takes branch {best})")
     elif branch is None:
         branch = 0
     q = matrix_to_quat_branches(M)[branch]

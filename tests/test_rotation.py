@@ -276,6 +276,24 @@ def test_from_rotation_matrix_refuses_strings_and_bad_branch():
         from_rotation_matrix([["1", 0, 0], [0, 1, 0], [0, 0, 1]])
     with pytest.raises(ValueError, match="branch"):
         from_rotation_matrix(sympy.eye(3), branch=4)
+    # a branch whose square is 0 for this A would divide by zero: refused for numeric A
+    with pytest.raises(ValueError, match=r"branch=1 needs 4λ1² = 1 \+ 2a_11 − tr A > 0, but it is 0"):
+        from_rotation_matrix(sympy.eye(3), branch=1)
+    with pytest.raises(ValueError, match=r"branch=0 needs .* \(branch=None takes branch 1\)"):
+        from_rotation_matrix(sympy.diag(1.0, -1, -1), branch=0)
+    assert from_rotation_matrix(sympy.diag(1, -1, -1), branch=1) == Quaternion(0, 1, 0, 0)
+
+
+def test_to_axis_angle_of_a_symbolic_real_q_takes_the_axis_convention():
+    a = sympy.Symbol("a", positive=True)
+    e, angle = to_axis_angle(Quaternion(a))
+    assert list(e) == [1, 0, 0] and angle == 0
+
+
+def test_to_axis_angle_of_nan_is_nan():
+    """As in floating point (and the generated code): NaN in, NaN out — not a SymPy error."""
+    e, angle = to_axis_angle(Quaternion(float("nan"), 0, 0, 0))
+    assert all(c is sympy.nan for c in e) and angle is sympy.nan
 
 
 def test_other_bad_input():
