@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import subprocess
 import sys
+from fractions import Fraction
 from functools import lru_cache
 
 import numpy as np
@@ -278,8 +279,6 @@ def test_axis_angle_at_extreme_angles_and_norms(k):
 
 def exact_inverse(q):
     """q̄ / |q| of float64 q, in exact rational arithmetic, then rounded once."""
-    from fractions import Fraction
-
     def rounded(f):  # float(f), with ±inf beyond the doubles
         try:
             return float(f)
@@ -474,6 +473,10 @@ def test_bad_input_raises_clear_errors():
         N.quat_conj(np.array([1j, 0, 0, 0]))
     with pytest.raises(TypeError, match="not str"):
         N.quat_norm("1, 2, 3, 4")
+    with pytest.raises(TypeError, match=r"dtype object \(Python numbers such as Fraction"):
+        N.quat_norm([Fraction(1, 2)] * 4)
+    with pytest.raises(TypeError, match=r"q is a masked array; pass q.filled\(np.nan\)"):
+        N.quat_norm(np.ma.masked_array([1.0, 2, 3, 4], [0, 1, 0, 0]))
     with pytest.raises(ValueError, match="seq must be one of the twelve sequences"):
         N.euler_to_quat([0, 0, 0], "XYX'")
     with pytest.raises(ValueError, match="seq must be one of the twelve sequences"):

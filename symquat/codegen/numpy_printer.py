@@ -80,12 +80,15 @@ def _input(value, name, kind, fname):
     shape = _SHAPES[kind]
     if isinstance(value, (str, bytes)) or value is None:
         raise TypeError(f"{{fname}}: {{name}} must be an array of {{_WHAT[kind]}}, not {{type(value).__name__}}")
+    if isinstance(value, np.ma.MaskedArray):  # np.asarray would drop the mask silently
+        raise TypeError(f"{{fname}}: {{name}} is a masked array; pass {{name}}.filled(np.nan) or the unmasked part")
     try:
         a = np.asarray(value)
     except (TypeError, ValueError) as exc:
         raise TypeError(f"{{fname}}: {{name}} must be an array of {{_WHAT[kind]}}: {{exc}}") from None
     if a.dtype.kind not in "iuf":
-        raise TypeError(f"{{fname}}: {{name}} must hold real numbers, not dtype {{a.dtype}}")
+        hint = " (Python numbers such as Fraction: np.asarray(..., dtype=float) first)" if a.dtype.kind == "O" else ""
+        raise TypeError(f"{{fname}}: {{name}} must hold real numbers, not dtype {{a.dtype}}{{hint}}")
     k = len(shape)
     if a.ndim < k or a.shape[a.ndim - k:] != shape:
         want = "(..., " + ", ".join(map(str, shape)) + ")" if shape else "(...)"
