@@ -278,6 +278,24 @@ def cases_general_quats(rng, n):
                                                       1e-10 * rng.standard_normal((k, 3))], -1),))]
 
 
+def cases_inverse(rng, n):
+    """cases_general_quats and norms that under- or overflow as sums of squares (the rare
+    branch): scaled by 1e-160 and 1e-300 (the inverse is then ~1e160, ~1e300, where the
+    error measure is relative; at 1e+160 the inverse is below 1, where it is absolute)."""
+    k = max(n // 20, 8)
+    return cases_general_quats(rng, n) + [
+        Case("scale 1e-160", (1e-160 * rng.standard_normal((k, 4)),)),
+        Case("scale 1e-300", (1e-300 * rng.standard_normal((k, 4)),))]
+
+
+def cases_axis_angle_quats(rng, n):
+    """cases_quats, and the same directions scaled by 1e-310 (subnormal) and 1e200."""
+    out = cases_quats(rng, n)
+    k = max(n // 20, 8)
+    u = unit_rows(rng.standard_normal((k, 4)))
+    return out + [Case("subnormal q (1e-310)", (1e-310 * u,)), Case("scale 1e+200", (1e200 * u,))]
+
+
 def cases_mul(rng, n):
     k = max(n // 20, 8)
     p = rng.standard_normal((k, 4))
@@ -391,7 +409,7 @@ def specs(seqs):
              lambda m, q: m.quat_conj(q), "symquat_quat_conj_n", ((4,),)),
         Spec("quat_norm", cases_general_quats, lambda q: [mpmath.fsum(t * t for t in M(q))],
              lambda m, q: m.quat_norm(q), "symquat_quat_norm_n", ((),)),
-        Spec("quat_inv", cases_general_quats,
+        Spec("quat_inv", cases_inverse,
              lambda q: [t / mpmath.fsum(s * s for s in M(q)) for t in conj(M(q))],
              lambda m, q: m.quat_inv(q), "symquat_quat_inv_n", ((4,),)),
         Spec("quat_rotate", cases_rotate, lambda q, v: rotate_poly(M(q), M(v)),
@@ -406,7 +424,7 @@ def specs(seqs):
         Spec("axis_angle_to_quat", cases_axis_angle,
              lambda ax, an: axis_angle_to_quat(M(ax), mpf(float(an))),
              lambda m, ax, an: m.axis_angle_to_quat(ax, an), "symquat_axis_angle_to_quat_n", ((4,),)),
-        Spec("quat_to_axis_angle", lambda rng, n: cases_quats(rng, n),
+        Spec("quat_to_axis_angle", cases_axis_angle_quats,
              lambda q: quat_to_axis_angle(M(q)),
              lambda m, q: m.quat_to_axis_angle(q), "symquat_quat_to_axis_angle_n", ((3,), ()),
              measure="axis-angle", outputs=("axis", "angle")),

@@ -41,8 +41,10 @@ OPS_ROWS = [
      "trig form (the numpy form: 10, one tan instead of sin and cos)"),
     ("quaternion → axis-angle", ["quat_to_axis_angle"], "—",
      "atan2, no arccos; where \\|λ\\|² under- or overflows, the vector part scaled by max \\|λk\\| first"),
-    ("conjugate / norm / inverse", ["quat_conj", "quat_norm", "quat_inv"], "—",
-     "eq11 / eq12 / eq13 (the numpy inverse: x / ((x∘x) @ W))"),
+    ("conjugate / norm", ["quat_conj", "quat_norm"], "—", "eq11 / eq12"),
+    ("inverse `quat_inv`", ["quat_inv"], "—",
+     "eq13: q̄ r, r = 1/\\|q\\| once (numpy: x / ((x∘x) @ W)); where \\|q\\| under- or overflows, "
+     "q scaled by max \\|q_k\\| first"),
     ("quaternion → Euler, symmetric", "to_euler_sym", "—",
      "atan2 forms; rare branches: gimbal lock, and q/max\\|q_k\\| where the squares under- or overflow"),
     ("quaternion → Euler, asymmetric", "to_euler_asym", "—",
