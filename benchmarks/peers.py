@@ -484,7 +484,8 @@ def pin_one_core():
 
 
 def machine() -> dict:
-    info = {"date": datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%d"),
+    now = datetime.datetime.now(datetime.timezone.utc)
+    info = {"date": now.strftime("%Y-%m-%d"), "time": now.strftime("%H:%M UTC"),
             "cpu": platform.processor() or platform.machine(), "cores": os.cpu_count(),
             "python": platform.python_version(), "numpy": np.__version__,
             "cc": _native.compiler_version(), "cflags": " ".join(_native.CFLAGS)}

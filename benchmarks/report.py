@@ -5,6 +5,12 @@
     python benchmarks/accuracy.py --seqs all --json accuracy.json
     python benchmarks/report.py peers.json accuracy.json
     python benchmarks/report.py peers.json accuracy.json --into docs/performance.md
+    python benchmarks/report.py peers1.json peers2.json peers3.json accuracy.json   # runs combined
+
+Several peers runs (every argument but the last) are combined cell by cell: each time is the
+median of the runs' times, and the ratios are those of the medians.  On a shared VM the
+machine's state changes over minutes (one run's allocating calls may pay twice the page-fault
+cost of the next); the median of independent runs is less at its mercy than any one of them.
 
 With ``--into`` the tables replace what stands between the markers ``<!-- machine -->``,
 ``<!-- opcounts -->`` (from ``symquat.codegen.op_counts()``), ``<!-- timing -->``, ``<!-- accuracy -->`` and their closing ``<!-- /… -->`` in that file;
@@ -13,8 +19,10 @@ the prose around them is left alone (it must be re-read against the new numbers)
 
 from __future__ import annotations
 
+import copy
 import json
 import re
+import statistics
 import sys
 from pathlib import Path
 
@@ -99,8 +107,52 @@ def opcounts() -> str:
     return "\n".join(lines)
 
 
+def combine(runs: list) -> dict:
+    """One peers result from several runs of the same ops: the median time of each cell, the
+    ratios recomputed from the medians (as peers.py computes them), the runs listed."""
+    if len(runs) == 1:
+        return runs[0]
+    names = [r["op"] for r in runs[0]["ops"]]
+    if any([r["op"] for r in run["ops"]] != names for run in runs[1:]):
+        raise SystemExit("report: the peers runs time different ops; combine runs of one version")
+    out = copy.deepcopy(runs[0])
+    med = statistics.median
+    out["triad_gbs"] = med([run["triad_gbs"] for run in runs])
+    for k, row in enumerate(out["ops"]):
+        cells = [run["ops"][k] for run in runs]
+        ms = {c: med([r["ms_per_1e6"][c] for r in cells if c in r["ms_per_1e6"]])
+              for c in row["ms_per_1e6"]}
+        row["ms_per_1e6"] = ms
+        # the bytes moved at the median bandwidth, as peers.py computes its floor
+        row["floor_ms"] = row["moved"] * 1e6 / (out["triad_gbs"] * 1e9) * 1e3 if row["moved"] else None
+        plain = ms.get("symquat")
+        row["speedup_vs_scipy"] = ms["scipy"] / plain if plain and "scipy" in ms else None
+        row["speedup_vs_textbook"] = ms["textbook"] / plain if plain and "textbook" in ms else None
+        row["c_percent_of_copy"] = (100 * ms["copy loop"] / ms["symquat C"]
+                                    if "symquat C" in ms and "copy loop" in ms else None)
+    out["runs"] = [{"time": run["machine"].get("time", "?"), "triad_gbs": run["triad_gbs"],
+                    "load_before": run["load_before"], "load_after": run["load_after"]} for run in runs]
+    return out
+
+
 def machine(peers: dict) -> str:
     m = peers["machine"]
+    if "runs" in peers:
+        runs = peers["runs"]
+        return (f"**Median of {len(runs)} runs on {m['date']}** (each cell the median of the runs' "
+                f"times, the ratios those of the medians; runs at "
+                + ", ".join(r["time"] for r in runs)
+                + f") on {m['cpu']}, {m['cores']} cores (a KVM guest), one thread "
+                f"({peers['pinned']}); load average before each run: "
+                + "; ".join(r["load_before"] for r in runs)
+                + f". Python {m['python']}, numpy {m['numpy']}, scipy {m.get('scipy', '—')}, "
+                f"numpy-quaternion {m.get('quaternion', '—')}, quaternionic "
+                f"{m.get('quaternionic', '—')}, mpmath; C: {m['cc']}, `{m['cflags']}`. "
+                f"N = {peers['n']:,} elements per call, in each run the median of "
+                f"{peers['repeat']} calls after one warm-up, each timed call right after an "
+                f"untimed call of the same column. STREAM-like triad, {peers['triad_mb']} MB per "
+                f"array, after each run: " + " / ".join(f"{r['triad_gbs']:.1f}" for r in runs)
+                + f" GB/s; the floors use the median, **{peers['triad_gbs']:.1f} GB/s**.")
     return (f"**Run of {m['date']}** on {m['cpu']}, {m['cores']} cores (a KVM guest), one thread "
             f"({peers['pinned']}); load average before/after the timing run: {peers['load_before']} / "
             f"{peers['load_after']}. Python {m['python']}, "
@@ -190,10 +242,11 @@ def main(argv) -> int:
         k = argv.index("--into")
         into = Path(argv[k + 1])
         argv = argv[:k] + argv[k + 2:]
-    if len(argv) != 2:
+    if len(argv) < 2:
         print(__doc__, file=sys.stderr)
         return 2
-    peers, acc = (json.loads(Path(a).read_text()) for a in argv)
+    runs = [json.loads(Path(a).read_text()) for a in argv[:-1]]
+    peers, acc = combine(runs), json.loads(Path(argv[-1]).read_text())
     blocks = {"machine": machine(peers), "opcounts": opcounts(), "timing": timing(peers),
               "accuracy": accuracy(acc)}
     if into is None:
