@@ -305,9 +305,7 @@ def _algebra_functions():
     lo, hi = EULER_SCALE_BAND
     rare = sympy.Or(n < lo, n > hi)
     outputs = tuple(sympy.Piecewise((sc, rare), (c, True)) for sc, c in zip(scaled, common))
-    q = qa.symbols
-    guard_pre = ((s, fmax(fmax(sympy.Abs(q[0]), sympy.Abs(q[1])), fmax(sympy.Abs(q[2]), sympy.Abs(q[3])))),)
-    guard_pre += tuple((u, c / s) for u, c in zip(U, q))
+    guard_pre = _scaled_by_max(qa.symbols, U, s)
     guard_pre += ((w, 1 / sum(u**2 for u in U)),) + tuple((v, u * w) for v, u in zip(V, U))
     out.append(Function(
         "quat_inv", "The inverse q⁻¹ = q̄ / |q| (NaN for q = 0).",
@@ -742,6 +740,12 @@ EULER_SCALE_BAND = (Rational(1, 2**968), sympy.Float(2.0**1000))
 RANGE_NOTE = ("the same angles are computed from q/max|q_k| in a rare branch; q = 0 gives NaN")
 
 
+def _scaled_by_max(q, U, s) -> tuple:
+    """Pre-assignments of a rare branch: s = max |q_k| (a tree of fmax), u_k = q_k/s."""
+    pre = ((s, fmax(fmax(sympy.Abs(q[0]), sympy.Abs(q[1])), fmax(sympy.Abs(q[2]), sympy.Abs(q[3])))),)
+    return pre + tuple((u, c / s) for u, c in zip(U, q))
+
+
 def _scaled_branch(angles, angles_np, L, qa, seq):
     """Both forms of quat → Euler with a first, rare branch on u = q/s, s = max |q_k|.
 
@@ -783,10 +787,7 @@ def _scaled_branch(angles, angles_np, L, qa, seq):
             pieces = e.args if isinstance(e, sympy.Piecewise) else ((e, True),)
             scaled.append(sympy.Piecewise((e_u, rare), *pieces))
         out.append(tuple(scaled))
-    q = qa.symbols
-    pre = ((s, fmax(fmax(sympy.Abs(q[0]), sympy.Abs(q[1])), fmax(sympy.Abs(q[2]), sympy.Abs(q[3])))),)
-    pre += tuple((u, c / s) for u, c in zip(U, q))
-    return out[0], out[1], pre
+    return out[0], out[1], _scaled_by_max(qa.symbols, U, s)
 
 
 #: (polynomial, d) proved homogeneous of degree d in Λ (by :func:`_prove_degree_zero`)
