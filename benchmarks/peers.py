@@ -607,7 +607,7 @@ def main(argv=None) -> int:
         r_cp = 100 * ms["copy loop"] / ms["symquat C"] if "symquat C" in ms and "copy loop" in ms else None
         floor = op.moved * 1e6 / (triad_gbs * 1e9) * 1e3 if op.moved else None
         cells = [op.name, str(op.moved or "—"), fmt(floor)] + [fmt(ms.get(c)) for c in cols]
-        cells += [f"{r_sc:.1f}×" if r_sc else "—", f"{r_tb:.1f}×" if r_tb else "—",
+        cells += [f"{r_sc:.2f}×" if r_sc else "—", f"{r_tb:.2f}×" if r_tb else "—",
                   f"{r_cp:.0f} %" if r_cp else "—"]
         print("| " + " | ".join(cells) + " |")
         rows.append({"op": op.name, "bytes_per_elem": op.bytes_per_elem, "moved": op.moved,

@@ -175,8 +175,9 @@ def timing(peers: dict) -> str:
     for r in peers["ops"]:
         ms = r["ms_per_1e6"]
         cells = [r["op"], str(r["moved"] or "—"), fmt(r["floor_ms"])] + [fmt(ms.get(c)) for c in cols]
-        cells += [f"{r['speedup_vs_scipy']:.1f}×" if r["speedup_vs_scipy"] else "—",
-                  f"{r['speedup_vs_textbook']:.1f}×" if r["speedup_vs_textbook"] else "—",
+        # two decimals: a ratio of 2.97 must not read as a met 3.0× target
+        cells += [f"{r['speedup_vs_scipy']:.2f}×" if r["speedup_vs_scipy"] else "—",
+                  f"{r['speedup_vs_textbook']:.2f}×" if r["speedup_vs_textbook"] else "—",
                   f"{r['c_percent_of_copy']:.0f} %" if r["c_percent_of_copy"] else "—"]
         lines.append("| " + " | ".join(cells) + " |")
     extra = [(r["op"], c, t) for r in peers["ops"] for c, t in r["ms_per_1e6"].items() if c not in TIME_COLS]
