@@ -287,8 +287,8 @@ def _algebra_functions():
     common = tuple(sympy.sympify(c).xreplace(on_q) for c in rewritten)
     pre = ((n, den.xreplace(on_q)), (r, 1 / n), (nr, -r))
     # Where |q| (the sum of squares) underflows or overflows (|q| < 2⁻⁹⁶⁸ or > 2¹⁰⁰⁰: a length
-    # √|q| below 2e-146 or above 3e150), a rare branch scales q by s = max |q_k| first: u = q/s has |u| in [1, 4], and
-    # q⁻¹ = (ū / |u|) / s.  The division by s comes last (v = u/|u| first, named so that
+    # √|q| below 2e-146 or above 3e150), a rare branch scales q by s = max |q_k| first:
+    # u = q/s has |u| in [1, 4], and q⁻¹ = (ū / |u|) / s.  The division by s comes last (v = u/|u| first, named so that
     # CSE cannot form 1/(|u| s)): a result near the ends of the range is then subnormal or
     # infinite only where q⁻¹ is, and a zero component stays 0.  Elsewhere the squares are
     # exact enough as they are (the largest is ≥ 2⁻⁹⁷⁰) and 1/|q| stays finite.
