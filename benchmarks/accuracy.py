@@ -64,7 +64,7 @@ TARGET = 4.0
 #: its lock value is treated as locked (third angle 0), so the first and third angles are a
 #: convention there and only the backward error (the rotation) is measured
 GIMBAL_TOL = 1e-7
-NORMALISED = "against the rotation by q/|q| (adds the input's |q|² − 1)"
+NORMALISED = "against the rotation by q/‖q‖ (adds the input's |q| − 1)"
 
 # ---------------------------------------------------------------------------------------------
 # mpmath references (one sample at a time; inputs are exact float64 values)
@@ -103,7 +103,7 @@ def to_matrix(q):
 
 
 def rotate_poly(q, v):
-    """vec(Λ∘v∘Λ̄) at the GIVEN q, not normalised (= |q|² times the rotation): eq18, what
+    """vec(Λ∘v∘Λ̄) at the GIVEN q, not normalised (= |q| times the rotation, |q| the sum of squares): eq18, what
     quat_rotate is defined as (its docstring), so its error is the function's own."""
     return hamilton(hamilton(q, [mpf(0)] + list(v)), conj(q))[1:]
 

@@ -161,8 +161,8 @@ say("operations after sympy.cse:", ops_cse)
 # catalog's `rotation-coordinates` (vec(Λ∘R∘Λ̄) with no assumption on |Λ|), whose diagonal is
 # λ0² + λi² − λj² − λk². It is *proved* equal to eq18 exactly and to the catalog's matrix
 # under |Λ| = 1 (by `symquat.codegen.spec.prove`) before anything is printed. The unit-norm
-# diagonal 1 − 2(λj² + λk²) would save two operations but passes the |Λ|² − 1 of a quaternion
-# normalised in floating point on doubled (4.9 ulp against the rotation of q/|q|, against 2.4
+# diagonal 1 − 2(λj² + λk²) would save two operations but passes the |Λ| − 1 of a quaternion
+# normalised in floating point on doubled (4.9 ulp against the rotation of q/‖q‖, against 2.4
 # for this form; `docs/performance.md`). The code names the squares Pk = λk², the sums and
 # differences P0 ∓ P3, P1 ∓ P2 that the three diagonal entries share, the doublings t = 2λ and
 # the six products λi·tj that the off-diagonal entries share:
@@ -320,4 +320,4 @@ assert counts["quat_mul"] == 28 and counts["quat_to_matrix"] <= 28 and counts["e
 # The stored outputs are SymPy's printed forms, which drift between releases: SymPy is pinned.
 
 # %%
-say("symquat", symquat.__version__, "| SymPy", sympy.__version__)
+say("symquat", symquat.__version__, "| SymPy", ".".join(sympy.__version__.split(".")[:2]))  # the pinned series

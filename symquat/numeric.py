@@ -384,7 +384,7 @@ def quat_rotate(q, v, out=None):
     Generated from the catalog: eq18, rotation-coordinates (notebook 02_rotation);
     source: derive("rotation-coordinates").result: the coefficients of x, y, z, times v: A_h v, proved equal to vec(Λ∘R∘Λ̄) of eq18.
     Total ops: 41.
-    printed as v' = A_h v with the homogeneous matrix A_h of quat_to_matrix (diagonal q0² + qi² − qj² − qk²): exactly vec(q∘v∘q̄), so for |q| ≠ 1 the result is |q|² times the rotated vector (q0² + q1² + q2² + q3² = |q|²).
+    printed as v' = A_h v with the homogeneous matrix A_h of quat_to_matrix (diagonal q0² + qi² − qj² − qk²): exactly vec(q∘v∘q̄), so for |q| ≠ 1 the result is |q| (the lecture's norm q0² + q1² + q2² + q3²) times the rotated vector.
 
     Examples
     --------
@@ -447,7 +447,7 @@ def quat_to_matrix(q, out=None):
     Generated from the catalog: rotation-coordinates, quat-to-matrix (notebook 03_matrices);
     source: derive("rotation-coordinates").result: the coefficients of x, y, z.
     Total ops: 26.
-    the homogeneous form: diagonal q0² + qi² − qj² − qk², off-diagonal 2(qi qj ± q0 qk); equal to the lecture's 2(q0² + qi²) − 1 for |q| = 1, and |q|² A(q/|q|) otherwise.
+    the homogeneous form: diagonal q0² + qi² − qj² − qk², off-diagonal 2(qi qj ± q0 qk); equal to the lecture's 2(q0² + qi²) − 1 for |q| = 1, and |q| A(q/‖q‖) otherwise (|q| = q0² + q1² + q2² + q3², ‖q‖ = √|q|).
 
     Examples
     --------
@@ -554,7 +554,7 @@ def matrix_to_quat(m, out=None):
     source: symquat.rotation.matrix_to_quat_branches (eq29, eq30), each proved equal to the branch solved here from quat-to-matrix; sign chosen for q0 ≥ 0.
     Total ops: 33 per element (the selection 23 and the longest branch), 62 in all branches.
     branch k is taken where 4 q_k² (1 + tr m, 1 + 2 m_kk − tr m) is the largest: the square root is of a number ≥ 1 and no quotient is by a small number, so the result is exact at 180°; the sign makes q0 ≥ 0.
-    m must be a rotation matrix (orthogonal, det m = 1): it is not checked, and for any other m (|q|² m from quat_to_matrix of a non-unit q included) the result is no rotation's quaternion; normalise q first.
+    m must be a rotation matrix (orthogonal, det m = 1): it is not checked, and for any other m (|q| m from quat_to_matrix of a non-unit q included) the result is no rotation's quaternion; normalise q first.
 
     Examples
     --------
@@ -659,7 +659,7 @@ def quat_to_axis_angle(q, out=None):
     Notes
     -----
     Generated from the catalog: trig-form, eq28 (notebook 02_rotation);
-    source: inverse of the trig form: φ/2 = atan2(|q|, |q0|), e = sign(q0) q/|q| (vector part q); where |q|² underflows or overflows, q scaled by 1/max|qk| before squaring.
+    source: inverse of the trig form: φ/2 = atan2(|λ|, |q0|), e = sign(q0) λ/|λ| (λ the vector part, |λ| its length); where |λ|² underflows or overflows, λ scaled by 1/max|qk| before squaring.
     Total ops: 54 (17 in the common case + 37 where a rare branch runs; 54 with every rare branch).
     no arccos: accurate at tiny angles; any finite q ≠ 0 (only the direction matters); where the squares of the vector part would underflow or overflow it is scaled by 1/max|qk| first; for a zero vector part (no turn) the axis is (1, 0, 0) and the angle 0; q = 0 gives NaN.
 
@@ -2712,7 +2712,7 @@ def quat_to_euler(q, seq, out=None):
     - ``zxz``: 26 (80 where a rare branch runs)
     - ``zyz``: 26 (79 where a rare branch runs)
 
-    Any finite q ≠ 0 (only its direction matters; q and −q give the same angles): where the squares of the components would underflow or overflow (|q| below about 1e-146 or above 1e150), the same angles are computed from q / max|q_k| in a rare branch; q = 0 gives NaN.
+    Any finite q ≠ 0 (only its direction matters; q and −q give the same angles): where the squares of the components would underflow or overflow (‖q‖ = √|q| below about 1e-146 or above 1e150), the same angles are computed from q / max|q_k| in a rare branch; q = 0 gives NaN.
     The first and third angles lie in [−π, π], the middle one in [0, π] (symmetric sequences) or [−π/2, π/2] (asymmetric ones); at gimbal lock (the middle angle within 1e-07 of 0 or π, or of ±π/2) the third angle is 0 and the first carries the whole turn.
 
     Examples

@@ -93,13 +93,27 @@ def test_every_function_carries_its_op_count_and_catalog_ids():
         assert "Total ops:" in comment and "Catalog:" in comment, m.group(1)
 
 
+#: <math.h>'s macros that read like functions in C99 (isnan(x) is a macro, nan("") a function)
+_MATH_MACROS = {"isnan", "isinf", "isfinite", "isnormal", "signbit", "fpclassify", "isgreater",
+                "isgreaterequal", "isless", "islessequal", "islessgreater", "isunordered"}
+
+
 def test_c_has_no_macros_inside_function_bodies():
+    import re
+
     source = (PACKAGE / "c" / "symquat.c").read_text(encoding="utf-8")
+    local = set(re.findall(r"\bconst (?:double|int) (\w+) =", source))  # P0, D1, …: variables
     depth = 0
     for line in source.splitlines():
         if depth > 0:
-            assert not line.lstrip().startswith("#"), line
-            assert "M_PI" not in line, line  # not C99: constants are printed as doubles
+            code = re.sub(r"/\*.*?\*/|//.*", "", line)
+            assert not code.lstrip().startswith("#"), line
+            # an upper-case name that is no local variable is a macro (NAN, INFINITY, M_PI —
+            # not C99: constants are printed as doubles), and so are the classification
+            # "functions" of <math.h>
+            names = set(re.findall(r"\b[A-Za-z_]\w*\b", code)) - local
+            assert not {n for n in names if n.isupper() and len(n) > 1}, line
+            assert not names & _MATH_MACROS, line
         depth += line.count("{") - line.count("}")
 
 

@@ -3,9 +3,12 @@
  * (run in the repository root; tests/test_codegen.py fails when this file is stale)
  *
  * Declarations; the definitions are in symquat.c.
- * The _n functions' arrays must not overlap (their definitions take restrict pointers;
- * the header omits restrict so that C++ can include it); the one-element functions
- * read all their inputs before they write, so out may be an input.
+ * The _n functions' outputs must not overlap their inputs or each other (their
+ * definitions take restrict pointers; the header omits restrict so that C++ can
+ * include it); inputs may be the same array (symquat_quat_mul_n(n, q, q, out)). The
+ * one-element functions read all their inputs before they write, so out may be an
+ * input. IEEE arithmetic is assumed: -ffast-math (-ffinite-math-only) may remove the
+ * NaN and rare-branch handling.
  * Conventions (docs/conventions.md): quaternions scalar first (l0, l1, l2, l3), Hamilton's
  * product (i1 i2 = i3), rotation v' = q v q* (active view), v' = A v with A row-major.
  * Euler angles: symquat_euler_<seq>_to_quat turns about the axes of the turned bases (the
@@ -65,7 +68,7 @@ void symquat_quat_inv_n(size_t n, const double *q, double *out);
  * Catalog: eq18, rotation-coordinates (notebook 02_rotation); source: derive("rotation-coordinates").result: the coefficients of x, y, z, times v: A_h v, proved equal to vec(Λ∘R∘Λ̄) of eq18.
  * Total ops: 41.
  * Arrays: q[4], v[3] -> out[3] per element.
- * printed as v' = A_h v with the homogeneous matrix A_h of quat_to_matrix (diagonal q0² + qi² − qj² − qk²): exactly vec(q∘v∘q̄), so for |q| ≠ 1 the result is |q|² times the rotated vector (q0² + q1² + q2² + q3² = |q|²).
+ * printed as v' = A_h v with the homogeneous matrix A_h of quat_to_matrix (diagonal q0² + qi² − qj² − qk²): exactly vec(q∘v∘q̄), so for |q| ≠ 1 the result is |q| (the lecture's norm q0² + q1² + q2² + q3²) times the rotated vector.
  */
 void symquat_quat_rotate(const double *q, const double *v, double *out);
 void symquat_quat_rotate_n(size_t n, const double *q, const double *v, double *out);
@@ -74,7 +77,7 @@ void symquat_quat_rotate_n(size_t n, const double *q, const double *v, double *o
  * Catalog: rotation-coordinates, quat-to-matrix (notebook 03_matrices); source: derive("rotation-coordinates").result: the coefficients of x, y, z.
  * Total ops: 26.
  * Arrays: q[4] -> out[9] per element.
- * the homogeneous form: diagonal q0² + qi² − qj² − qk², off-diagonal 2(qi qj ± q0 qk); equal to the lecture's 2(q0² + qi²) − 1 for |q| = 1, and |q|² A(q/|q|) otherwise.
+ * the homogeneous form: diagonal q0² + qi² − qj² − qk², off-diagonal 2(qi qj ± q0 qk); equal to the lecture's 2(q0² + qi²) − 1 for |q| = 1, and |q| A(q/‖q‖) otherwise (|q| = q0² + q1² + q2² + q3², ‖q‖ = √|q|).
  */
 void symquat_quat_to_matrix(const double *q, double *out);
 void symquat_quat_to_matrix_n(size_t n, const double *q, double *out);
@@ -84,7 +87,7 @@ void symquat_quat_to_matrix_n(size_t n, const double *q, double *out);
  * Total ops: 33 (selection 23 + longest branch; 62 in all branches).
  * Arrays: m[9] -> out[4] per element.
  * branch k is taken where 4 q_k² (1 + tr m, 1 + 2 m_kk − tr m) is the largest: the square root is of a number ≥ 1 and no quotient is by a small number, so the result is exact at 180°; the sign makes q0 ≥ 0.
- * m must be a rotation matrix (orthogonal, det m = 1): it is not checked, and for any other m (|q|² m from quat_to_matrix of a non-unit q included) the result is no rotation's quaternion; normalise q first.
+ * m must be a rotation matrix (orthogonal, det m = 1): it is not checked, and for any other m (|q| m from quat_to_matrix of a non-unit q included) the result is no rotation's quaternion; normalise q first.
  */
 void symquat_matrix_to_quat(const double *m, double *out);
 void symquat_matrix_to_quat_n(size_t n, const double *m, double *out);
@@ -99,7 +102,7 @@ void symquat_axis_angle_to_quat(const double *axis, const double *angle, double 
 void symquat_axis_angle_to_quat_n(size_t n, const double *axis, const double *angle, double *out);
 
 /* quat_to_axis_angle: The unit axis e and the angle φ ∈ [0, π] with q ∝ ±(cos(φ/2) + e sin(φ/2)).
- * Catalog: trig-form, eq28 (notebook 02_rotation); source: inverse of the trig form: φ/2 = atan2(|q|, |q0|), e = sign(q0) q/|q| (vector part q); where |q|² underflows or overflows, q scaled by 1/max|qk| before squaring.
+ * Catalog: trig-form, eq28 (notebook 02_rotation); source: inverse of the trig form: φ/2 = atan2(|λ|, |q0|), e = sign(q0) λ/|λ| (λ the vector part, |λ| its length); where |λ|² underflows or overflows, λ scaled by 1/max|qk| before squaring.
  * Total ops: 54 (17 in the common case + 37 where a rare branch runs; 54 with every rare branch).
  * Arrays: q[4] -> axis[3], angle[1] per element.
  * no arccos: accurate at tiny angles; any finite q ≠ 0 (only the direction matters); where the squares of the vector part would underflow or overflow it is scaled by 1/max|qk| first; for a zero vector part (no turn) the axis is (1, 0, 0) and the angle 0; q = 0 gives NaN.

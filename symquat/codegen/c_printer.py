@@ -10,7 +10,7 @@ Arrays are contiguous in the numpy layouts: a quaternion is 4 doubles (λ0, λ1,
 vector 3, a matrix 9 (row-major), an angle triple 3, a scalar 1; element i of an ``_n`` array
 starts at ``i * size``.  The one-element functions read all their inputs before they write, so
 ``out`` may be an input (in place); the ``_n`` functions take ``restrict`` pointers: their
-arrays must not overlap.
+outputs must not overlap their inputs or each other (read-only inputs may be the same array).
 
 >>> "void symquat_quat_mul(const double *p, const double *q, double *out);" in header_text()
 True
@@ -102,9 +102,12 @@ def _prototypes(fn) -> list[str]:
 def header_text() -> str:
     """The text of ``symquat/c/symquat.h``."""
     parts = [_banner("Declarations; the definitions are in symquat.c.\n"
-                     "The _n functions' arrays must not overlap (their definitions take restrict pointers;\n"
-                     "the header omits restrict so that C++ can include it); the one-element functions\n"
-                     "read all their inputs before they write, so out may be an input."),
+                     "The _n functions' outputs must not overlap their inputs or each other (their\n"
+                     "definitions take restrict pointers; the header omits restrict so that C++ can\n"
+                     "include it); inputs may be the same array (symquat_quat_mul_n(n, q, q, out)). The\n"
+                     "one-element functions read all their inputs before they write, so out may be an\n"
+                     "input. IEEE arithmetic is assumed: -ffast-math (-ffinite-math-only) may remove the\n"
+                     "NaN and rare-branch handling."),
              "#ifndef SYMQUAT_H\n#define SYMQUAT_H\n\n#include <stddef.h>\n\n"
              "#ifdef __cplusplus\nextern \"C\" {\n#endif\n"]
     for fn, prog in c_functions():

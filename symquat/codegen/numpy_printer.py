@@ -618,8 +618,8 @@ _FAMILY_SUMMARY = {
 _FAMILY_NOTES = {
     "quat_to_euler": (
         "Any finite q ≠ 0 (only its direction matters; q and −q give the same angles): where "
-        "the squares of the components would underflow or overflow (|q| below about 1e-146 or "
-        "above 1e150), the same angles are computed from q / max|q_k| in a rare branch; q = 0 "
+        "the squares of the components would underflow or overflow (‖q‖ = √|q| below about "
+        "1e-146 or above 1e150), the same angles are computed from q / max|q_k| in a rare branch; q = 0 "
         "gives NaN",
         "The first and third angles lie in [−π, π], the middle one in [0, π] (symmetric "
         "sequences) or [−π/2, π/2] (asymmetric ones); at gimbal lock (the middle angle within "

@@ -172,6 +172,10 @@ class CPrinter(_DoubleLiterals, C99CodePrinter):
     def _print_quotient(self, expr):
         return _quotient(self, expr)
 
+    def _print_NaN(self, expr):
+        # C99's NAN is a macro, and the generated bodies hold none: libm's nan("") instead
+        return 'nan("")'
+
     def _print_Piecewise(self, expr):
         # an expression, on one line: ((c1) ? (e1) : ((c2) ? (e2) : (e3)))
         *pieces, (last, cond) = expr.args

@@ -332,8 +332,8 @@ def _rotation_functions():
     # The catalog's rotation-coordinates are R' = vec(Λ∘R∘Λ̄) as quadratic forms in Λ, linear
     # in R, with no assumption on |Λ|: their coefficients are the homogeneous matrix
     # A_h = |Λ| A(Λ/|Λ|) (diagonal λ0² + λi² − λj² − λk²).  It is printed as it is: the unit-norm
-    # reduction 1 − 2(λj² + λk²) saves operations but passes |Λ|² − 1 of an input normalised in
-    # floating point on doubled (4.9 ulp against the rotation of q/|q|, 2.1 for A_h).
+    # reduction 1 − 2(λj² + λk²) saves operations but passes |Λ| − 1 of an input normalised in
+    # floating point on doubled (4.9 ulp against the rotation of q/‖q‖, 2.1 for A_h).
     r0, x, y, z = S.r0, S.x, S.y, S.z
     X = (x, y, z)
     RC = _derived("rotation-coordinates").result
@@ -399,8 +399,8 @@ def _rotation_functions():
         ("eq18", "rotation-coordinates"), "02_rotation",
         src + ", times v: A_h v, proved equal to vec(Λ∘R∘Λ̄) of eq18",
         notes=("printed as v' = A_h v with the homogeneous matrix A_h of quat_to_matrix (diagonal "
-               "q0² + qi² − qj² − qk²): exactly vec(q∘v∘q̄), so for |q| ≠ 1 the result is |q|² "
-               "times the rotated vector (q0² + q1² + q2² + q3² = |q|²)",),
+               "q0² + qi² − qj² − qk²): exactly vec(q∘v∘q̄), so for |q| ≠ 1 the result is |q| "
+               "(the lecture's norm q0² + q1² + q2² + q3²) times the rotated vector",),
         pre=pre,
     ))
 
@@ -410,7 +410,8 @@ def _rotation_functions():
         (qa,), (Output("out", "mat", tuple(entries_q)),),
         ids, "03_matrices", src,
         notes=("the homogeneous form: diagonal q0² + qi² − qj² − qk², off-diagonal 2(qi qj ± q0 qk); "
-               "equal to the lecture's 2(q0² + qi²) − 1 for |q| = 1, and |q|² A(q/|q|) otherwise",),
+               "equal to the lecture's 2(q0² + qi²) − 1 for |q| = 1, and |q| A(q/‖q‖) otherwise "
+               "(|q| = q0² + q1² + q2² + q3², ‖q‖ = √|q|)",),
         pre=pre,
     ))
     out.append(_matrix_to_quat(A, L, unit))
@@ -495,7 +496,7 @@ def _matrix_to_quat(A, L, unit):
                "the square root is of a number ≥ 1 and no quotient is by a small number, so the "
                "result is exact at 180°; the sign makes q0 ≥ 0",
                "m must be a rotation matrix (orthogonal, det m = 1): it is not checked, and "
-               "for any other m (|q|² m from quat_to_matrix of a non-unit q included) the "
+               "for any other m (|q| m from quat_to_matrix of a non-unit q included) the "
                "result is no rotation's quaternion; normalise q first",),
         selectors=tuple(selectors), cases=tuple(cases),
     )
@@ -527,7 +528,7 @@ def _axis_angle_functions():
     n = sqrt(n2)
     common = tuple(c * copysign(1, q0) / n for c in (q1, q2, q3)) + (2 * atan2(n, sympy.Abs(q0)),)
     # Where |λ|² underflows (a turn by 1e-160 rad: λk² < 1e-308, or no turn at all) or
-    # overflows (|q| = 1e200), a rare branch scales the vector part by s = max |λk| before it
+    # overflows (‖q‖ = 1e200), a rare branch scales the vector part by s = max |λk| before it
     # is squared: u = λ/s has max |uk| = 1, e = sign(λ0) u/|u| and |λ| = s |u|.  The angle's
     # two arguments are then divided by c = max(s, |λ0|) (atan2 is homogeneous), so that
     # s |u| is not rounded on the subnormal grid where q is subnormal: atan2((s/c)|u|, |λ0|/c).
@@ -560,8 +561,9 @@ def _axis_angle_functions():
         "The unit axis e and the angle φ ∈ [0, π] with q ∝ ±(cos(φ/2) + e sin(φ/2)).",
         (qa,), (Output("axis", "vec", outputs[:3]), Output("angle", "scalar", outputs[3:])),
         ("trig-form", "eq28"), "02_rotation",
-        "inverse of the trig form: φ/2 = atan2(|q|, |q0|), e = sign(q0) q/|q| (vector part q); "
-        "where |q|² underflows or overflows, q scaled by 1/max|qk| before squaring",
+        "inverse of the trig form: φ/2 = atan2(|λ|, |q0|), e = sign(q0) λ/|λ| (λ the vector "
+        "part, |λ| its length); where |λ|² underflows or overflows, λ scaled by 1/max|qk| "
+        "before squaring",
         notes=("no arccos: accurate at tiny angles; any finite q ≠ 0 (only the direction "
                "matters); where the squares of the vector part would underflow or overflow it "
                "is scaled by 1/max|qk| first; for a zero vector part (no turn) the axis is "
@@ -706,7 +708,7 @@ def _euler_inverse_functions():
 
             (core,) = beta_np.atoms(sympy.atan)
             angles, angles_np = with_locks(regular[1]), with_locks(beta_np, core)
-            # any |q| > 0: where the squares would under- or overflow, the rare branch takes
+            # any q ≠ 0: where the squares would under- or overflow, the rare branch takes
             # the same angles of u = q/s, s = max |q_k| (proved equal: degree 0 in q)
             angles, angles_np, guard_pre = _scaled_branch(angles, angles_np, L, qa, s)
             tag = seq.lower() + ("" if case == "upper" else "_fixed")
@@ -731,7 +733,7 @@ def _euler_inverse_functions():
     return out
 
 
-#: the band of m = A + B (the sums of squares of the middle angle: |q|², or 2|q|² for an
+#: the band of m = A + B (the sums of squares of the middle angle: |q|, or 2|q| for an
 #: asymmetric sequence) where the common path of quat → Euler is used as it is.  Above 2⁻⁹⁶⁸
 #: every product of components that is not negligible is a normal double (the outer angles'
 #: atan2 arguments are ≥ m·1e-7 outside the lock bands, 2⁻³⁰ ulp above a subnormal's error);
@@ -775,7 +777,7 @@ def _scaled_branch(angles, angles_np, L, qa, seq):
     prove([sympy.expand(ms[0])], [sympy.expand(ms[1])], what=f"{seq}: A + B of both middle-angle forms")
     norm = L.norm()
     k = sympy.cancel(sympy.expand(ms[0]) / norm)
-    prove([sympy.expand(ms[0])], [sympy.expand(k * norm)], what=f"{seq}: A + B = {k}|Λ|²")
+    prove([sympy.expand(ms[0])], [sympy.expand(k * norm)], what=f"{seq}: A + B = {k}|Λ|")
     lo, hi = EULER_SCALE_BAND
     out = []
     for form, m in zip((angles, angles_np), ms):
