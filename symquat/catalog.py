@@ -6,6 +6,9 @@ derivation (:mod:`symquat.derivations`) and the decision procedure the derivatio
 
 ``verified``  every printed member follows from the derived result;
 ``erratum``   printed and derived provably differ (both are shown, and the corrected form);
+              ``known`` when the derivation records the corrected form of a misprint of the
+              lecture (eq27), not when a derivation merely disagrees (a regression, or a
+              misprint nobody has examined yet);
 ``missing``   not transcribed or not derived yet;
 ``failed``    the check raised, or could not decide.
 
@@ -45,6 +48,7 @@ class Result:
     check: str | None = None
     detail: str = ""
     corrected: str | None = None
+    known: bool = False  # an erratum whose corrected form the derivation records
     seconds: float = 0.0
 
     def as_dict(self) -> dict:
@@ -130,6 +134,7 @@ def check(id: str) -> Result:
         if result.status == "erratum" and isinstance(form, Formula) and form.relation == "!=":
             result.corrected = form.latex().replace(r" \neq ", " = ")
         elif result.status == "erratum":
+            result.known = d.corrected is not None
             fixed = d.corrected if d.corrected is not None else d.result
             lhs = getattr(form, "lhs", None)
             result.corrected = (f"{lhs} = " if lhs else "") + latex(fixed)

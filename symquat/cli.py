@@ -27,7 +27,15 @@ def _parser() -> argparse.ArgumentParser:
     p = _Parser(prog="symquat", description="Rederive, verify and code-generate the lecture's formulas.")
     p.add_argument("--version", action="version", version=_version())
     sub = p.add_subparsers(dest="command", metavar="{verify,codegen}", parser_class=_Parser)
-    v = sub.add_parser("verify", help="check every printed formula against its derivation")
+    v = sub.add_parser(
+        "verify", help="check every printed formula against its derivation",
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+        epilog="statuses: verified (the printed formula follows from the derivation), erratum\n"
+               "(printed and derived provably differ; the corrected form is shown), missing, failed\n"
+               "(the check raised or could not decide).\n"
+               "exit status: 0 when every formula is verified or a known erratum (a misprint of the\n"
+               "lecture whose corrected form the derivation records, like eq27); 1 when a check\n"
+               "failed, a formula is missing, or an erratum is not a known one; 2 for bad usage.")
     v.add_argument("--json", action="store_true", help="print a JSON array instead of a table")
     v.add_argument("--id", action="append", metavar="ID", help="check only this formula (repeatable)")
     g = sub.add_parser("codegen", help="generate the numpy module or the C library")
@@ -68,10 +76,16 @@ def _verify(args) -> int:
             if r.status in ("erratum", "failed", "missing"):
                 print(f"\n{r.id} {r.status}: {r.detail}")
                 if r.status == "erratum":
+                    if not r.known:
+                        print("  not a known misprint of the lecture: a derivation disagrees with it")
                     print(f"  printed:   {r.printed}\n  derived:   {r.derived}\n  corrected: {r.corrected}")
-        summary = ", ".join(f"{counts[s]} {s}" for s in STATUSES)
+        unknown = sum(r.status == "erratum" and not r.known for r in results)
+        summary = ", ".join(f"{counts[s]} {s}" + (f" ({unknown} not a known misprint)" if s == "erratum" and unknown else "")
+                            for s in STATUSES)
         print(f"\n{len(results)} formula{'' if len(results) == 1 else 's'}: {summary} ({total:.2f} s)")
-    return 0 if counts["missing"] == 0 and counts["failed"] == 0 else 1
+    # a known erratum is a finding of the tool (the lecture's misprint), any other is a regression
+    unexpected = any(r.status == "erratum" and not r.known for r in results)
+    return 0 if counts["missing"] == 0 and counts["failed"] == 0 and not unexpected else 1
 
 
 def _codegen(args) -> int:

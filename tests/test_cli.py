@@ -1,5 +1,6 @@
 """``symquat verify``: the table, --json, --id, exit statuses, one-line errors."""
 
+import dataclasses
 import json
 import subprocess
 import sys
@@ -58,18 +59,51 @@ def test_misuse_is_one_line_and_exit_2(capsys, argv, words):
 
 
 def _fake(statuses):
-    return lambda ids=None: [Result(id=f"x{k}", slide="s", title="t", status=s) for k, s in enumerate(statuses)]
+    # "erratum" is a known misprint (its derivation records the corrected form), "erratum?" not
+    return lambda ids=None: [Result(id=f"x{k}", slide="s", title="t", status=s.rstrip("?"),
+                                    known=not s.endswith("?")) for k, s in enumerate(statuses)]
 
 
 @pytest.mark.parametrize("statuses, code", [
     (["verified", "verified"], 0),
     (["verified", "erratum"], 0),
+    (["verified", "erratum?"], 1),
     (["verified", "missing"], 1),
     (["failed", "verified"], 1),
 ])
 def test_exit_status(capsys, monkeypatch, statuses, code):
     monkeypatch.setattr(catalog, "verify_all", _fake(statuses))
     assert _run(capsys, "verify")[0] == code
+
+
+def test_a_derivation_that_regresses_to_an_erratum_fails_the_command(capsys, monkeypatch):
+    """eq27 is a known misprint (exit 0); eq9 turning into an erratum is a regression (exit 1)."""
+    code, out, _ = _run(capsys, "verify", "--id", "eq27")
+    assert code == 0 and "1 erratum, " in out and "not a known misprint" not in out
+    real = catalog.derive
+
+    def broken(id):
+        d = real(id)
+        if id != "eq9":
+            return d
+        # a copy (derive caches its derivations), with a wrong last step: the result
+        wrong = dataclasses.replace(d, steps=list(d.steps), assumptions=list(d.assumptions))
+        wrong.step("a wrong last step", 2 * d.result)
+        return wrong
+
+    monkeypatch.setattr(catalog, "derive", broken)
+    code, out, _ = _run(capsys, "verify", "--id", "eq9", "--id", "eq27")
+    assert code == 1
+    assert "eq9 erratum" in out and "not a known misprint of the lecture" in out
+    assert out.splitlines()[-1].startswith("2 formulas: 0 verified, 2 erratum (1 not a known misprint), 0 missing")
+    code, out, _ = _run(capsys, "verify", "--json", "--id", "eq9", "--id", "eq27")
+    assert [(e["id"], e["status"], e["known"]) for e in json.loads(out)] == [
+        ("eq9", "erratum", False), ("eq27", "erratum", True)]
+
+
+def test_verify_help_states_the_statuses_and_exit_codes(capsys):
+    code, out, _ = _run(capsys, "verify", "--help")
+    assert code == 0 and "exit status: 0 when every formula is verified or a known erratum" in out
 
 
 def test_the_command_runs_as_a_module_without_a_traceback():
