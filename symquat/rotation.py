@@ -103,7 +103,7 @@ def from_axis_angle(axis, angle, *, normalize: bool = True) -> Quaternion:
 
 
 def to_axis_angle(q) -> tuple[Matrix, sympy.Expr]:
-    r"""(e, φ) with q/|q| = cos(φ/2) + e sin(φ/2), φ = 2 atan2(|λ|, λ0) ∈ [0, 2π].
+    r"""(e, φ) with q/‖q‖ = cos(φ/2) + e sin(φ/2), φ = 2 atan2(|λ|, λ0) ∈ [0, 2π] (‖q‖ = abs(q)).
 
     q need not be unit (the atan2 form is scale-free); the zero quaternion raises ValueError.
     For a q with zero vector part (the identity, or −1, or a symbol λ0) the axis is the
@@ -136,13 +136,17 @@ def to_axis_angle(q) -> tuple[Matrix, sympy.Expr]:
     if _is_numeric(q):
         if any(c.has(S.NaN) for c in q):  # as in floating point: NaN in, NaN out
             return Matrix([S.NaN] * 3), S.NaN
-        if all(c == 0 for c in q) or float(abs(sympy.N(q.norm()))) == 0.0:
+        # SymPy's Floats have no underflow (|q| = 1e-600 is no zero), so no float() here
+        if all(c == 0 for c in q) or sympy.N(q.norm(), 30) == 0:
             raise ValueError("the zero quaternion has no axis and angle")
-        if v_len.is_comparable and float(v_len) == 0.0:
-            return Matrix([1, 0, 0]), 2 * atan2(S.Zero, q[0])
-    if v_len == 0:  # a real q, symbolic λ0 included: no axis to take, the convention's
-        return Matrix([1, 0, 0]), 2 * atan2(S.Zero, q[0])
-    return v / v_len, 2 * atan2(v_len, q[0])
+    if v_len == 0 or (_is_numeric(q) and v_len.is_comparable and sympy.N(v_len, 30) == 0):
+        # a real q, symbolic λ0 included: no axis to take, the convention's
+        axis, angle = Matrix([1, 0, 0]), 2 * atan2(S.Zero, q[0])
+    else:
+        axis, angle = v / v_len, 2 * atan2(v_len, q[0])
+    if _has_float(q):  # SymPy keeps atan2(y, x < 0) = atan(y/x) + π: one Float, as for x > 0
+        angle = angle.evalf()
+    return axis, angle
 
 
 def rotate(q, v) -> Matrix:

@@ -290,6 +290,17 @@ def test_to_axis_angle_of_a_symbolic_real_q_takes_the_axis_convention():
     assert list(e) == [1, 0, 0] and angle == 0
 
 
+def test_to_axis_angle_of_float_q_is_one_float_and_any_norm_works():
+    """For x < 0 SymPy keeps atan2(y, x) = atan(y/x) + π: a float q gets one Float all the same;
+    a float q of norm 1e-600 (no float64 holds it, SymPy's Float does) is no zero quaternion."""
+    angle = to_axis_angle(Quaternion(-0.5, -0.5, -0.5, -0.5))[1]
+    assert isinstance(angle, sympy.Float) and abs(angle - 4 * sympy.pi / 3) < 1e-14
+    assert isinstance(to_axis_angle(Quaternion(-1.0, 0, 0, 0))[1], sympy.Float)
+    assert to_axis_angle(Quaternion(-1, 0, 0, 0))[1] == 2 * pi  # exact input, exact angle
+    e, angle = to_axis_angle(Quaternion(1e-300, 0, 0, 2e-300))
+    assert max(abs(float(c) - t) for c, t in zip(e, [0, 0, 1])) < 1e-15 and abs(angle - 2 * sympy.atan(2)) < 1e-14
+
+
 def test_to_axis_angle_of_nan_is_nan():
     """As in floating point (and the generated code): NaN in, NaN out — not a SymPy error."""
     e, angle = to_axis_angle(Quaternion(float("nan"), 0, 0, 0))
