@@ -29,3 +29,13 @@ def fresh_derivations():
     derive.cache_clear()
     yield derive.cache_clear
     derive.cache_clear()
+
+
+def pytest_configure(config):
+    # pyproject's --nbval-sanitize-with is relative to the repository root; pytest resolves it
+    # against the working directory, so a run started elsewhere would not find the file
+    path = getattr(config.option, "nbval_sanitize_with", None)
+    if path and not os.path.isabs(path) and not os.path.exists(path):
+        rooted = config.rootpath / path
+        if rooted.exists():
+            config.option.nbval_sanitize_with = str(rooted)

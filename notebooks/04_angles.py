@@ -257,4 +257,4 @@ import sympy
 
 import symquat
 
-print("symquat", symquat.__version__, "| SymPy", sympy.__version__)
+print("symquat", symquat.__version__, "| SymPy", ".".join(sympy.__version__.split(".")[:2]))  # the pinned series

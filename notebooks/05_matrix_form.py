@@ -176,4 +176,4 @@ assert all(s == "verified" for s in statuses.values())
 # %%
 import symquat
 
-print("symquat", symquat.__version__, "| SymPy", sympy.__version__)
+print("symquat", symquat.__version__, "| SymPy", ".".join(sympy.__version__.split(".")[:2]))  # the pinned series
