@@ -83,9 +83,20 @@ def _print_add(printer, expr, order=None) -> str:
     return ("" if sign == "+" else sign) + " ".join(parts)
 
 
-class _DoubleLiterals:
-    """Every number printed as a double literal (``0.5``, not ``1/2`` or ``S.Half``), alike in
-    both languages, so that the two print the same arithmetic."""
+class _Shared:
+    """What both printers print alike, so that the numpy and the C code do the same arithmetic:
+    every number a double literal (``0.5``, not ``1/2`` or ``S.Half``), sums with a positive
+    term first, a quotient as one division, and the helper functions of
+    :mod:`~symquat.codegen.spec` as the libm / numpy functions of the same name (``_call``:
+    ``np.`` or nothing)."""
+
+    _call = ""
+
+    def doprint(self, expr, *args, **kwargs):
+        return _unparen(super().doprint(expr, *args, **kwargs))
+
+    def _print_Add(self, expr, order=None):
+        return _print_add(self, expr, order)
 
     def _print_Rational(self, expr):
         return literal(expr)
@@ -96,22 +107,23 @@ class _DoubleLiterals:
     def _print_Float(self, expr):
         return literal(expr)
 
+    def _print_copysign(self, expr):
+        return "{}copysign({}, {})".format(self._call, *(self._print(a) for a in expr.args))
 
-def _quotient(printer, expr) -> str:
-    """a/b as one division: a in parentheses unless a product or above, b unless above a product."""
-    mul = sympy.printing.precedence.PRECEDENCE["Mul"]
-    a, b = expr.args
-    return f"{printer.parenthesize(a, mul, strict=True)}/{printer.parenthesize(b, mul)}"
+    def _print_fmax(self, expr):
+        return "{}fmax({}, {})".format(self._call, *(self._print(a) for a in expr.args))
+
+    def _print_quotient(self, expr):
+        # a/b as one division: a in parentheses unless a product or above, b unless above one
+        mul = sympy.printing.precedence.PRECEDENCE["Mul"]
+        a, b = expr.args
+        return f"{self.parenthesize(a, mul, strict=True)}/{self.parenthesize(b, mul)}"
 
 
-class NumpyPrinter(_DoubleLiterals, NumPyPrinter):
+class NumpyPrinter(_Shared, NumPyPrinter):
     """NumPy code for expressions of arrays (``np`` module prefix)."""
 
-    def doprint(self, expr, *args, **kwargs):
-        return _unparen(super().doprint(expr, *args, **kwargs))
-
-    def _print_Add(self, expr, order=None):
-        return _print_add(self, expr, order)
+    _call = "np."
 
     def __init__(self, settings=None):
         super().__init__(settings or {})
@@ -120,15 +132,6 @@ class NumpyPrinter(_DoubleLiterals, NumPyPrinter):
     def _module_format(self, fqn, register=True):
         name = super()._module_format(fqn, register)
         return "np." + name[len("numpy."):] if name.startswith("numpy.") else name
-
-    def _print_copysign(self, expr):
-        return "np.copysign({}, {})".format(*(self._print(a) for a in expr.args))
-
-    def _print_fmax(self, expr):
-        return "np.fmax({}, {})".format(*(self._print(a) for a in expr.args))
-
-    def _print_quotient(self, expr):
-        return _quotient(self, expr)
 
     def _print_Piecewise(self, expr):
         if len(expr.args) == 2 and expr.args[1].cond == sympy.true:
@@ -151,26 +154,11 @@ class NumpyPrinter(_DoubleLiterals, NumPyPrinter):
         return super()._print_Or(expr)
 
 
-class CPrinter(_DoubleLiterals, C99CodePrinter):
+class CPrinter(_Shared, C99CodePrinter):
     """C99 code for double expressions."""
-
-    def _print_Add(self, expr, order=None):
-        return _print_add(self, expr, order)
-
-    def doprint(self, expr, *args, **kwargs):
-        return _unparen(super().doprint(expr, *args, **kwargs))
 
     def _print_Integer(self, expr):
         return literal(expr) if expr != 0 else "0.0"
-
-    def _print_copysign(self, expr):
-        return "copysign({}, {})".format(*(self._print(a) for a in expr.args))
-
-    def _print_fmax(self, expr):
-        return "fmax({}, {})".format(*(self._print(a) for a in expr.args))
-
-    def _print_quotient(self, expr):
-        return _quotient(self, expr)
 
     def _print_NaN(self, expr):
         # C99's NAN is a macro, and the generated bodies hold none: libm's nan("") instead
